@@ -1,0 +1,68 @@
+cmake_minimum_required(VERSION 3.22)
+project(rodyn VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Robot kinematics, dynamics, control and simulation")
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(RODYN_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(RODYN_BUILD_BENCHMARKS "Build the Google Benchmark suites" ON)
+option(RODYN_BUILD_EXAMPLES "Build the examples" ON)
+option(RODYN_WITH_PEERS "Cross-check and benchmark against Orocos KDL and MuJoCo" ON)
+option(RODYN_NATIVE "Compile with -march=native (benchmarking only; see docs/benchmarks.md)" OFF)
+
+include(GNUInstallDirs)
+include(cmake/RodynWarnings.cmake)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(urdfdom REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+# Debian's KDL/MuJoCo are built for generic x86-64 with Eigen's default (16-byte) alignment.
+# With RODYN_NATIVE every translation unit that shares Eigen types with them must agree on
+# the alignment, so the whole project then uses 16-byte Eigen alignment (PEERS.md).
+if(RODYN_NATIVE)
+  add_compile_options(-march=native)
+  add_compile_definitions(EIGEN_MAX_ALIGN_BYTES=16 EIGEN_MALLOC_ALREADY_ALIGNED=1)
+endif()
+
+add_subdirectory(src)
+add_subdirectory(apps/rodyn)
+
+if(RODYN_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(RODYN_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
+if(RODYN_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+
+# ---- install and package -------------------------------------------------------------
+include(CMakePackageConfigHelpers)
+install(DIRECTORY include/rodyn DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS rodyn EXPORT rodynTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT rodynTargets NAMESPACE rodyn:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rodyn)
+configure_package_config_file(cmake/rodynConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/rodynConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rodyn)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/rodynConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/rodynConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/rodynConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rodyn)
+configure_file(cmake/rodyn.pc.in ${CMAKE_CURRENT_BINARY_DIR}/rodyn.pc @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/rodyn.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

@@ -1,0 +1,5 @@
+add_executable(rodyn_app main.cpp)
+set_target_properties(rodyn_app PROPERTIES OUTPUT_NAME rodyn RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+target_link_libraries(rodyn_app PRIVATE rodyn_cli)
+rodyn_warnings(rodyn_app)
+install(TARGETS rodyn_app RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,0 +1,13 @@
+# Side-by-side benchmarks: rodyn, Orocos KDL and MuJoCo in one binary.
+find_package(orocos_kdl REQUIRED)
+find_package(kdl_parser REQUIRED)
+find_library(MUJOCO_LIBRARY mujoco REQUIRED)
+find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h REQUIRED)
+file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
+if(sources)
+  add_executable(peers_bench ${sources})
+  target_include_directories(peers_bench SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS} ${kdl_parser_INCLUDE_DIRS} ${MUJOCO_INCLUDE_DIR})
+  target_link_libraries(peers_bench PRIVATE rodyn ${orocos_kdl_LIBRARIES} ${kdl_parser_LIBRARIES} ${MUJOCO_LIBRARY} benchmark::benchmark)
+  target_compile_definitions(peers_bench PRIVATE RODYN_SHARED_MODELS_DIR="${PROJECT_SOURCE_DIR}/../shared/models")
+  set_target_properties(peers_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
+endif()

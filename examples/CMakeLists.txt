@@ -1,0 +1,10 @@
+# Numbered tour of the API; every example is built in CI.
+file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/[0-9][0-9]_*.cpp)
+foreach(src ${sources})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(example_${name} ${src})
+  target_link_libraries(example_${name} PRIVATE rodyn)
+  target_compile_definitions(example_${name} PRIVATE RODYN_SHARED_MODELS_DIR="${PROJECT_SOURCE_DIR}/../shared/models")
+  rodyn_warnings(example_${name})
+  set_target_properties(example_${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/examples)
+endforeach()

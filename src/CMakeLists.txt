@@ -1,0 +1,21 @@
+# One library, one folder per module. Sources are globbed per module so that adding a
+# concept (header + source + test) needs no CMake edit.
+file(GLOB_RECURSE RODYN_SOURCES CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/*/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*/internal/*.cpp)
+list(FILTER RODYN_SOURCES EXCLUDE REGEX "/cli/")
+
+add_library(rodyn STATIC ${RODYN_SOURCES})
+add_library(rodyn::rodyn ALIAS rodyn)
+target_include_directories(rodyn PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_include_directories(rodyn PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(rodyn PUBLIC Eigen3::Eigen PRIVATE urdfdom::urdfdom_model)
+rodyn_warnings(rodyn)
+
+# The command-line front end lives in its own library so that tests can drive it.
+file(GLOB RODYN_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+add_library(rodyn_cli STATIC ${RODYN_CLI_SOURCES})
+target_include_directories(rodyn_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(rodyn_cli PUBLIC rodyn PRIVATE nlohmann_json::nlohmann_json CLI11::CLI11)
+rodyn_warnings(rodyn_cli)
