@@ -27,6 +27,7 @@ int run(int argc, char** argv) {
   c_eval->add_option("--samples", eval.samples, "Input JSON {\"samples\": [{\"q\", \"v\", \"a\", \"tau\"}]}")->required();
   c_eval->add_option("--out", eval.out, "Output JSON file (default: standard output)");
   c_eval->add_option("--frame", eval.frames, "Frames to report (default: all)");
+  c_eval->add_flag("--summary", eval.summary, "Print a readable summary (with --out)");
 
   try {
     app.parse(argc, argv);

@@ -20,6 +20,7 @@ struct EvalOptions {
   std::string samples;              ///< input JSON
   std::string out;                  ///< output JSON; stdout when empty
   std::vector<std::string> frames;  ///< frames to report; all when empty
+  bool summary = false;             ///< also print a readable summary on stdout
 };
 int eval_command(const EvalOptions& opt);
 

@@ -1,6 +1,7 @@
 // `rodyn eval MODEL.urdf [--floating-base] --samples IN.json [--out OUT.json] [--frame NAME ...]`
 // Evaluates kinematics (and dynamics) at each sample. The output is built completely in memory
 // and written atomically: an error never leaves a partial file.
+#include <cstdio>
 #include <iostream>
 
 #include "cli/commands.hpp"
@@ -37,6 +38,42 @@ Eigen::VectorXd read_vector(const nlohmann::json& sample, const char* key, Eigen
       throw DomainError(where + ": non-finite value at index " + std::to_string(i));
   }
   return x;
+}
+
+std::string compact(const nlohmann::json& x) {
+  if (x.is_number()) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.6g", x.get<double>());
+    return buf;
+  }
+  if (x.is_array()) {
+    std::string s = "(";
+    for (size_t i = 0; i < x.size(); ++i) s += (i ? " " : "") + compact(x[i]);
+    return s + ")";
+  }
+  return x.dump();
+}
+
+void print_summary(const EvalOptions& opt, const nlohmann::json& out, std::ostream& os) {
+  const auto& samples = out["samples"];
+  os << "evaluated " << samples.size() << " sample(s) of " << out["model"]["name"].get<std::string>()
+     << " (nq " << out["model"]["nq"] << ", nv " << out["model"]["nv"] << ")";
+  if (!opt.out.empty()) os << "; full results in " << opt.out;
+  os << "\n";
+  for (size_t s = 0; s < samples.size(); ++s) {
+    const auto& o = samples[s];
+    os << "sample " << s << ":\n";
+    size_t shown = 0;
+    for (auto it = o["frames"].begin(); it != o["frames"].end() && shown < 4; ++it, ++shown) {
+      os << "  frame " << it.key() << ": position " << compact(it.value()["p"]) << " m\n";
+      const auto& J = o["jacobians"][it.key()];
+      os << "    jacobian (world axes, linear rows first):\n";
+      for (const auto& row : J) os << "      " << compact(row) << "\n";
+    }
+    if (o["frames"].size() > shown) os << "  ... " << o["frames"].size() - shown << " more frames\n";
+    for (const char* key : {"tau", "g", "nle", "ddq", "com", "kinetic_energy", "potential_energy"})
+      if (o.contains(key)) os << "  " << key << ": " << compact(o[key]) << "\n";
+  }
 }
 
 }  // namespace
@@ -98,6 +135,7 @@ int eval_command(const EvalOptions& opt) {
     std::cout << text << "\n";
   else
     write_file_atomic(opt.out, text + "\n");
+  if (opt.summary) print_summary(opt, out, std::cout);
   return 0;
 }
 

@@ -89,6 +89,7 @@ int info_command(const InfoOptions& opt) {
     for (const Frame& f : m.frames)
       frames.push_back({{"name", f.name}, {"type", to_string(f.type)}, {"body", m.body_name[f.body]}});
     j["frame_details"] = frames;
+    j["warnings"] = m.warnings;
     // JSON has no infinity: unlimited values are written as null.
     std::cout << j.dump(2) << "\n";
     return 0;
@@ -113,6 +114,7 @@ int info_command(const InfoOptions& opt) {
           "v = [I_v_B (world axes); B_omega (base axes)]\n";
   if (!m.mimics.empty())
     os << "  " << m.mimics.size() << " mimic joint(s) loaded as independent coordinates\n";
+  for (const std::string& w : m.warnings) os << "warning: " << w << "\n";
   std::cout << os.str();
   return 0;
 }

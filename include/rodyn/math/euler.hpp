@@ -26,9 +26,10 @@ namespace rodyn {
 enum class EulerSequence { XYZ, XZY, YXZ, YZX, ZXY, ZYX, XYX, XZX, YXY, YZY, ZXZ, ZYZ };
 
 /// Threshold of euler_from_rotation's gimbal-lock branch: the lock is taken when
-/// |cos χ2| (Tait-Bryan) or |sin χ2| (proper), computed from C, is ≤ 1e-14 — above the rounding noise (≲ 5e-16) of
-/// a matrix built at the lock. Setting χ3 = 0 there costs at most 1e-14·|χ3| in C; outside
-/// the branch C(χ) reproduces C to rounding error (χ3 from the residual).
+/// |cos χ2| (Tait-Bryan) or |sin χ2| (proper), computed from C, is ≤ 1e-14 — above the
+/// rounding noise (≲ 5e-16) of a matrix built at the lock. Setting χ3 = 0 there costs at most
+/// 1e-14·|χ3| in C; outside the branch C(χ) reproduces C to rounding error (χ3 is computed
+/// from the residual).
 constexpr double kEulerGimbalLockTol = 1e-14;
 
 /// Default singularity tolerance for is_gimbal_lock and the inverse E_R maps: |cos χ2| or
