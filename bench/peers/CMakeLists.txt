@@ -1,13 +1,25 @@
-# Side-by-side benchmarks: rodyn, Orocos KDL and MuJoCo in one binary.
+# Side-by-side benchmarks: rodyn, Orocos KDL and MuJoCo in one binary. The harnesses that build
+# the peer models from the same URDF live in tests/peers (see tests/peers/CMakeLists.txt for why
+# kdl_parser and MuJoCo are found as plain libraries).
 find_package(orocos_kdl REQUIRED)
-find_package(kdl_parser REQUIRED)
+find_library(KDL_PARSER_LIBRARY kdl_parser REQUIRED)
+find_path(KDL_PARSER_INCLUDE_DIR kdl_parser/kdl_parser.hpp REQUIRED)
 find_library(MUJOCO_LIBRARY mujoco REQUIRED)
 find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h REQUIRED)
+set(harness_dir ${PROJECT_SOURCE_DIR}/tests/peers)
+if(NOT TARGET rodyn_peer_harness)
+  add_library(rodyn_peer_harness STATIC ${harness_dir}/peer_urdf.cpp ${harness_dir}/kdl_harness.cpp ${harness_dir}/mujoco_harness.cpp)
+  target_include_directories(rodyn_peer_harness PUBLIC ${harness_dir})
+  target_include_directories(rodyn_peer_harness SYSTEM PUBLIC ${orocos_kdl_INCLUDE_DIRS}
+                             ${KDL_PARSER_INCLUDE_DIR} ${MUJOCO_INCLUDE_DIR})
+  target_link_libraries(rodyn_peer_harness PUBLIC rodyn ${orocos_kdl_LIBRARIES}
+                        ${KDL_PARSER_LIBRARY} ${MUJOCO_LIBRARY})
+  rodyn_warnings(rodyn_peer_harness)
+endif()
 file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
 if(sources)
   add_executable(peers_bench ${sources})
-  target_include_directories(peers_bench SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS} ${kdl_parser_INCLUDE_DIRS} ${MUJOCO_INCLUDE_DIR})
-  target_link_libraries(peers_bench PRIVATE rodyn ${orocos_kdl_LIBRARIES} ${kdl_parser_LIBRARIES} ${MUJOCO_LIBRARY} benchmark::benchmark)
+  target_link_libraries(peers_bench PRIVATE rodyn_peer_harness benchmark::benchmark)
   target_compile_definitions(peers_bench PRIVATE RODYN_SHARED_MODELS_DIR="${PROJECT_SOURCE_DIR}/../shared/models")
   set_target_properties(peers_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
 endif()

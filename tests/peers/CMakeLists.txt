@@ -1,14 +1,31 @@
 # Cross-checks against Orocos KDL and MuJoCo (Debian packages). Built without -march=native
 # flags of their own: see the alignment note in the top-level CMakeLists.txt.
+# kdl_parser and MuJoCo are found as plain libraries: kdl_parser's CMake config drags in ROS's
+# ament/pluginlib (it needs Python's ament_package at configure time) and MuJoCo's Debian
+# config points at a missing /usr/include/libqhull_r (docs/benchmarks.md).
 find_package(orocos_kdl REQUIRED)
-find_package(kdl_parser REQUIRED)
+find_library(KDL_PARSER_LIBRARY kdl_parser REQUIRED)
+find_path(KDL_PARSER_INCLUDE_DIR kdl_parser/kdl_parser.hpp REQUIRED)
 find_library(MUJOCO_LIBRARY mujoco REQUIRED)
 find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h REQUIRED)
+
+# Harnesses (KDL tree/chain and MuJoCo model built from the same URDF as rodyn's), shared with
+# bench/peers.
+if(NOT TARGET rodyn_peer_harness)
+  add_library(rodyn_peer_harness STATIC ${CMAKE_CURRENT_SOURCE_DIR}/peer_urdf.cpp ${CMAKE_CURRENT_SOURCE_DIR}/kdl_harness.cpp
+                                        ${CMAKE_CURRENT_SOURCE_DIR}/mujoco_harness.cpp)
+  target_include_directories(rodyn_peer_harness PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_include_directories(rodyn_peer_harness SYSTEM PUBLIC ${orocos_kdl_INCLUDE_DIRS}
+                             ${KDL_PARSER_INCLUDE_DIR} ${MUJOCO_INCLUDE_DIR})
+  target_link_libraries(rodyn_peer_harness PUBLIC rodyn ${orocos_kdl_LIBRARIES}
+                        ${KDL_PARSER_LIBRARY} ${MUJOCO_LIBRARY})
+  rodyn_warnings(rodyn_peer_harness)
+endif()
 
 file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 if(sources)
   add_executable(test_peers ${sources})
-  target_include_directories(test_peers SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS} ${kdl_parser_INCLUDE_DIRS} ${MUJOCO_INCLUDE_DIR})
-  target_link_libraries(test_peers PRIVATE rodyn_test_support ${orocos_kdl_LIBRARIES} ${kdl_parser_LIBRARIES} ${MUJOCO_LIBRARY} GTest::gtest_main)
+  target_link_libraries(test_peers PRIVATE rodyn_peer_harness rodyn_test_support GTest::gtest_main)
+  rodyn_warnings(test_peers)
   gtest_discover_tests(test_peers TEST_PREFIX "peers." DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "peers")
 endif()
