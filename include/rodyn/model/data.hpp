@@ -46,22 +46,37 @@ struct Data {
                 ///< origin, world axes ([v_O; ω]); frame Jacobians are shifted from it
   Matrix6X dJ;  ///< (6×nv) d/dt of J
 
-  // ---- dynamics ------------------------------------------------------------------------------
+  // ---- dynamics (rnea, crba, aba, compute_minverse, coriolis_matrix) ------------------------
   Eigen::VectorXd tau;    ///< (nv) generalized forces; set by rnea
   Eigen::VectorXd nle;    ///< (nv) b + g; set by nonlinear_effects
   Eigen::VectorXd g;      ///< (nv) gravity term g(q); set by generalized_gravity
+  Eigen::VectorXd b;      ///< (nv) Coriolis and centrifugal term b(q,u); set by coriolis_centrifugal
   Eigen::VectorXd du;     ///< (nv) generalized accelerations u̇; set by aba / forward_dynamics
   Eigen::MatrixXd M;      ///< (nv×nv) mass matrix, both triangles; set by crba
-  Eigen::MatrixXd Minv;   ///< (nv×nv) M⁻¹; set by compute_minverse
+  Eigen::MatrixXd Minv;   ///< (nv×nv) M⁻¹, both triangles; set by compute_minverse
   Eigen::MatrixXd C;      ///< (nv×nv) Coriolis matrix, b = C u; set by coriolis_matrix
-  std::vector<Force> f;   ///< body forces (nbodies), body axes; rnea's backward pass
-  std::vector<SpatialInertia> Ic;  ///< composite inertias (nbodies), body axes; crba
-  std::vector<Matrix6> IA;         ///< articulated inertias (nbodies); aba
-  std::vector<Force> pA;           ///< articulated bias forces (nbodies); aba
-  Matrix6X U;                      ///< (6×nv) IA S; aba
-  Eigen::VectorXd D_inv;           ///< (nv) scalar D⁻¹ for 1-dof joints (free-flyer: see D6)
-  std::vector<Matrix6> D6_inv;     ///< (nbodies) 6×6 D⁻¹ for free-flyer joints; aba
+  std::vector<Motion> a_gf;  ///< (nbodies) body accelerations with gravity as base acceleration
+                             ///< (a_0 = −I_g), body axes; rnea, aba (data.a stays kinematic)
+  std::vector<Force> f;   ///< body forces (nbodies), body axes at the body origin; rnea's
+                          ///< backward pass: wrench transmitted from λ(i) to i through joint i
+  std::vector<SpatialInertia> Ic;  ///< composite inertias (nbodies), body axes (workspace of
+                                   ///< the centroidal algorithms)
+  std::vector<SpatialInertia> I_Ic;  ///< composite inertias (nbodies) at the world origin,
+                                     ///< world axes; crba, coriolis_matrix
+  std::vector<Matrix6> IA;         ///< articulated inertias (nbodies), body axes; aba, minverse
+  std::vector<Force> pA;           ///< articulated bias forces (nbodies), body axes; aba
+  std::vector<Motion> c_aba;       ///< (nbodies) velocity-product acceleration
+                                   ///< c_i = Ṡ_i u_i + v_i ×ₘ S_i u_i, body axes; aba
+  Matrix6X U;                      ///< (6×nv) U_i = IA_i S_i per joint columns; aba, minverse
+  Eigen::VectorXd D_inv;           ///< (nv) D⁻¹ = (Sᵀ IA S)⁻¹ at idx_v of 1-dof joints
+  std::vector<Matrix6> D6_inv;     ///< (nbodies) 6×6 D⁻¹ for free-flyer joints; aba, minverse
   Eigen::VectorXd u_aba;           ///< (nv) τ − Sᵀ pA; aba
+  std::vector<Matrix6X> F_minv;    ///< (nbodies, 6×nv each) compute_minverse: articulated
+                                   ///< bias forces of unit τ (backward), then the body
+                                   ///< accelerations of unit τ (forward), body axes
+  std::vector<int> subtree_v_end;  ///< (nbodies) one past the last velocity index of the
+                                   ///< subtree of body i; compute_minverse
+  std::vector<Matrix6> I_Bc;       ///< (nbodies) composite Coriolis factor B(v) (world); coriolis_matrix
 
   // ---- centroidal -----------------------------------------------------------------------------
   Vector3 com = Vector3::Zero();    ///< I_r_IC, centre of mass of the moving bodies

@@ -1,0 +1,98 @@
+// Core recursive dynamics on the shared robots: RNEA, b + g, g, CRBA, ABA, M⁻¹, C.
+// Per-model fixture, random inputs prepared outside the timed loop (seeded).
+// Pinocchio 3.7 on this class of machine (-O3 -march=native), for comparison: panda RNEA
+// 1020 ns, CRBA 590, ABA ~2300–3000; ur5 718 / 400 / 1550; solo12 1560 / 940 / 3800;
+// talos 3910 / 2560 / 9300 (numbers in docs/benchmarks.md).
+#include <benchmark/benchmark.h>
+
+#include <random>
+#include <string>
+
+#include "rodyn/dynamics/aba.hpp"
+#include "rodyn/dynamics/coriolis.hpp"
+#include "rodyn/dynamics/crba.hpp"
+#include "rodyn/dynamics/minverse.hpp"
+#include "rodyn/dynamics/nonlinear_effects.hpp"
+#include "rodyn/dynamics/rnea.hpp"
+#include "rodyn/model/configuration.hpp"
+#include "rodyn/model/urdf.hpp"
+
+namespace {
+
+using namespace rodyn;
+
+struct Fixture {
+  Model model;
+  Data data;
+  Eigen::VectorXd q, u, du, tau;
+
+  Fixture(const std::string& stem, bool floating)
+      : model(load_urdf(std::string(RODYN_SHARED_MODELS_DIR) + "/" + stem + ".urdf",
+                        floating ? RootJoint::FreeFlyer : RootJoint::Fixed)),
+        data(model) {
+    std::mt19937_64 rng(42);
+    std::uniform_real_distribution<double> uni(-1.0, 1.0);
+    q = random_configuration(model, rng);
+    u = Eigen::VectorXd::NullaryExpr(model.nv, [&]() { return uni(rng); });
+    du = Eigen::VectorXd::NullaryExpr(model.nv, [&]() { return uni(rng); });
+    tau = Eigen::VectorXd::NullaryExpr(model.nv, [&]() { return 10.0 * uni(rng); });
+  }
+};
+
+Fixture& fixture(int which) {
+  static Fixture panda("panda", false), ur5("ur5_robot", false), solo("solo12", true),
+      anymal("anymal", true), talos("talos_reduced", true);
+  Fixture* all[] = {&panda, &ur5, &solo, &anymal, &talos};
+  return *all[which];
+}
+
+const char* kNames[] = {"panda", "ur5_robot", "solo12(ff)", "anymal(ff)", "talos_reduced(ff)"};
+
+void BM_rnea(benchmark::State& st) {
+  Fixture& f = fixture(static_cast<int>(st.range(0)));
+  st.SetLabel(kNames[st.range(0)]);
+  for (auto _ : st) benchmark::DoNotOptimize(rnea(f.model, f.data, f.q, f.u, f.du).data());
+}
+void BM_nonlinear_effects(benchmark::State& st) {
+  Fixture& f = fixture(static_cast<int>(st.range(0)));
+  st.SetLabel(kNames[st.range(0)]);
+  for (auto _ : st) benchmark::DoNotOptimize(nonlinear_effects(f.model, f.data, f.q, f.u).data());
+}
+void BM_generalized_gravity(benchmark::State& st) {
+  Fixture& f = fixture(static_cast<int>(st.range(0)));
+  st.SetLabel(kNames[st.range(0)]);
+  for (auto _ : st) benchmark::DoNotOptimize(generalized_gravity(f.model, f.data, f.q).data());
+}
+void BM_crba(benchmark::State& st) {
+  Fixture& f = fixture(static_cast<int>(st.range(0)));
+  st.SetLabel(kNames[st.range(0)]);
+  for (auto _ : st) benchmark::DoNotOptimize(crba(f.model, f.data, f.q).data());
+}
+void BM_aba(benchmark::State& st) {
+  Fixture& f = fixture(static_cast<int>(st.range(0)));
+  st.SetLabel(kNames[st.range(0)]);
+  for (auto _ : st) benchmark::DoNotOptimize(aba(f.model, f.data, f.q, f.u, f.tau).data());
+}
+void BM_compute_minverse(benchmark::State& st) {
+  Fixture& f = fixture(static_cast<int>(st.range(0)));
+  st.SetLabel(kNames[st.range(0)]);
+  for (auto _ : st) benchmark::DoNotOptimize(compute_minverse(f.model, f.data, f.q).data());
+}
+void BM_coriolis_matrix(benchmark::State& st) {
+  Fixture& f = fixture(static_cast<int>(st.range(0)));
+  st.SetLabel(kNames[st.range(0)]);
+  for (auto _ : st) benchmark::DoNotOptimize(coriolis_matrix(f.model, f.data, f.q, f.u).data());
+}
+
+#define RODYN_DYN_BENCH(fn) BENCHMARK(fn)->DenseRange(0, 4)->Unit(benchmark::kNanosecond)
+RODYN_DYN_BENCH(BM_rnea);
+RODYN_DYN_BENCH(BM_nonlinear_effects);
+RODYN_DYN_BENCH(BM_generalized_gravity);
+RODYN_DYN_BENCH(BM_crba);
+RODYN_DYN_BENCH(BM_aba);
+RODYN_DYN_BENCH(BM_compute_minverse);
+RODYN_DYN_BENCH(BM_coriolis_matrix);
+
+}  // namespace
+
+BENCHMARK_MAIN();

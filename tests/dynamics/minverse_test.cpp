@@ -1,0 +1,98 @@
+#include "rodyn/dynamics/minverse.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "rodyn/core/error.hpp"
+#include "rodyn/dynamics/aba.hpp"
+#include "rodyn/dynamics/crba.hpp"
+#include "rodyn/model/builder.hpp"
+#include "rodyn/model/configuration.hpp"
+#include "support/no_alloc.hpp"
+#include "support/test_models.hpp"
+
+namespace rodyn {
+namespace {
+
+// Achieved error in scientific notation, for the test report.
+std::string sci(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.2e", x);
+  return buf;
+}
+
+using test::rel_err;
+
+TEST(Minverse, TimesMassMatrixIsIdentity) {
+  std::mt19937_64 rng(401);
+  double worst = 0.0;
+  for (const auto& nm : test::test_models()) {
+    const Model& m = nm.model;
+    Data d(m);
+    for (int s = 0; s < 5; ++s) {
+      const Eigen::VectorXd q = test::random_state(m, rng).q;
+      const Eigen::MatrixXd M = crba(m, d, q);
+      const Eigen::MatrixXd Minv = compute_minverse(m, d, q);
+      EXPECT_EQ(Minv, Minv.transpose()) << nm.name;
+      const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(m.nv, m.nv);
+      const double e = std::max(rel_err(Minv * M, I), rel_err(M * Minv, I));
+      worst = std::max(worst, e);
+      EXPECT_LT(e, 1e-10) << nm.name;
+    }
+  }
+  RecordProperty("worst_rel_err", sci(worst));
+}
+
+TEST(Minverse, ColumnsEqualAbaOfUnitTorquesWithoutVelocityAndGravity) {
+  std::mt19937_64 rng(402);
+  for (const auto& nm : test::test_models()) {
+    Model m = nm.model;
+    m.gravity.setZero();
+    Data d(m);
+    const Eigen::VectorXd q = test::random_state(m, rng).q;
+    const Eigen::MatrixXd Minv = compute_minverse(m, d, q);
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(m.nv);
+    for (int k = 0; k < m.nv; ++k) {
+      Eigen::VectorXd e = zero;
+      e[k] = 1.0;
+      EXPECT_LT(rel_err(aba(m, d, q, zero, e), Minv.col(k)), 1e-12) << nm.name << " col " << k;
+    }
+  }
+}
+
+TEST(Minverse, DoesNotAllocateAndIsRepeatable) {
+  std::mt19937_64 rng(403);
+  for (const auto& nm : test::test_models()) {
+    const Model& m = nm.model;
+    Data d(m);
+    const Eigen::VectorXd q = test::random_state(m, rng).q;
+    compute_minverse(m, d, q);
+    const Eigen::MatrixXd first = d.Minv;
+    {
+      const test::NoAllocGuard guard;
+      compute_minverse(m, d, q);
+    }
+    EXPECT_EQ(d.Minv, first) << nm.name;
+  }
+}
+
+TEST(Minverse, RejectsBadInputAndSingularArticulatedInertia) {
+  const Model& m = test::test_models()[1].model;
+  Data d(m);
+  EXPECT_THROW(compute_minverse(m, d, Eigen::VectorXd::Zero(m.nq + 1)), SizeError);
+  Eigen::VectorXd q = neutral(m);
+  q[1] = std::nan("");
+  EXPECT_THROW(compute_minverse(m, d, q), DomainError);
+  ModelBuilder b("massless_leaf");
+  const int b1 = b.add_joint(0, JointType::Revolute, "j1", Transform(), Vector3::UnitZ(), "l1",
+                             SpatialInertia::from_com(1.0, Vector3(0.5, 0, 0), Matrix3::Identity()));
+  b.add_joint(b1, JointType::Prismatic, "j2", Transform(), Vector3::UnitX(), "l2",
+              SpatialInertia::Zero());
+  const Model ml = b.build();
+  Data dl(ml);
+  EXPECT_THROW(compute_minverse(ml, dl, Eigen::VectorXd::Zero(2)), DomainError);
+}
+
+}  // namespace
+}  // namespace rodyn
