@@ -1,0 +1,87 @@
+#pragma once
+/// Hierarchical (lexicographic) least squares with inequalities, solved level by level with
+/// the dense QP solver in the null space of the higher levels (docs/qp.md).
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "rodyn/qp/qp_problem.hpp"
+
+namespace rodyn {
+
+/// One priority level: an equality task A x ≈ b (least squares) and an inequality task
+/// l ≤ C x ≤ u (relaxed by a slack w, least squares in w). Either part may have 0 rows (an
+/// empty matrix); l may hold −∞, u +∞. For the hard level 0 both parts are exact constraints.
+struct HqpLevel {
+  Eigen::MatrixXd A;  ///< (m_A×n) equality task rows
+  Eigen::VectorXd b;  ///< (m_A) equality task target
+  Eigen::MatrixXd C;  ///< (m_C×n) inequality task rows
+  Eigen::VectorXd l;  ///< (m_C) lower bounds, −∞ allowed
+  Eigen::VectorXd u;  ///< (m_C) upper bounds, +∞ allowed
+};
+
+/// Settings of HierarchicalQp. The regularization is explicit (STYLE.md §5).
+struct HqpSettings {
+  /// ε of the proximal regularization ½ ε ‖v − v_prev‖² added to each level's QP in its step
+  /// v (scaled by max(1, max diag AᵀA)); it makes every level's QP strictly convex and is
+  /// removed by the proximal iterations, so equality tasks are met exactly where feasible.
+  double regularization = 1e-8;
+  /// Proximal iterations per level (re-solves with g shifted by −ε v_prev, warm started).
+  int max_proximal_iterations = 20;
+  /// Stop the proximal iterations once ‖v − v_prev‖∞ ≤ proximal_tolerance · max(1, ‖v‖∞).
+  double proximal_tolerance = 1e-13;
+  /// A singular value σ of a level's projected task A_k Z counts as zero when
+  /// σ ≤ rank_tolerance · max(1, σ_max); those directions stay free for lower levels.
+  double rank_tolerance = 1e-9;
+  /// Settings of the dense QP solved at each level.
+  QpSettings qp;
+};
+
+/// Result of HierarchicalQp::solve().
+struct HqpResult {
+  QpStatus status = QpStatus::NotSetUp;  ///< Optimal, or the failing level's QP status
+  int failed_level = -1;          ///< level whose QP failed (0 = hard constraints), −1 if none
+  Eigen::VectorXd x;              ///< (n) lexicographic optimum
+  std::vector<Eigen::VectorXd> w; ///< per level 1..p (index k−1): slack w_k = C_k x − clamp(C_k x, l_k, u_k)
+  Eigen::VectorXd equality_residual;  ///< (p) ‖A_k x − b_k‖₂ per level
+  Eigen::VectorXd slack_norm;         ///< (p) ‖w_k‖₂ per level
+  Eigen::VectorXi rank;               ///< (p) rank of A_k Z_k (task directions fixed at level k)
+  int qp_solves = 0;                  ///< dense QP solves, proximal re-solves included
+  std::string message;                ///< empty when Optimal
+};
+
+/// Lexicographic solve of p levels below hard constraints (level 0):
+///   level 0:  A₀ x = b₀,  l₀ ≤ C₀ x ≤ u₀                       (hard; Infeasible otherwise)
+///   level k:  min ½‖A_k x − b_k‖² + ½‖w_k‖²  s.t.  l_k ≤ C_k x − w_k ≤ u_k,
+///             A_j x = A_j x_j*  and  l_j ≤ C_j x − w_j* ≤ u_j  for every j < k (optima kept)
+/// Level k is solved for a step v in the null space Z of every higher equality task,
+/// x = x̄ + Z v, so A_j x = A_j x_j* holds exactly; the ε-proximal iterations make each QP
+/// strictly convex without biasing its optimum. The remaining freedom is resolved by the
+/// smallest step: x̄₀ = argmin ‖x‖ over the hard constraints, then min ‖v‖ at each level.
+/// Levels without inequalities anywhere above or at them take the null-space pseudo-inverse
+/// fast path v = (A_k Z)⁺ (b_k − A_k x̄) [Siciliano & Slotine 1991].
+/// Ref: [Kanoun et al. 2011], [Escande, Mansard & Wieber 2014], [RD: hierarchical QP].
+/// Cost: per level one SVD of A_k Z and a dense QP in (dim Z + m_C) variables; allocates.
+class HierarchicalQp {
+ public:
+  /// Validates and stores the hierarchy for n variables.
+  /// @throws SizeError (naming level and field: "level 2 C: expected 7 columns, got 6"),
+  ///         DomainError (non-finite data, NaN bounds, l > u)
+  void setup(int n, const HqpLevel& hard, const std::vector<HqpLevel>& levels,
+             const HqpSettings& settings = HqpSettings());
+
+  /// Solves the hierarchy; allocates (per-level QPs are set up inside).
+  const HqpResult& solve();
+
+  const HqpResult& result() const { return result_; }
+
+ private:
+  int n_ = 0;
+  HqpLevel hard_;
+  std::vector<HqpLevel> levels_;
+  HqpSettings settings_;
+  HqpResult result_;
+};
+
+}  // namespace rodyn
