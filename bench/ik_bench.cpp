@@ -1,0 +1,120 @@
+// Numerical and analytic IK on panda (panda_hand) and ur5_robot (tool0): 1000 targets from FK
+// of random in-limit configurations, tolerance 1e-6 m / 1e-6 rad, seeds neutral or random.
+// Counters: success (fraction converged), median_iter, median_us (per-solve wall time of an
+// untimed pre-pass over all targets); Google Benchmark's time is the mean per solve.
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <chrono>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "rodyn/ik/analytic_ik.hpp"
+#include "rodyn/ik/inverse_kinematics.hpp"
+#include "rodyn/kinematics/forward_kinematics.hpp"
+#include "rodyn/kinematics/frames.hpp"
+#include "rodyn/model/configuration.hpp"
+#include "rodyn/model/urdf.hpp"
+
+namespace {
+
+using namespace rodyn;
+
+struct Case {
+  Model model;
+  int frame;
+  std::vector<Transform> targets;
+  std::vector<Eigen::VectorXd> seeds;  // random seeds (one per target)
+};
+
+Case make_case(const std::string& stem, const std::string& frame, int n) {
+  Case c{load_urdf(std::string(RODYN_SHARED_MODELS_DIR) + "/" + stem + ".urdf"), 0, {}, {}};
+  c.frame = c.model.frame_id(frame);
+  Data d(c.model);
+  std::mt19937_64 rng(2024);
+  for (int k = 0; k < n; ++k) {
+    forward_kinematics(c.model, d, random_configuration(c.model, rng));
+    c.targets.push_back(frame_placement(c.model, d, c.frame));
+    c.seeds.push_back(random_configuration(c.model, rng));
+  }
+  return c;
+}
+
+const Case& panda() {
+  static const Case c = make_case("panda", "panda_hand", 1000);
+  return c;
+}
+const Case& ur5() {
+  static const Case c = make_case("ur5_robot", "tool0", 1000);
+  return c;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0.0 : v[v.size() / 2];
+}
+
+void run_numerical(benchmark::State& state, const Case& c, IkMethod method, bool random_seed,
+                   int restarts) {
+  Data d(c.model);
+  IkOptions o;
+  o.method = method;
+  o.max_restarts = restarts;
+  o.seed = 7;
+  const Eigen::VectorXd q_neutral = neutral(c.model);
+  std::vector<double> iters, times;
+  int ok = 0;
+  for (std::size_t k = 0; k < c.targets.size(); ++k) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const IkResult r = solve_ik(c.model, d, c.frame, IkTarget::pose(c.targets[k]),
+                                random_seed ? c.seeds[k] : q_neutral, o);
+    const auto t1 = std::chrono::steady_clock::now();
+    times.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
+    iters.push_back(r.iterations);
+    ok += r.status == IkStatus::Converged;
+  }
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const IkResult r = solve_ik(c.model, d, c.frame, IkTarget::pose(c.targets[k]),
+                                random_seed ? c.seeds[k] : q_neutral, o);
+    benchmark::DoNotOptimize(r.q.data());
+    k = (k + 1) % c.targets.size();
+  }
+  state.counters["success"] = static_cast<double>(ok) / c.targets.size();
+  state.counters["median_iter"] = median(iters);
+  state.counters["median_us"] = median(times);
+}
+
+void BM_Panda_DLS_Neutral(benchmark::State& s) { run_numerical(s, panda(), IkMethod::DampedLeastSquares, false, 30); }
+void BM_Panda_DLS_Random(benchmark::State& s) { run_numerical(s, panda(), IkMethod::DampedLeastSquares, true, 30); }
+void BM_Panda_DLS_Neutral_NoRestart(benchmark::State& s) { run_numerical(s, panda(), IkMethod::DampedLeastSquares, false, 0); }
+void BM_Panda_NR_Neutral(benchmark::State& s) { run_numerical(s, panda(), IkMethod::NewtonRaphson, false, 30); }
+void BM_Ur5_DLS_Neutral(benchmark::State& s) { run_numerical(s, ur5(), IkMethod::DampedLeastSquares, false, 30); }
+void BM_Ur5_DLS_Random(benchmark::State& s) { run_numerical(s, ur5(), IkMethod::DampedLeastSquares, true, 30); }
+void BM_Ur5_DLS_Neutral_NoRestart(benchmark::State& s) { run_numerical(s, ur5(), IkMethod::DampedLeastSquares, false, 0); }
+void BM_Ur5_NR_Neutral(benchmark::State& s) { run_numerical(s, ur5(), IkMethod::NewtonRaphson, false, 30); }
+
+void BM_Ur5_Analytic(benchmark::State& state) {
+  const Case& c = ur5();
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const AnalyticIkResult r = ur_ik(c.model, c.targets[k]);
+    benchmark::DoNotOptimize(r.solutions.data());
+    k = (k + 1) % c.targets.size();
+  }
+}
+
+BENCHMARK(BM_Panda_DLS_Neutral)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Panda_DLS_Random)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Panda_DLS_Neutral_NoRestart)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Panda_NR_Neutral)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Ur5_DLS_Neutral)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Ur5_DLS_Random)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Ur5_DLS_Neutral_NoRestart)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Ur5_NR_Neutral)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Ur5_Analytic)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
