@@ -34,6 +34,7 @@ rodyn_module_tests(qp)
 rodyn_module_tests(ik)
 rodyn_module_tests(sim)
 rodyn_module_tests(cli rodyn_cli)
+rodyn_module_tests(control)
 
 if(RODYN_WITH_PEERS)
   add_subdirectory(peers)

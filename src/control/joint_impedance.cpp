@@ -1,0 +1,110 @@
+// Joint impedance laws (RD 5.1):
+//   PD/PID:  τ = K_p e + K_d ė + K_i ∫e dt                 e = q* − q, ė = u* − u     (1)
+//   PD + g:  τ = K_p e + K_d ė + g(q)                                                (2)
+//   V = ½ ėᵀ M ė + ½ eᵀ K_p e   (= ½ uᵀ M u + ½ eᵀ K_p e for a set-point)            (3)
+#include "rodyn/control/joint_impedance.hpp"
+
+#include <algorithm>
+
+#include "control/internal/common.hpp"
+#include "rodyn/core/check.hpp"
+#include "rodyn/dynamics/crba.hpp"
+#include "rodyn/dynamics/nonlinear_effects.hpp"
+#include "rodyn/model/configuration.hpp"
+
+namespace rodyn {
+
+JointImpedanceGains JointImpedanceGains::uniform(int nv, double K_p, double K_d, double K_i) {
+  JointImpedanceGains g;
+  g.K_p = Eigen::VectorXd::Constant(nv, K_p);
+  g.K_d = Eigen::VectorXd::Constant(nv, K_d);
+  g.K_i = Eigen::VectorXd::Constant(nv, K_i);
+  return g;
+}
+
+namespace {
+void validate(const Model& model, JointImpedanceGains& g, const char* who) {
+  internal::require_fixed_base(model, who);
+  internal::check_gain("K_p", g.K_p, model.nv);
+  internal::check_gain("K_d", g.K_d, model.nv);
+  if (g.K_i.size() == 0) g.K_i = Eigen::VectorXd::Zero(model.nv);
+  internal::check_gain("K_i", g.K_i, model.nv);
+  if (!(g.integral_limit >= 0.0)) throw DomainError("integral_limit: must be ≥ 0");
+}
+}  // namespace
+
+JointImpedanceController::JointImpedanceController(const Model& model,
+                                                   const JointImpedanceGains& gains)
+    : model_(model), gains_(gains) {
+  validate(model_, gains_, "JointImpedanceController");
+  integral_ = (gains_.K_i.array() > 0.0).any();
+  reference_.set_point(neutral(model_));
+  ref_ = JointSample(model_.nv);
+  e_.setZero(model_.nv);
+  de_.setZero(model_.nv);
+  int_e_.setZero(model_.nv);
+  tau_.setZero(model_.nv);
+}
+
+void JointImpedanceController::reset() {
+  int_e_.setZero();
+  has_prev_ = false;
+}
+
+const Eigen::VectorXd& JointImpedanceController::compute(const RobotState& x) {
+  internal::check_state(model_, x);
+  reference_.sample(x.t, ref_);
+  e_ = ref_.q - x.q;
+  de_ = ref_.u - x.u;
+  // (1) integral by the rectangle rule over the step since the previous call, clamped
+  if (integral_) {
+    if (has_prev_ && x.t > t_prev_) {
+      int_e_ += (x.t - t_prev_) * e_;
+      int_e_ = int_e_.cwiseMax(-gains_.integral_limit).cwiseMin(gains_.integral_limit);
+    }
+    t_prev_ = x.t;
+    has_prev_ = true;
+  }
+  tau_ = gains_.K_p.cwiseProduct(e_) + gains_.K_d.cwiseProduct(de_) +
+         gains_.K_i.cwiseProduct(int_e_);
+  return tau_;
+}
+
+void JointImpedanceController::diagnostics(std::vector<Diagnostic>& out) const {
+  out.emplace_back("joint_error_norm", e_.norm());
+  out.emplace_back("integral_norm", int_e_.norm());
+}
+
+PdGravityController::PdGravityController(const Model& gravity_model,
+                                         const JointImpedanceGains& gains)
+    : model_(gravity_model), data_(model_), gains_(gains) {
+  validate(model_, gains_, "PdGravityController");
+  reference_.set_point(neutral(model_));
+  ref_ = JointSample(model_.nv);
+  e_.setZero(model_.nv);
+  de_.setZero(model_.nv);
+  tau_.setZero(model_.nv);
+  Mde_.setZero(model_.nv);
+}
+
+const Eigen::VectorXd& PdGravityController::compute(const RobotState& x) {
+  internal::check_state(model_, x);
+  reference_.sample(x.t, ref_);
+  e_ = ref_.q - x.q;
+  de_ = ref_.u - x.u;
+  // (3) Lyapunov function on the controller's model
+  const Eigen::MatrixXd& M = crba(model_, data_, x.q);
+  Mde_.noalias() = M * de_;
+  V_ = 0.5 * de_.dot(Mde_) + 0.5 * e_.dot(gains_.K_p.cwiseProduct(e_));
+  // (2)
+  const Eigen::VectorXd& g = generalized_gravity(model_, data_, x.q);
+  tau_ = gains_.K_p.cwiseProduct(e_) + gains_.K_d.cwiseProduct(de_) + g;
+  return tau_;
+}
+
+void PdGravityController::diagnostics(std::vector<Diagnostic>& out) const {
+  out.emplace_back("lyapunov_V", V_);
+  out.emplace_back("joint_error_norm", e_.norm());
+}
+
+}  // namespace rodyn

@@ -1,0 +1,215 @@
+// Inverse dynamics as QP (RD 6.3), x = [u̇; τ] (2 nv), h = b + g:
+//   weighted:  min ½ xᵀ H x + gᵀ x,  H = blockdiag(JᵀWJ + w₀ I, ε_τ I),
+//              g = [−JᵀW (ẇ* − J̇u) − w₀ ü₀; 0]                                     (1)
+//              s.t. [M  −I] x = −h,  −τ_max ≤ τ ≤ τ_max  (box rows)                (2)
+//   (½‖J u̇ + J̇u − ẇ*‖²_W + ½w₀‖u̇ − ü₀‖² + ½ε_τ‖τ‖² up to a constant.)
+//   fallback:  (JᵀWJ + w₀ I + ε_τ M²) u̇ = JᵀW (ẇ* − J̇u) + w₀ ü₀ − ε_τ M h,  τ = clamp(M u̇ + h)   (3)
+//   hierarchy: level 0  [M −I] x = −h, [0 I] x ∈ [−τ_max, τ_max];  level 1 [J 0] x = ẇ* − J̇u;
+//              level 2  [I 0] x = ü₀                                                (4)
+#include "rodyn/control/qp_inverse_dynamics.hpp"
+
+#include <Eigen/Cholesky>
+#include <cmath>
+#include <limits>
+
+#include "control/internal/common.hpp"
+#include "rodyn/core/check.hpp"
+#include "rodyn/core/error.hpp"
+#include "rodyn/dynamics/crba.hpp"
+
+namespace rodyn {
+
+namespace {
+
+Eigen::VectorXd torque_limits(const Model& model, const QpInverseDynamicsSettings& s) {
+  if (s.tau_max.size() == 0) return model.effort_limit.cwiseAbs();
+  check_size("tau_max", s.tau_max.size(), model.nv);
+  for (Eigen::Index i = 0; i < s.tau_max.size(); ++i)
+    if (!(s.tau_max[i] > 0.0)) throw DomainError("tau_max: entries must be > 0 (or +inf)");
+  return s.tau_max;
+}
+
+void validate_settings(const QpInverseDynamicsSettings& s) {
+  check_finite("task_weight", s.task_weight);
+  if ((s.task_weight.array() < 0.0).any()) throw DomainError("task_weight: negative entry");
+  if (!(s.posture_weight > 0.0) || !std::isfinite(s.posture_weight))
+    throw DomainError("posture_weight: must be finite and > 0");
+  if (!(s.torque_regularization > 0.0) || !std::isfinite(s.torque_regularization))
+    throw DomainError("torque_regularization: must be finite and > 0");
+}
+
+int count_active(const Eigen::VectorXd& tau, const Eigen::VectorXd& tau_max) {
+  int n = 0;
+  for (Eigen::Index i = 0; i < tau.size(); ++i)
+    if (std::isfinite(tau_max[i]) &&
+        std::abs(tau[i]) >= tau_max[i] - 1e-9 * std::max(1.0, tau_max[i]))
+      ++n;
+  return n;
+}
+
+}  // namespace
+
+QpInverseDynamicsController::QpInverseDynamicsController(const Model& control_model,
+                                                         const std::string& frame,
+                                                         const TaskGains& gains,
+                                                         const PostureTask& posture,
+                                                         const QpInverseDynamicsSettings& settings)
+    : model_(control_model),
+      data_(model_),
+      frame_(model_.frame_id(frame)),
+      gains_(gains),
+      posture_(posture),
+      settings_(settings),
+      tsd_(model_) {
+  internal::require_fixed_base(model_, "QpInverseDynamicsController");
+  internal::validate_task_gains(gains_);
+  internal::prepare_posture(model_, posture_);
+  validate_settings(settings_);
+  settings_.tau_max = torque_limits(model_, settings_);
+  reference_.set_point(internal::frame_pose_at_neutral(model_, frame_));
+  const int n = model_.nv;
+  problem_.H.setZero(2 * n, 2 * n);
+  problem_.g.setZero(2 * n);
+  problem_.A.setZero(n, 2 * n);
+  problem_.A.rightCols(n) = -Eigen::MatrixXd::Identity(n, n);
+  problem_.b.setZero(n);
+  problem_.x_lower.setConstant(2 * n, -std::numeric_limits<double>::infinity());
+  problem_.x_upper.setConstant(2 * n, std::numeric_limits<double>::infinity());
+  du0_.setZero(n);
+  du_.setZero(n);
+  tau_.setZero(n);
+}
+
+const Eigen::VectorXd& QpInverseDynamicsController::compute(const RobotState& x) {
+  internal::check_state(model_, x);
+  const int n = model_.nv;
+  const Eigen::VectorXd tau_max = torque_limits(model_, settings_);
+  compute_task_space_dynamics(model_, data_, frame_, x.q, x.u, 0.0, tsd_);
+  const PoseSample ref = reference_.sample(x.t);
+  dw_cmd_ = task_acceleration_command(ref, tsd_.T_IF, tsd_.I_w_F, gains_, error_);
+  internal::posture_acceleration(posture_, x, du0_);
+  const Eigen::MatrixXd M = crba(model_, data_, x.q);
+  const Eigen::VectorXd h = tsd_.b + tsd_.g;
+  const Eigen::MatrixXd WJ = settings_.task_weight.asDiagonal() * tsd_.J;
+  const Vector6 a = dw_cmd_ - tsd_.dJu;
+  const double w0 = settings_.posture_weight, eps = settings_.torque_regularization;
+  // (1)
+  problem_.H.topLeftCorner(n, n) = tsd_.J.transpose() * WJ;
+  problem_.H.topLeftCorner(n, n).diagonal().array() += w0;
+  problem_.H.bottomRightCorner(n, n) = eps * Eigen::MatrixXd::Identity(n, n);
+  problem_.g.head(n) = -(WJ.transpose() * a) - w0 * du0_;
+  problem_.g.tail(n).setZero();
+  // (2)
+  problem_.A.leftCols(n) = M;
+  problem_.b = -h;
+  problem_.x_lower.tail(n) = -tau_max;
+  problem_.x_upper.tail(n) = tau_max;
+  solver_.setup(problem_, settings_.qp);
+  const QpResult& r = solver_.solve();
+  status_ = r.status;
+  iterations_ = r.iterations;
+  fallback_ = status_ != QpStatus::Optimal;
+  if (!fallback_) {
+    du_ = r.x.head(n);
+    tau_ = r.x.tail(n).cwiseMax(-tau_max).cwiseMin(tau_max);
+  } else {
+    // (3)
+    Eigen::MatrixXd K = problem_.H.topLeftCorner(n, n) + eps * M * M;
+    const Eigen::VectorXd rhs = WJ.transpose() * a + w0 * du0_ - eps * M * h;
+    du_ = K.ldlt().solve(rhs);
+    tau_ = (M * du_ + h).cwiseMax(-tau_max).cwiseMin(tau_max);
+  }
+  active_limits_ = count_active(tau_, tau_max);
+  return tau_;
+}
+
+void QpInverseDynamicsController::diagnostics(std::vector<Diagnostic>& out) const {
+  out.emplace_back("qp_status", static_cast<double>(static_cast<int>(status_)));
+  out.emplace_back("qp_iterations", iterations_);
+  out.emplace_back("fallback", fallback_ ? 1.0 : 0.0);
+  out.emplace_back("active_torque_limits", active_limits_);
+  out.emplace_back("position_error_norm", error_.head<3>().norm());
+  out.emplace_back("orientation_error_norm", error_.tail<3>().norm());
+}
+
+HierarchicalInverseDynamicsController::HierarchicalInverseDynamicsController(
+    const Model& control_model, const std::string& frame, const TaskGains& gains,
+    const PostureTask& posture, const QpInverseDynamicsSettings& settings)
+    : model_(control_model),
+      data_(model_),
+      frame_(model_.frame_id(frame)),
+      gains_(gains),
+      posture_(posture),
+      settings_(settings),
+      tsd_(model_) {
+  internal::require_fixed_base(model_, "HierarchicalInverseDynamicsController");
+  internal::validate_task_gains(gains_);
+  internal::prepare_posture(model_, posture_);
+  validate_settings(settings_);
+  settings_.tau_max = torque_limits(model_, settings_);
+  reference_.set_point(internal::frame_pose_at_neutral(model_, frame_));
+  const int n = model_.nv;
+  hard_.A.setZero(n, 2 * n);
+  hard_.A.rightCols(n) = -Eigen::MatrixXd::Identity(n, n);
+  hard_.b.setZero(n);
+  hard_.C.setZero(n, 2 * n);
+  hard_.C.rightCols(n).setIdentity();
+  hard_.l = -settings_.tau_max;
+  hard_.u = settings_.tau_max;
+  HqpLevel task;
+  task.A.setZero(6, 2 * n);
+  task.b.setZero(6);
+  task.C.setZero(0, 2 * n);
+  levels_.push_back(task);
+  if (posture_.enabled) {
+    HqpLevel post;
+    post.A.setZero(n, 2 * n);
+    post.A.leftCols(n).setIdentity();
+    post.b.setZero(n);
+    post.C.setZero(0, 2 * n);
+    levels_.push_back(post);
+  }
+  du0_.setZero(n);
+  du_.setZero(n);
+  tau_.setZero(n);
+}
+
+const Eigen::VectorXd& HierarchicalInverseDynamicsController::compute(const RobotState& x) {
+  internal::check_state(model_, x);
+  const int n = model_.nv;
+  compute_task_space_dynamics(model_, data_, frame_, x.q, x.u, 0.0, tsd_);
+  const PoseSample ref = reference_.sample(x.t);
+  dw_cmd_ = task_acceleration_command(ref, tsd_.T_IF, tsd_.I_w_F, gains_, error_);
+  internal::posture_acceleration(posture_, x, du0_);
+  // (4)
+  hard_.A.leftCols(n) = crba(model_, data_, x.q);
+  hard_.b = -(tsd_.b + tsd_.g);
+  levels_[0].A.leftCols(n) = tsd_.J;
+  levels_[0].b = dw_cmd_ - tsd_.dJu;
+  if (posture_.enabled) levels_[1].b = du0_;
+  hqp_.setup(2 * n, hard_, levels_, settings_.hqp);
+  result_ = hqp_.solve();
+  fallback_ = result_.status != QpStatus::Optimal;
+  if (!fallback_) {
+    du_ = result_.x.head(n);
+    tau_ = result_.x.tail(n).cwiseMax(hard_.l).cwiseMin(hard_.u);
+  } else {
+    du_.setZero();
+    tau_ = tsd_.g.cwiseMax(hard_.l).cwiseMin(hard_.u);
+  }
+  task_residual_ = (tsd_.J * du_ + tsd_.dJu - dw_cmd_).norm();
+  posture_residual_ = (du_ - du0_).norm();
+  return tau_;
+}
+
+void HierarchicalInverseDynamicsController::diagnostics(std::vector<Diagnostic>& out) const {
+  out.emplace_back("qp_status", static_cast<double>(static_cast<int>(result_.status)));
+  out.emplace_back("failed_level", result_.failed_level);
+  out.emplace_back("fallback", fallback_ ? 1.0 : 0.0);
+  out.emplace_back("task_residual", task_residual_);
+  out.emplace_back("posture_residual", posture_residual_);
+  out.emplace_back("position_error_norm", error_.head<3>().norm());
+  out.emplace_back("orientation_error_norm", error_.tail<3>().norm());
+}
+
+}  // namespace rodyn
