@@ -4,13 +4,14 @@ file(GLOB_RECURSE RODYN_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/*/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*/internal/*.cpp)
 list(FILTER RODYN_SOURCES EXCLUDE REGEX "/cli/")
 
+find_package(yaml-cpp REQUIRED)  # scenario files (sim); private, never in public headers
 add_library(rodyn STATIC ${RODYN_SOURCES})
 add_library(rodyn::rodyn ALIAS rodyn)
 target_include_directories(rodyn PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_include_directories(rodyn PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(rodyn PUBLIC Eigen3::Eigen PRIVATE urdfdom::urdfdom_model)
+target_link_libraries(rodyn PUBLIC Eigen3::Eigen PRIVATE urdfdom::urdfdom_model yaml-cpp)
 rodyn_warnings(rodyn)
 
 # The command-line front end lives in its own library so that tests can drive it.

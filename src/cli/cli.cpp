@@ -29,6 +29,25 @@ int run(int argc, char** argv) {
   c_eval->add_option("--frame", eval.frames, "Frames to report (default: all)");
   c_eval->add_flag("--summary", eval.summary, "Print a readable summary (with --out)");
 
+  SimOptions sim;
+  CLI::App* c_sim = app.add_subcommand("sim", "Run a simulation scenario (YAML): log, summary, plots");
+  c_sim->add_option("scenario", sim.scenario, "Scenario file (format: docs/sim.md)")->required();
+  c_sim->add_option("--out", sim.out, "Output directory (default: ./<scenario name>_out)");
+  c_sim->add_flag("--no-plots", sim.no_plots, "Do not make plots");
+  c_sim->add_flag("--quiet", sim.quiet, "No progress bar, no summary table");
+
+  IkOptions ik;
+  CLI::App* c_ik = app.add_subcommand("ik", "Inverse kinematics of one frame: analytic (UR) or numerical");
+  c_ik->add_option("model", ik.model, "URDF file")->required();
+  c_ik->add_flag("--floating-base", ik.floating_base, "Attach the root link with a free-flyer joint");
+  c_ik->add_option("--frame", ik.frame, "Frame (link) name")->required();
+  c_ik->add_option("--target", ik.target, "\"x y z\" or \"x y z qw qx qy qz\" in the world frame")->required();
+  c_ik->add_option("--seed", ik.seed, "Initial configuration (nq numbers; default: neutral)");
+  c_ik->add_flag("--json", ik.json, "Machine-readable output");
+  c_ik->add_flag("--position-only", ik.position_only, "Ignore the target orientation");
+  c_ik->add_option("--restarts", ik.restarts, "Random restarts of the numerical solver (default 10)");
+  c_ik->add_flag("--numerical", ik.numerical, "Use the numerical solver even if a closed form exists");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -37,6 +56,8 @@ int run(int argc, char** argv) {
   try {
     if (*c_info) return info_command(info);
     if (*c_eval) return eval_command(eval);
+    if (*c_sim) return sim_command(sim);
+    if (*c_ik) return ik_command(ik);
   } catch (const Error& e) {
     std::cerr << "rodyn: error: " << e.what() << "\n";
     return 1;

@@ -24,5 +24,30 @@ struct EvalOptions {
 };
 int eval_command(const EvalOptions& opt);
 
+struct SimOptions {
+  std::string scenario;   ///< scenario YAML file
+  std::string out;        ///< output directory; default ./<scenario name>_out
+  bool no_plots = false;  ///< skip the gnuplot plots
+  bool quiet = false;     ///< no progress bar and no table
+};
+/// Runs a scenario: log.csv, summary.json, plots/*.svg; prints the summary table.
+/// Returns 0 when the run completed, 1 when it stopped early (the outputs are kept).
+int sim_command(const SimOptions& opt);
+
+struct IkOptions {
+  std::string model;
+  bool floating_base = false;
+  std::string frame;        ///< frame whose pose is solved for
+  std::string target;       ///< "x y z" or "x y z qw qx qy qz" (world)
+  std::string seed;         ///< initial q (nq numbers); neutral when empty
+  bool json = false;
+  bool position_only = false;
+  bool numerical = false;   ///< never use a closed form
+  int restarts = 10;        ///< random restarts of the numerical solver
+};
+/// Solves IK for one frame target (analytic for UR arms, numerical otherwise; see src/cli/ik.cpp).
+/// Returns 0 when solved, 3 when no solution was found.
+int ik_command(const IkOptions& opt);
+
 }  // namespace cli
 }  // namespace rodyn

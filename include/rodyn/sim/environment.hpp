@@ -1,0 +1,83 @@
+#pragma once
+/// The simulator's environment: rigid planes (ground, table, wall) and the robot points that
+/// touch them through compliant (spring–damper) contacts with Coulomb friction.
+
+#include <string>
+#include <vector>
+
+#include "rodyn/math/types.hpp"
+
+namespace rodyn {
+
+/// Tangential (friction) law of a contact, F_n the normal force, v_t the tangential velocity
+/// of the robot point relative to the plane:
+///   None         F_t = 0
+///   Regularized  F_t = −μ F_n tanh(‖v_t‖/v_ε) v̂_t          (smooth Coulomb; sticks only
+///                                                          approximately: creeps at ~v_ε)
+///   StickSlip    spring anchor a on the plane: F_t* = −k_t (p − a)_t − d_t v_t; if
+///                ‖F_t*‖ ≤ μ F_n the point sticks (F_t = F_t*), otherwise it slips with
+///                F_t = μ F_n F_t*/‖F_t*‖ and the anchor is dragged along so that
+///                k_t ‖(p − a)_t‖ = μ F_n (updated once per step). The anchor is placed at
+///                the touch-down point.
+/// Ref: [Mirtich 1996 / MuJoCo soft contacts], [Armstrong-Hélouvry 1994] for the models.
+enum class FrictionModel { None, Regularized, StickSlip };
+
+/// "none", "regularized", "stick_slip".
+const char* to_string(FrictionModel model);
+/// @throws NameError listing the known names
+FrictionModel parse_friction_model(const std::string& name);
+
+/// A rigid half-space {x : nᵀ(x − I_r_IO) ≥ 0 is free} bounded by a plane through I_r_IO
+/// (world) with unit normal I_n pointing into free space (ground: n = e_z; a wall at x = 1
+/// facing the robot at x < 1: n = −e_x). A robot point P penetrates by
+///   pen = −nᵀ(I_r_IP − I_r_IO)   (> 0 inside)
+/// and receives the normal force (spring–damper, never pulling)
+///   F_n = max(0, k pen + d ṗen),   ṗen = −nᵀ I_v_P
+/// plus the friction force of `friction` in the plane; I_F = F_n n + F_t on the robot.
+struct ContactPlane {
+  std::string name = "plane";
+  Vector3 I_r_IO = Vector3::Zero();     ///< a point of the plane, world
+  Vector3 I_n = Vector3::UnitZ();       ///< unit normal into free space, world
+  double stiffness = 1e4;               ///< k, N/m
+  double damping = 1e2;                 ///< d, N·s/m
+  double mu = 0.5;                      ///< Coulomb friction coefficient μ ≥ 0
+  FrictionModel friction = FrictionModel::Regularized;
+  double slip_velocity = 1e-3;          ///< v_ε of the regularized model, m/s
+  double tangential_stiffness = 1e4;    ///< k_t of the stick-slip anchor spring, N/m
+  double tangential_damping = 1e2;      ///< d_t of the stick-slip anchor spring, N·s/m
+};
+
+/// A robot point that can touch every plane: given either by a frame name (`frame`, the
+/// point at F_r_FP in that frame's axes) or by a body name (`body`, point B_r_BP; set
+/// `frame` empty). Resolved against the model when the Simulator is built.
+struct ContactPoint {
+  std::string name;                  ///< label in logs ("tip"); defaults to the frame/body name
+  std::string frame;                 ///< frame name (URDF link or user frame), or empty
+  std::string body;                  ///< body (link) name when `frame` is empty
+  Vector3 offset = Vector3::Zero();  ///< F_r_FP (frame axes) or B_r_BP (body axes), m
+};
+
+/// Planes and contact points. Every (point, plane) pair is a potential contact.
+/// `sensor_frame`, when set, is where the simulator reports the measured contact wrench
+/// RobotState::I_F_contact = [Σ I_F; Σ (I_r_IP − I_r_IS) × I_F] (world axes, moment about the
+/// frame origin S); when empty the moment is taken about the world origin.
+struct Environment {
+  std::vector<ContactPlane> planes;
+  std::vector<ContactPoint> points;
+  std::string sensor_frame;
+};
+
+/// One (point, plane) pair's state after a force evaluation (world axes, on the robot).
+struct ContactForce {
+  std::string name;               ///< "point@plane"
+  int point = 0, plane = 0;       ///< indices into Environment::points / planes
+  bool active = false;            ///< pen > 0 and F_n > 0
+  bool sticking = false;          ///< stick-slip model: anchor holds
+  double penetration = 0.0;       ///< pen, m (negative: distance to the plane)
+  double normal_force = 0.0;      ///< F_n ≥ 0, N
+  Vector3 I_r_IP = Vector3::Zero();  ///< point position
+  Vector3 I_v_P = Vector3::Zero();   ///< point velocity
+  Vector3 I_F = Vector3::Zero();     ///< total force on the robot F_n n + F_t
+};
+
+}  // namespace rodyn

@@ -1,0 +1,209 @@
+#pragma once
+/// Fixed-step simulation of  M(q) u̇ + b(q,u) + g(q) = τ + τ_p(q,u) + Σ_c J_cᵀ I_F_c
+/// with a feedback controller, joint damping/friction/limits and a contact environment.
+
+#include <functional>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "rodyn/control/controller.hpp"
+#include "rodyn/model/data.hpp"
+#include "rodyn/model/model.hpp"
+#include "rodyn/sim/environment.hpp"
+#include "rodyn/sim/integrator.hpp"
+#include "rodyn/sim/logger.hpp"
+
+namespace rodyn {
+
+/// Settings of a simulation. NaN in an "auto" field selects the documented default.
+struct SimulationOptions {
+  double dt = 1e-3;        ///< fixed step h, s (> 0)
+  double duration = 1.0;   ///< simulated time, s (≥ 0); the run takes ⌈duration/dt⌉ steps
+  IntegratorType integrator = IntegratorType::SemiImplicitEuler;
+  bool gravity = true;     ///< false: model.gravity is replaced by 0
+  /// Viscous joint damping τ_d = −d ∘ u with d = model.damping (URDF <dynamics damping>).
+  bool joint_damping = true;
+  /// Coulomb joint friction, regularized: τ_f = −f ∘ tanh(u / u_ε), f = model.friction.
+  bool joint_friction = false;
+  double friction_velocity = 1e-2;  ///< u_ε of the joint friction, rad/s or m/s (> 0)
+  /// Actuator saturation |τ_j| ≤ model.effort_limit_j (τ is clipped; flags are logged).
+  bool effort_limits = true;
+  /// Position limits as unilateral spring–dampers on every 1-dof joint with finite limits
+  /// (lower < upper; a degenerate pair lower ≥ upper, as URDF exporters write for "none", is
+  /// no limit):
+  ///   pen = q − q_max (or q_min − q) > 0:  τ_l = ∓max(0, k_l pen ± d_l q̇)  (never pulls).
+  /// Default (NaN) k_l, d_l: natural frequency ω_l = 0.3/dt, critical damping, against the
+  /// joint's effective inertia m_j = 1/(M⁻¹(q₀))_jj:  k_l = m_j ω_l²,  d_l = 2 m_j ω_l
+  /// (explicit schemes stay stable: h ω_l = 0.3 at q₀; the effective inertia changes with q).
+  /// Give values to override (N·m/rad, N·m·s/rad).
+  bool position_limits = false;
+  double limit_stiffness = std::numeric_limits<double>::quiet_NaN();
+  double limit_damping = std::numeric_limits<double>::quiet_NaN();
+  /// Divergence check: the energy E = T + U_g + U_springs may not exceed E₀ + W_act (work
+  /// of τ) by more than energy_gain_limit (J). Default (NaN): 10 (1 J + T₀ + m g L), with m the
+  /// moving mass, g = ‖I_g‖ and L = 1 m + Σ‖joint offsets‖. Passive elements only remove energy.
+  bool energy_check = true;
+  double energy_gain_limit = std::numeric_limits<double>::quiet_NaN();
+  int log_every = 1;  ///< log a row every n steps (the first and last state always)
+};
+
+enum class SimulationStatus {
+  Running,          ///< step() succeeded; more steps may follow
+  Completed,        ///< run() reached the duration
+  Diverged,         ///< non-finite state, runaway energy or a singular implicit system
+  ControllerError,  ///< the controller returned τ of the wrong size or non-finite
+  Failed            ///< a rodyn::Error inside the dynamics (message included)
+};
+/// "running", "completed", "diverged", "controller_error", "failed".
+const char* to_string(SimulationStatus status);
+
+/// Statistics of one controller diagnostic named "error…" (RMS and max |·| over the steps).
+struct TrackingStatistic {
+  std::string name;
+  double rms = 0.0;
+  double max_abs = 0.0;
+};
+
+/// Outcome of step()/run(). A stop is never silent: `message` names the time, the variable
+/// and the cause ("t = 0.512 s (step 512): u[1] (joint2) is not finite after ...").
+struct SimulationResult {
+  SimulationStatus status = SimulationStatus::Running;
+  double t_end = 0.0;        ///< time of the last valid (or offending) state, s
+  long steps = 0;            ///< steps taken
+  std::string message;
+  double wall_time_s = 0.0;  ///< run(): wall-clock time
+  double max_abs_tau = 0.0;  ///< max_j,t |τ_j| applied
+  double saturation_time = 0.0;  ///< simulated time with at least one saturated actuator, s
+  long saturated_steps = 0;
+  double energy_initial = 0.0;   ///< E₀ = T + U_g + U_springs at the start, J
+  double energy_final = 0.0;     ///< E at t_end, J
+  double energy_max_gain = 0.0;  ///< max_t (E − E₀ − W_act), J (≤ 0 for a dissipative run)
+  double energy_max_drift = 0.0; ///< max_t |E − E₀ − W_act|, J
+  double work_actuation = 0.0;   ///< W_act = ∫ uᵀ τ dt (trapezoidal), J
+  bool passive = true;           ///< τ ≡ 0 and no damping/friction active (energy conserved)
+  std::vector<TrackingStatistic> tracking;
+  /// simulated time / wall time (0 when wall_time_s = 0).
+  double real_time_factor() const { return wall_time_s > 0.0 ? t_end / wall_time_s : 0.0; }
+};
+
+/// The simulator. Construction copies the model (gravity per options), resolves the contact
+/// points and sensor frame against it, and allocates every workspace; step() then allocates
+/// nothing (beyond what the controller's compute() does). Each step:
+///   1. τ_cmd = controller(t, q, u, I_F_contact)   (held constant over the step: zero-order hold)
+///   2. τ = clip(τ_cmd, ±effort_limit); free-flyer rows set to 0 (the base is unactuated)
+///   3. (q, u) ← Φ_h(q, u) with u̇ = ABA(q, u, τ + τ_p(q,u)), τ_p = damping + friction +
+///      limit springs + Σ J_Pᵀ I_F_c (contacts re-evaluated at every integrator stage)
+///   4. checks: q, u finite; energy gain below the limit; otherwise the status says why.
+/// Ref: [RD: dynamics, control]; integrators in integrator.hpp; contacts in environment.hpp.
+class Simulator : public SecondOrderSystem {
+ public:
+  /// @throws DomainError (dt ≤ 0, duration < 0, negative stiffness ...), NameError (unknown
+  ///         contact frame/body or sensor frame), SizeError
+  Simulator(const Model& model, Controller& controller, const Environment& environment = {},
+            SimulationOptions options = {});
+
+  /// Sets the state (q normalized when within kQuaternionNormTolerance), time and clears
+  /// the statistics. The constructor starts from neutral(model), u = 0, t = 0.
+  /// @throws SizeError, DomainError (non-finite, quaternion off unit norm)
+  void reset(const Eigen::Ref<const Eigen::VectorXd>& q0, const Eigen::Ref<const Eigen::VectorXd>& u0,
+             double t0 = 0.0);
+
+  /// One step of dt. No heap allocation (after construction, for an allocation-free
+  /// controller). Returns Running, or the stop status (see result()).
+  SimulationStatus step();
+
+  /// Runs from the current state until the duration is reached or a step fails; streams a
+  /// row to `log` for state k = 0, every options.log_every steps and the final state: row k
+  /// holds t_k, q_k, u_k, the τ applied from t_k (the controller is evaluated at the final
+  /// state too, for its row), the contact forces at state k and the diagnostics. After a
+  /// failed step the offending state is logged last (with the previous τ), so the cause is
+  /// visible; then log.end() (also when an exception escapes).
+  /// `progress(t, duration)` is called every 64 steps when set.
+  SimulationResult run(Logger& log, const std::function<void(double, double)>& progress = {});
+  SimulationResult run();  ///< without a log
+
+  // ---- state and last step ----------------------------------------------------------------
+  double t() const { return t_; }
+  long steps() const { return steps_; }
+  const Eigen::VectorXd& q() const { return q_; }
+  const Eigen::VectorXd& u() const { return u_; }
+  const Eigen::VectorXd& tau() const { return tau_; }             ///< applied τ (nv)
+  const Eigen::VectorXd& tau_command() const { return tau_cmd_; } ///< controller's τ (nv)
+  const Eigen::VectorXd& tau_passive() const { return tau_p_; }   ///< τ_p at (q, u) (nv)
+  bool saturated(int k) const { return saturated_[k] != 0; }       ///< actuator k clipped
+  const std::vector<ContactForce>& contacts() const { return contacts_; }  ///< at (q, u)
+  /// [Σ I_F; Σ (I_r_IP − I_r_IS) × I_F] at (q, u), world axes (see Environment::sensor_frame).
+  const Vector6& contact_wrench() const { return I_F_contact_; }
+  /// E = T + U_g + U_springs (contact, anchor and limit springs) at (q, u), J.
+  double energy();
+  double work() const { return W_act_; }  ///< W_act so far, J
+  const SimulationResult& result() const { return result_; }
+  const Model& model() const { return model_; }
+  const SimulationOptions& options() const { return options_; }
+  const Eigen::VectorXd& limit_stiffness() const { return k_lim_; }  ///< k_l per dof (0: none)
+  const Eigen::VectorXd& limit_damping() const { return d_lim_; }    ///< d_l per dof
+  /// Column names of run()'s log: t, q:NAME (nq), u:NAME (nv), tau:NAME (nv), sat:NAME (dofs
+  /// with a finite effort limit, when effort_limits), per contact pair F:PAIR.x|y|z and
+  /// pen:PAIR, energy, work, then ctrl:NAME for each controller diagnostic.
+  std::vector<std::string> log_columns();
+
+  // ---- SecondOrderSystem ----------------------------------------------------------------------
+  /// u̇ = ABA(q, u, τ + τ_p(q, u)) with the current applied τ. No heap allocation.
+  void acceleration(const Eigen::VectorXd& q, const Eigen::VectorXd& u,
+                    Eigen::VectorXd& du) override;
+  /// A = M − h D − h² K, r = h (τ + τ_p − b − g + h K u): K, D are the stiffness/damping
+  /// Jacobians of the passive forces (contact normal springs/dampers k J_nᵀJ_n, d J_nᵀJ_n,
+  /// stick anchors k_t, d_t on the tangent rows, the regularized friction by its secant
+  /// slope μ F_n tanh(‖v_t‖/v_ε)/‖v_t‖ (the tangent slope vanishes while sliding and would
+  /// let a step reverse the sliding direction), joint damping, friction and limit springs). The geometric terms (∂J/∂q) and
+  /// the dependence of friction on F_n are omitted, which keeps A symmetric positive definite.
+  void implicit_system(const Eigen::VectorXd& q, const Eigen::VectorXd& u, double h,
+                       Eigen::MatrixXd& A, Eigen::VectorXd& r) override;
+
+ private:
+  struct ResolvedPoint {
+    int body = 0;
+    Vector3 B_r_BP = Vector3::Zero();
+  };
+  void prepare_controls();
+  SimulationStatus compute_controls();
+  SimulationStatus integrate_and_check();
+  void passive_forces(const Eigen::VectorXd& q, const Eigen::VectorXd& u, bool jacobians,
+                      bool update_anchors);
+  SimulationStatus fail(SimulationStatus status, const std::string& message);
+  void fill_row(double* row);
+  std::string coordinate_label(bool velocity, int index) const;
+
+  Model model_;
+  Data data_;
+  Controller& controller_;
+  Environment env_;
+  SimulationOptions options_;
+  std::vector<ResolvedPoint> points_;
+  int sensor_frame_ = -1;
+
+  double t_ = 0.0;
+  long steps_ = 0;
+  long total_steps_ = 0;
+  Eigen::VectorXd q_, u_;
+  Eigen::VectorXd tau_cmd_, tau_, tau_p_, tau_total_;
+  std::vector<char> saturated_;
+  bool any_saturated_ = false;
+  Eigen::VectorXd k_lim_, d_lim_;
+  Matrix6X J_;                    // point Jacobian workspace (6×nv)
+  Eigen::Matrix<double, 3, Eigen::Dynamic> JX_;  // 3×nv product workspace
+  Eigen::MatrixXd K_, D_;         // ∂τ_p/∂q, ∂τ_p/∂u (nv×nv)
+  std::vector<ContactForce> contacts_;
+  std::vector<Vector3> anchors_;  // stick-slip anchors per pair (world)
+  std::vector<char> anchored_;
+  Vector6 I_F_contact_ = Vector6::Zero();
+  RobotState x_;
+  IntegratorWorkspace ws_;
+  Eigen::VectorXd u_prev_;
+  double E0_ = 0.0, W_act_ = 0.0, energy_limit_ = 0.0;
+  SimulationResult result_;
+  std::vector<Diagnostic> diag_;
+};
+
+}  // namespace rodyn

@@ -1,0 +1,250 @@
+#include "rodyn/sim/scenario.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "rodyn/core/error.hpp"
+#include "rodyn/model/configuration.hpp"
+#include "rodyn/sim/controller_registry.hpp"
+
+namespace rodyn {
+
+namespace {
+
+std::string dirname_of(const std::string& path) {
+  const std::size_t s = path.find_last_of('/');
+  return s == std::string::npos ? std::string(".") : path.substr(0, s == 0 ? 1 : s);
+}
+
+std::string stem_of(const std::string& path) {
+  std::size_t s = path.find_last_of('/');
+  std::string f = s == std::string::npos ? path : path.substr(s + 1);
+  const std::size_t d = f.find_last_of('.');
+  return d == std::string::npos || d == 0 ? f : f.substr(0, d);
+}
+
+std::string resolve(const std::string& base_dir, const std::string& p) {
+  if (!p.empty() && p[0] == '/') return p;
+  return base_dir + "/" + p;
+}
+
+// Initial q or u: a list of nq/nv numbers, or a map {coordinate name: value} over the defaults.
+Eigen::VectorXd state_vector(const ConfigNode& n, const Eigen::VectorXd& fallback,
+                             const std::vector<std::string>& names, const char* what) {
+  if (n.is_null()) return fallback;
+  if (n.is_map()) {
+    Eigen::VectorXd x = fallback;
+    for (const std::string& key : n.keys()) {
+      int idx = -1;
+      for (std::size_t i = 0; i < names.size(); ++i)
+        if (names[i] == key) idx = static_cast<int>(i);
+      if (idx < 0) {
+        std::string list;
+        for (const std::string& s : names) list += (list.empty() ? "" : ", ") + s;
+        n.at(key).fail("unknown coordinate '" + key + "' (known: " + list + ")");
+      }
+      x[idx] = n.at(key).as_double();
+    }
+    return x;
+  }
+  return n.as_vector(static_cast<Eigen::Index>(names.size()), what);
+}
+
+double positive(const ConfigNode& n, double fallback, bool allow_zero = false) {
+  if (n.is_null()) return fallback;
+  const double x = n.as_double();
+  if (!std::isfinite(x) || x < 0.0 || (!allow_zero && x == 0.0))
+    n.fail(std::string("expected a finite value ") + (allow_zero ? ">= 0" : "> 0") + ", got " +
+           n.as_string());
+  return x;
+}
+
+ContactPlane parse_plane(const ConfigNode& n, const ConfigNode& env, std::size_t i) {
+  n.check_keys({"name", "point", "normal", "stiffness", "damping", "mu", "friction",
+                "slip_velocity", "tangential_stiffness", "tangential_damping"});
+  ContactPlane p;
+  p.name = n.get("name", "plane" + std::to_string(i));
+  if (n.has("point")) p.I_r_IO = n.at("point").as_vector3();
+  if (n.has("normal")) {
+    p.I_n = n.at("normal").as_vector3();
+    if (!(p.I_n.norm() > 1e-12)) n.at("normal").fail("the normal must be non-zero");
+    p.I_n.normalize();
+  }
+  // plane values, else environment-wide defaults, else ContactPlane's
+  auto value = [&](const char* key, double fallback, bool allow_zero) {
+    if (n.has(key)) return positive(n.at(key), fallback, allow_zero);
+    if (env.has(key)) return positive(env.at(key), fallback, allow_zero);
+    return fallback;
+  };
+  p.stiffness = value("stiffness", p.stiffness, true);
+  p.damping = value("damping", p.damping, true);
+  p.mu = value("mu", p.mu, true);
+  p.slip_velocity = value("slip_velocity", p.slip_velocity, false);
+  p.tangential_stiffness = value("tangential_stiffness", p.tangential_stiffness, false);
+  p.tangential_damping = value("tangential_damping", p.tangential_damping, true);
+  const ConfigNode f = n.has("friction") ? n.at("friction") : env["friction"];
+  if (!f.is_null()) {
+    try {
+      p.friction = parse_friction_model(f.as_string());
+    } catch (const NameError& e) {
+      f.fail(e.what());
+    }
+  }
+  return p;
+}
+
+}  // namespace
+
+Scenario load_scenario(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw ParseError(path + ": cannot open the scenario file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return parse_scenario(ss.str(), path, dirname_of(path));
+}
+
+Scenario parse_scenario(const std::string& text, const std::string& source,
+                        const std::string& base_dir) {
+  Scenario sc;
+  sc.source = source;
+  sc.root = parse_yaml(text, source);
+  const ConfigNode& r = sc.root;
+  if (!r.is_map()) r.fail("a scenario is a map with at least 'model' and 'duration'");
+  r.check_keys({"name", "model", "base", "initial", "controller", "reference", "environment",
+                "duration", "dt", "integrator", "options", "outputs", "description"});
+  sc.name = r.get("name", stem_of(source));
+
+  // model and base
+  const ConfigNode& m = r.at("model");
+  sc.model_path = resolve(base_dir, m.as_string());
+  const std::string base = r.get("base", "fixed");
+  if (base == "fixed") sc.base = RootJoint::Fixed;
+  else if (base == "floating") sc.base = RootJoint::FreeFlyer;
+  else r.at("base").fail("expected 'fixed' or 'floating', got '" + base + "'");
+  try {
+    sc.model = load_urdf(sc.model_path, sc.base);
+  } catch (const Error& e) {
+    m.fail("cannot load '" + m.as_string() + "' (resolved to '" + sc.model_path + "'): " + e.what());
+  }
+
+  // simulation settings
+  SimulationOptions& o = sc.options;
+  if (r.has("duration")) o.duration = positive(r.at("duration"), o.duration, true);
+  else r.at("duration");  // required: throws naming it
+  if (r.has("dt")) o.dt = positive(r.at("dt"), o.dt, false);
+  if (o.duration > 0.0 && o.dt > o.duration)
+    r.at("dt").fail("dt = " + r.at("dt").as_string() + " s is longer than the duration");
+  if (r.has("integrator")) {
+    try {
+      o.integrator = parse_integrator(r.at("integrator").as_string());
+    } catch (const NameError& e) {
+      r.at("integrator").fail(e.what());
+    }
+  }
+  const ConfigNode opt = r["options"];
+  opt.check_keys({"gravity", "joint_damping", "joint_friction", "friction_velocity",
+                  "effort_limits", "position_limits", "limit_stiffness", "limit_damping",
+                  "energy_check", "energy_gain_limit", "log_every"});
+  if (opt.has("gravity")) {
+    const ConfigNode& g = opt.at("gravity");
+    if (g.is_sequence()) sc.model.gravity = g.as_vector3();
+    else o.gravity = g.as_bool();
+  }
+  if (!o.gravity) sc.model.gravity.setZero();
+  o.joint_damping = opt.get("joint_damping", o.joint_damping);
+  o.joint_friction = opt.get("joint_friction", o.joint_friction);
+  o.friction_velocity = positive(opt["friction_velocity"], o.friction_velocity);
+  o.effort_limits = opt.get("effort_limits", o.effort_limits);
+  o.position_limits = opt.get("position_limits", o.position_limits);
+  o.limit_stiffness = positive(opt["limit_stiffness"], o.limit_stiffness, true);
+  o.limit_damping = positive(opt["limit_damping"], o.limit_damping, true);
+  o.energy_check = opt.get("energy_check", o.energy_check);
+  o.energy_gain_limit = positive(opt["energy_gain_limit"], o.energy_gain_limit);
+  o.log_every = opt.get("log_every", o.log_every);
+  if (o.log_every < 1) opt.at("log_every").fail("expected an integer >= 1");
+
+  // initial state
+  const ConfigNode init = r["initial"];
+  init.check_keys({"q", "u"});
+  sc.q0 = state_vector(init["q"], neutral(sc.model), sc.model.configuration_names(), "nq");
+  sc.u0 = state_vector(init["u"], Eigen::VectorXd::Zero(sc.model.nv), sc.model.velocity_names(),
+                       "nv");
+  try {
+    check_configuration(sc.model, sc.q0, "q");
+  } catch (const Error& e) {
+    init["q"].fail(e.what());
+  }
+
+  // controller and reference
+  sc.controller = r["controller"];
+  sc.reference = r["reference"];
+  if (!sc.controller.is_null()) {
+    if (!sc.controller.is_map()) sc.controller.fail("expected a map {type: NAME, ...}");
+    sc.controller_type = sc.controller.at("type").as_string();
+    if (!has_controller_type(sc.controller_type)) {
+      std::string list;
+      for (const auto& t : controller_types()) list += (list.empty() ? "" : ", ") + t.first;
+      sc.controller.at("type").fail("unknown controller type '" + sc.controller_type +
+                                    "' (known: " + list + ")");
+    }
+  }
+
+  // environment
+  const ConfigNode env = r["environment"];
+  env.check_keys({"planes", "contacts", "sensor_frame", "stiffness", "damping", "mu", "friction",
+                  "slip_velocity", "tangential_stiffness", "tangential_damping"});
+  const ConfigNode planes = env["planes"];
+  if (!planes.is_null() && !planes.is_sequence()) planes.fail("expected a list of planes");
+  for (std::size_t i = 0; i < planes.size(); ++i)
+    sc.environment.planes.push_back(parse_plane(planes.at(i), env, i));
+  const ConfigNode points = env["contacts"];
+  if (!points.is_null() && !points.is_sequence()) points.fail("expected a list of contact points");
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const ConfigNode& p = points.at(i);
+    p.check_keys({"name", "frame", "body", "offset"});
+    ContactPoint c;
+    c.name = p.get("name", "");
+    c.frame = p.get("frame", "");
+    c.body = p.get("body", "");
+    if (c.frame.empty() == c.body.empty()) p.fail("give exactly one of 'frame' or 'body'");
+    try {
+      if (!c.frame.empty()) (void)sc.model.frame_id(c.frame);
+      else (void)sc.model.body_id(c.body);
+    } catch (const NameError& e) {
+      (c.frame.empty() ? p.at("body") : p.at("frame")).fail(e.what());
+    }
+    if (p.has("offset")) c.offset = p.at("offset").as_vector3();
+    sc.environment.points.push_back(c);
+  }
+  if (env.has("sensor_frame")) {
+    sc.environment.sensor_frame = env.at("sensor_frame").as_string();
+    try {
+      (void)sc.model.frame_id(sc.environment.sensor_frame);
+    } catch (const NameError& e) {
+      env.at("sensor_frame").fail(e.what());
+    }
+  }
+
+  // outputs
+  const ConfigNode out = r["outputs"];
+  out.check_keys({"log", "log_file", "summary", "plots"});
+  sc.outputs.log = out.get("log", sc.outputs.log);
+  sc.outputs.log_file = out.get("log_file", sc.outputs.log_file);
+  sc.outputs.summary = out.get("summary", sc.outputs.summary);
+  sc.outputs.plots = out.get("plots", sc.outputs.plots);
+  return sc;
+}
+
+std::unique_ptr<Controller> make_scenario_controller(const Scenario& sc) {
+  try {
+    return make_controller(sc.controller_type, sc.model, sc.controller, sc.reference);
+  } catch (const ParseError&) {
+    throw;  // already names the field
+  } catch (const Error& e) {
+    std::string where = sc.controller.is_null() ? sc.source + ": controller" : sc.controller.where();
+    throw ParseError(where + " (type '" + sc.controller_type + "'): " + e.what());
+  }
+}
+
+}  // namespace rodyn
