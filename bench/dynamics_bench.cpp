@@ -9,6 +9,7 @@
 #include <string>
 
 #include "rodyn/dynamics/aba.hpp"
+#include "rodyn/dynamics/centroidal.hpp"
 #include "rodyn/dynamics/coriolis.hpp"
 #include "rodyn/dynamics/crba.hpp"
 #include "rodyn/dynamics/minverse.hpp"
@@ -78,6 +79,11 @@ void BM_compute_minverse(benchmark::State& st) {
   st.SetLabel(kNames[st.range(0)]);
   for (auto _ : st) benchmark::DoNotOptimize(compute_minverse(f.model, f.data, f.q).data());
 }
+void BM_centroidal_momentum_matrix(benchmark::State& st) {
+  Fixture& f = fixture(static_cast<int>(st.range(0)));
+  st.SetLabel(kNames[st.range(0)]);
+  for (auto _ : st) benchmark::DoNotOptimize(centroidal_momentum_matrix(f.model, f.data, f.q).data());
+}
 void BM_coriolis_matrix(benchmark::State& st) {
   Fixture& f = fixture(static_cast<int>(st.range(0)));
   st.SetLabel(kNames[st.range(0)]);
@@ -92,6 +98,7 @@ RODYN_DYN_BENCH(BM_crba);
 RODYN_DYN_BENCH(BM_aba);
 RODYN_DYN_BENCH(BM_compute_minverse);
 RODYN_DYN_BENCH(BM_coriolis_matrix);
+RODYN_DYN_BENCH(BM_centroidal_momentum_matrix);
 
 }  // namespace
 

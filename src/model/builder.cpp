@@ -216,6 +216,19 @@ Model ModelBuilder::build() const {
       prev = m.idx_v[i] + k;
     }
   }
+  // Subtree sizes (leaves to root) and whether each subtree is a consecutive index range.
+  m.subtree_nv = m.nv_joint;
+  std::vector<int> count(m.nbodies, 1), last(m.nbodies);
+  for (int i = 0; i < m.nbodies; ++i) last[i] = i;
+  for (int i = m.nbodies - 1; i >= 1; --i) {
+    const int p = m.parent[i];
+    m.subtree_nv[p] += m.subtree_nv[i];
+    count[p] += count[i];
+    last[p] = std::max(last[p], last[i]);
+  }
+  m.subtrees_contiguous = true;
+  for (int i = 0; i < m.nbodies; ++i)
+    if (last[i] - i + 1 != count[i]) m.subtrees_contiguous = false;
   m.mimics.clear();
   for (const auto& pm : mimics_) {
     const auto it = m.joint_index_.find(pm.joint);

@@ -144,6 +144,7 @@ Data::Data(const Model& model)
       u_aba(Eigen::VectorXd::Zero(model.nv)),
       F_minv(model.nbodies, Matrix6X::Zero(6, model.nv)),
       subtree_v_end(model.nbodies, 0),
+      F_crb(Matrix6X::Zero(6, model.nv)),
       I_Bc(model.nbodies, Matrix6::Zero()),
       J_com(Eigen::Matrix<double, 3, Eigen::Dynamic>::Zero(3, model.nv)),
       A_G(Matrix6X::Zero(6, model.nv)) {}

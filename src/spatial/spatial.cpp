@@ -52,8 +52,13 @@ SpatialInertia SpatialInertia::transformed(const Transform& T_AB) const {
   s.m_ = m_;
   const Vector3 Ch = T_AB.C * h_;
   s.h_ = Ch + m_ * T_AB.r;
-  const Matrix3 Sr = skew(T_AB.r), SCh = skew(Ch);
-  s.I_ = T_AB.C * I_ * T_AB.C.transpose() - m_ * Sr * Sr - Sr * SCh - SCh * Sr;
+  // with S(a)S(b) = b aᵀ − (aᵀb) 1:
+  //   −S(r)S(Ch) − S(Ch)S(r) = 2 (rᵀCh) 1 − Ch rᵀ − r Chᵀ,   −m S(r)² = m (rᵀr 1 − r rᵀ)
+  const Vector3& r = T_AB.r;
+  const Matrix3 CI = T_AB.C * I_;
+  s.I_.noalias() = CI * T_AB.C.transpose();
+  s.I_.diagonal().array() += 2.0 * r.dot(Ch) + m_ * r.squaredNorm();
+  s.I_.noalias() -= Ch * r.transpose() + r * Ch.transpose() + m_ * r * r.transpose();
   return s;
 }
 

@@ -195,3 +195,35 @@ TEST(Kinematics, BadInputsThrowTypedErrors) {
 
 }  // namespace
 }  // namespace rodyn
+
+namespace rodyn {
+namespace {
+
+TEST(RelativeTwist, MatchesFiniteDifferencesOfTheRelativePose) {
+  // A_w_AB = [d/dt (C_IAᵀ (r_B − r_A)); C_IAᵀ(ω_B − ω_A)]: linear part by central differences
+  // of the relative position in A, angular part from C_AB(t) = C_IAᵀ C_IB.
+  std::mt19937_64 rng(8);
+  for (const auto& nm : test::test_models()) {
+    const Model& m = nm.model;
+    Data d(m), dp(m), dm(m);
+    const test::State x = test::random_state(m, rng);
+    const int A = 1, B = static_cast<int>(m.frames.size()) - 1;
+    forward_kinematics(m, d, x.q, x.u);
+    const double h = 1e-6;
+    forward_kinematics(m, dp, integrate(m, x.q, x.u, h));
+    forward_kinematics(m, dm, integrate(m, x.q, x.u, -h));
+    auto rel = [&](const Data& dd) {
+      const Transform TA = frame_placement(m, dd, A), TB = frame_placement(m, dd, B);
+      return Transform(TA.C.transpose() * TB.C, TA.C.transpose() * (TB.r - TA.r));
+    };
+    const Transform Tp = rel(dp), Tm = rel(dm);
+    Vector6 fd;
+    fd.head<3>() = (Tp.r - Tm.r) / (2 * h);
+    // A_ω_AB from Ċ_AB C_ABᵀ (in A axes)
+    fd.tail<3>() = small_rotation(Tm.C, Tp.C) / (4 * h);
+    EXPECT_LT(rel_err(relative_twist(m, d, A, B), fd), 1e-7) << nm.name;
+  }
+}
+
+}  // namespace
+}  // namespace rodyn

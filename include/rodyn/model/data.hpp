@@ -76,6 +76,7 @@ struct Data {
                                    ///< accelerations of unit τ (forward), body axes
   std::vector<int> subtree_v_end;  ///< (nbodies) one past the last velocity index of the
                                    ///< subtree of body i; compute_minverse
+  Matrix6X F_crb;                  ///< (6×nv) crba: I^c_b(k) J_k, composite-inertia force columns (world)
   std::vector<Matrix6> I_Bc;       ///< (nbodies) composite Coriolis factor B(v) (world); coriolis_matrix
 
   // ---- centroidal -----------------------------------------------------------------------------

@@ -49,6 +49,10 @@ struct Model {
   std::vector<int> nv_joint;               ///< velocity size of joint i (0 for world)
   std::vector<std::vector<int>> children;  ///< child bodies of each body
   std::vector<SpatialInertia> inertia;     ///< body inertia in its own frame (merged links)
+  std::vector<int> subtree_nv;             ///< velocity coordinates in the subtree of body i
+  /// True when every subtree occupies consecutive body (and so velocity) indices, as in the
+  /// depth-first order of the URDF loader; algorithms then use contiguous blocks.
+  bool subtrees_contiguous = true;
 
   // ---- per velocity coordinate ----------------------------------------------------------------
   std::vector<int> dof_body;    ///< body moved by velocity coordinate k
