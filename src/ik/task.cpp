@@ -64,6 +64,15 @@ Task Task::frame_pose(int frame, const Vector3& I_r_star, const Matrix3& C_star,
   return t;
 }
 
+Task Task::center_of_mass(const Vector3& I_r_C_star, double gain) {
+  if (!I_r_C_star.allFinite()) throw DomainError("center_of_mass task: non-finite target");
+  Task t;
+  t.type = TaskType::CenterOfMass;
+  t.I_r_star = I_r_C_star;
+  t.gain = gain;
+  return t;
+}
+
 Task Task::joint_posture(const Eigen::VectorXd& q_star, double gain) {
   Task t;
   t.type = TaskType::JointPosture;
@@ -102,6 +111,32 @@ Eigen::VectorXd joint_limit_gradient(const Model& model,
   return grad;
 }
 
+namespace {
+
+// CoM of the moving bodies and its Jacobian J_C = Σ m_i J_P(c_i) / Σ m_i, from the body
+// placements and Jacobian columns already in data (same formulas as dynamics/centroidal).
+void com_and_jacobian(const Model& model, const Data& data, Vector3& com, Eigen::MatrixXd* J_C) {
+  const double mass = model.total_mass();
+  if (!(mass > 0.0)) throw DomainError("center_of_mass task: the model has no moving mass");
+  com.setZero();
+  Matrix6X J(6, model.nv);
+  if (J_C) J_C->setZero(3, model.nv);
+  for (int i = 1; i < model.nbodies; ++i) {
+    const double m = model.inertia[i].mass();
+    if (m <= 0.0) continue;
+    const Vector3 c = model.inertia[i].com();
+    com += m * data.T_IB[i].act(c);
+    if (J_C) {
+      point_jacobian(model, data, i, c, ReferenceFrame::World, J);
+      *J_C += m * J.topRows<3>();
+    }
+  }
+  com /= mass;
+  if (J_C) *J_C /= mass;
+}
+
+}  // namespace
+
 Eigen::VectorXd task_error(const Model& model, const Data& data, const Task& task,
                            const Eigen::Ref<const Eigen::VectorXd>& q) {
   check_configuration(model, q, "q");
@@ -113,6 +148,12 @@ Eigen::VectorXd task_error(const Model& model, const Data& data, const Task& tas
     Eigen::VectorXd e(6);
     e << task.I_r_star - T.r, boxminus(task.C_star, T.C);
     return e;
+  }
+  if (task.type == TaskType::CenterOfMass) {
+    require_stage(model, data, kStagePositions, "task_error");
+    Vector3 com;
+    com_and_jacobian(model, data, com, nullptr);
+    return task.I_r_star - com;
   }
   if (task.type == TaskType::JointPosture) {
     check_configuration(model, task.q_star, "task.q_star");
@@ -147,6 +188,14 @@ TaskEquation task_equation(const Model& model, const Data& data, const Task& tas
         eq.w_star = task.I_w_ff + task.gain * e;
         break;
     }
+    return eq;
+  }
+  if (task.type == TaskType::CenterOfMass) {
+    check_configuration(model, q, "q");
+    require_stage(model, data, kStageJacobians, "task_equation");
+    Vector3 com;
+    com_and_jacobian(model, data, com, &eq.J);
+    eq.w_star = task.I_w_ff.head<3>() + task.gain * (task.I_r_star - com);
     return eq;
   }
   eq.J = Eigen::MatrixXd::Identity(model.nv, model.nv);

@@ -7,6 +7,7 @@
 ///   FramePosition:       J = J_P (3×nv),  Δχ = I_r* − I_r_IF
 ///   FrameOrientation:    J = J_R (3×nv),  Δχ = C* ⊟ C_IF = log(C* C_IFᵀ)  (world rotation vector)
 ///   FramePose:           J = [J_P; J_R],  Δχ = [I_r* − I_r_IF; C* ⊟ C_IF]
+///   CenterOfMass:        J = J_C (3×nv),  Δχ = I_r_C* − I_r_IC  (moving bodies' CoM, world)
 ///   JointPosture:        J = I (nv×nv),   Δχ = q* ⊖ q = difference(q, q*)
 ///   JointLimitAvoidance: J = I (nv×nv),   w* = −k_p ∇H(q),
 ///       H(q) = 1/(2n) Σᵢ ((qᵢ − q̄ᵢ)/(q_max,i − q_min,i))²  over the n limited 1-dof joints,
@@ -21,13 +22,20 @@
 
 namespace rodyn {
 
-enum class TaskType { FramePosition, FrameOrientation, FramePose, JointPosture, JointLimitAvoidance };
+enum class TaskType {
+  FramePosition,
+  FrameOrientation,
+  FramePose,
+  CenterOfMass,
+  JointPosture,
+  JointLimitAvoidance
+};
 
 /// A task and its set point. Build with the named constructors.
 struct Task {
   TaskType type = TaskType::FramePose;
   int frame = -1;                         ///< frame index (frame tasks)
-  Vector3 I_r_star = Vector3::Zero();     ///< desired position of F's origin, world
+  Vector3 I_r_star = Vector3::Zero();     ///< desired position of F's origin (or of the CoM), world
   Matrix3 C_star = Matrix3::Identity();   ///< desired C_IF
   Vector6 I_w_ff = Vector6::Zero();       ///< feed-forward twist [v*; ω*] (world axes); the
                                           ///< position or orientation part for 3-row tasks
@@ -39,6 +47,7 @@ struct Task {
   static Task frame_orientation(int frame, const Matrix3& C_star, double gain = 1.0);
   static Task frame_pose(int frame, const Vector3& I_r_star, const Matrix3& C_star,
                          double gain = 1.0);
+  static Task center_of_mass(const Vector3& I_r_C_star, double gain = 1.0);
   static Task joint_posture(const Eigen::VectorXd& q_star, double gain = 1.0);
   static Task joint_limit_avoidance(double gain = 1.0);
 };
