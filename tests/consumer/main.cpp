@@ -1,8 +1,7 @@
 // Builds a planar 2R arm with the installed rodyn and checks its tip position.
 #include <cmath>
 #include <cstdio>
-#include <rodyn/kinematics/jacobian.hpp>
-#include <rodyn/model/builder.hpp>
+#include <rodyn/rodyn.hpp>  // the umbrella header must be self-contained when installed
 
 int main() {
   using namespace rodyn;
