@@ -82,8 +82,12 @@ TEST_F(EvalCli, BadInputFailsWithoutWritingAnOutputFile) {
     EXPECT_NE(rc, 0) << c.name;
     EXPECT_FALSE(fs::exists(out())) << c.name << ": partial output written";
     EXPECT_NE(err.find("error"), std::string::npos) << c.name << ": " << err;
-    if (std::string(c.name) == "wrong_length") EXPECT_NE(err.find("sample 1, field 'q'"), std::string::npos) << err;
-    if (std::string(c.name) == "bad_json") EXPECT_NE(err.find("line"), std::string::npos) << err;
+    if (std::string(c.name) == "wrong_length") {
+      EXPECT_NE(err.find("sample 1, field 'q'"), std::string::npos) << err;
+    }
+    if (std::string(c.name) == "bad_json") {
+      EXPECT_NE(err.find("line"), std::string::npos) << err;
+    }
   }
 }
 
