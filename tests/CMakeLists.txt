@@ -35,6 +35,7 @@ rodyn_module_tests(ik)
 rodyn_module_tests(sim)
 rodyn_module_tests(cli rodyn_cli)
 rodyn_module_tests(control)
+rodyn_module_tests(aerial)
 
 if(RODYN_WITH_PEERS)
   add_subdirectory(peers)
