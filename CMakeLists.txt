@@ -29,7 +29,9 @@ find_package(CLI11 REQUIRED)
 # With RODYN_NATIVE every translation unit that shares Eigen types with them must agree on
 # the alignment, so the whole project then uses 16-byte Eigen alignment (PEERS.md).
 if(RODYN_NATIVE)
-  add_compile_options(-march=native)
+  # GCC 12 reports false -Wmaybe-uninitialized inside Eigen's AVX-512 packet code (inlined
+  # into rodyn's translation units, so the SYSTEM include does not silence it).
+  add_compile_options(-march=native -Wno-maybe-uninitialized)
   add_compile_definitions(EIGEN_MAX_ALIGN_BYTES=16 EIGEN_MALLOC_ALREADY_ALIGNED=1)
 endif()
 
