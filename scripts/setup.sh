@@ -30,7 +30,10 @@ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release > "$build.configure.log" 2>&1 
 echo "== building (2 jobs)"
 cmake --build "$build" -j2 > "$build.build.log" 2>&1 || { tail -50 "$build.build.log"; exit 1; }
 
-echo "== main job: rodyn info + rodyn eval on the bundled planar 3R arm"
+echo "== rodyn info + rodyn eval on the bundled planar 3R arm"
 "$build/bin/rodyn" info examples/models/planar_3r.urdf
 "$build/bin/rodyn" eval examples/models/planar_3r.urdf --samples examples/models/planar_3r_samples.json \
   --frame tool --out "$build/planar_3r_eval.json" --summary
+
+echo "== main job: rodyn demo (controllers on the shared robot models, simulated)"
+"$build/bin/rodyn" demo --out "$build/demo"

@@ -19,4 +19,6 @@ file(GLOB RODYN_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.
 add_library(rodyn_cli STATIC ${RODYN_CLI_SOURCES})
 target_include_directories(rodyn_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rodyn_cli PUBLIC rodyn PRIVATE nlohmann_json::nlohmann_json CLI11::CLI11)
+# `rodyn demo` finds its default scenarios (examples/sim) and the shared models from here.
+target_compile_definitions(rodyn_cli PRIVATE RODYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 rodyn_warnings(rodyn_cli)

@@ -35,6 +35,14 @@ int run(int argc, char** argv) {
   c_sim->add_option("--out", sim.out, "Output directory (default: ./<scenario name>_out)");
   c_sim->add_flag("--no-plots", sim.no_plots, "Do not make plots");
   c_sim->add_flag("--quiet", sim.quiet, "No progress bar, no summary table");
+  c_sim->add_option("--duration", sim.duration, "Override the scenario's duration (s)");
+
+  DemoOptions demo;
+  CLI::App* c_demo = app.add_subcommand("demo", "Run the example scenarios and print a summary table");
+  c_demo->add_option("--out", demo.out, "Output folder (default: ./rodyn-demo-out)");
+  c_demo->add_option("--scenarios", demo.scenarios, "Scenario folder (default: the source tree's examples/sim)");
+  c_demo->add_flag("--quick", demo.quick, "Shorter runs, no plots");
+  c_demo->add_flag("--no-plots", demo.no_plots, "Do not make plots");
 
   IkOptions ik;
   CLI::App* c_ik = app.add_subcommand("ik", "Inverse kinematics of one frame: analytic (UR) or numerical");
@@ -57,6 +65,7 @@ int run(int argc, char** argv) {
     if (*c_info) return info_command(info);
     if (*c_eval) return eval_command(eval);
     if (*c_sim) return sim_command(sim);
+    if (*c_demo) return demo_command(demo);
     if (*c_ik) return ik_command(ik);
   } catch (const Error& e) {
     std::cerr << "rodyn: error: " << e.what() << "\n";

@@ -29,10 +29,21 @@ struct SimOptions {
   std::string out;        ///< output directory; default ./<scenario name>_out
   bool no_plots = false;  ///< skip the gnuplot plots
   bool quiet = false;     ///< no progress bar and no table
+  double duration = 0.0;  ///< > 0: overrides the scenario's duration (s)
 };
 /// Runs a scenario: log.csv, summary.json, plots/*.svg; prints the summary table.
 /// Returns 0 when the run completed, 1 when it stopped early (the outputs are kept).
 int sim_command(const SimOptions& opt);
+
+struct DemoOptions {
+  std::string out = "rodyn-demo-out";  ///< output folder (one sub-folder per scenario)
+  std::string scenarios;               ///< scenario folder; default: the source tree's examples/sim
+  bool quick = false;                  ///< shorter runs (durations capped), no plots
+  bool no_plots = false;
+};
+/// Runs the default scenarios (double pendulum, panda PD+g / computed torque / OSC circle /
+/// hybrid, UR5 QP) and prints one summary table. Returns 0 when all completed.
+int demo_command(const DemoOptions& opt);
 
 struct IkOptions {
   std::string model;

@@ -133,7 +133,13 @@ std::vector<std::string> make_plots(const std::string& log_path, const fs::path&
 }  // namespace
 
 int sim_command(const SimOptions& opt) {
-  const Scenario sc = load_scenario(opt.scenario);
+  Scenario sc = load_scenario(opt.scenario);
+  if (opt.duration > 0.0) {
+    if (!(opt.duration >= sc.options.dt))
+      throw ParseError(sc.source + ": --duration " + std::to_string(opt.duration) +
+                       " is shorter than dt");
+    sc.options.duration = opt.duration;
+  }
   std::unique_ptr<Controller> controller = make_scenario_controller(sc);
   Simulator sim(sc.model, *controller, sc.environment, sc.options);
   try {
@@ -201,6 +207,25 @@ int sim_command(const SimOptions& opt) {
   for (const TrackingStatistic& t : r.tracking)
     tr.push_back({{"name", t.name}, {"rms", t.rms}, {"max_abs", t.max_abs}});
   j["tracking"] = tr;
+  // tracking after the transient (diagnostics "settled_rms_X"/"settled_max_X" of the
+  // scenario controllers, accumulated over t >= controller.settle_time)
+  std::vector<Diagnostic> diag;
+  controller->diagnostics(diag);
+  nlohmann::json settled = nlohmann::json::array();
+  for (const Diagnostic& d : diag) {
+    if (d.first.rfind("settled_rms_", 0) != 0) continue;
+    const std::string x = d.first.substr(12);
+    double mx = 0.0;
+    for (const Diagnostic& e : diag)
+      if (e.first == "settled_max_" + x) mx = e.second;
+    settled.push_back({{"name", "error_" + x}, {"rms", d.second}, {"max_abs", mx}});
+  }
+  for (const Diagnostic& d : diag)
+    if (d.first == "limit_active_time") j["controller_limit_time_s"] = d.second;
+  if (!settled.empty()) {
+    j["tracking_settled"] = settled;
+    j["settle_time_s"] = sc.controller.get("settle_time", 0.0);
+  }
   j["outputs"] = {{"directory", fs::absolute(out_dir).string()},
                   {"log", sc.outputs.log ? log_path : ""},
                   {"plots", plots}};
@@ -236,6 +261,11 @@ int sim_command(const SimOptions& opt) {
     for (const TrackingStatistic& t : r.tracking) {
       std::snprintf(buf, sizeof buf, "RMS %.4g, max %.4g", t.rms, t.max_abs);
       row("tracking " + t.name, buf);
+    }
+    for (const auto& t : settled) {
+      std::snprintf(buf, sizeof buf, "RMS %.4g, max %.4g (t >= %g s)", t["rms"].get<double>(),
+                    t["max_abs"].get<double>(), sc.controller.get("settle_time", 0.0));
+      row("settled " + t["name"].get<std::string>(), buf);
     }
     row("log", sc.outputs.log ? log_path : "(none)");
     row("plots", plots.empty() ? plot_note : std::to_string(plots.size()) + " SVG in " +

@@ -246,6 +246,9 @@ void JointTrajectory::sample(double t, JointSample& out) const {
   check_size("JointTrajectory::sample out.q", out.q.size(), dim_);
   check_size("JointTrajectory::sample out.u", out.u.size(), dim_);
   check_size("JointTrajectory::sample out.du", out.du.size(), dim_);
+  // Outside [0, T] the reference holds the end point at rest (u = u̇ = 0), whatever the
+  // boundary velocities of the polynomial are.
+  const bool outside = t < 0.0 || t > breaks_.back();
   t = std::min(std::max(t, 0.0), breaks_.back());
   // k = number of interior breaks ≤ t.
   const auto it = std::upper_bound(breaks_.begin() + 1, breaks_.end() - 1, t);
@@ -259,6 +262,10 @@ void JointTrajectory::sample(double t, JointSample& out) const {
   for (int j = 4; j >= 1; --j) out.u = out.u * tau + double(j) * c.col(j);
   out.du = 20.0 * c.col(5);
   for (int j = 4; j >= 2; --j) out.du = out.du * tau + double(j * (j - 1)) * c.col(j);
+  if (outside) {
+    out.u.setZero();
+    out.du.setZero();
+  }
 }
 
 JointSample JointTrajectory::operator()(double t) const {

@@ -331,3 +331,28 @@ TEST(CirclePath, RejectsDegenerateGeometry) {
 
 }  // namespace
 }  // namespace rodyn
+
+namespace rodyn {
+namespace {
+
+TEST(JointTrajectory, HoldsTheEndPointAtRestOutsideItsTimeSpan) {
+  Eigen::VectorXd q0(2), q1(2), u0(2), u1(2);
+  q0 << 0.0, 1.0;
+  q1 << 0.5, -1.0;
+  u0 << 0.3, 0.0;
+  u1 << -0.2, 0.4;  // non-zero end velocity
+  const JointTrajectory traj = JointTrajectory::cubic(q0, q1, 2.0, u0, u1);
+  JointSample s(2);
+  traj.sample(2.0, s);
+  EXPECT_LT((s.u - u1).norm(), 1e-12);  // at T: the polynomial's own boundary velocity
+  traj.sample(2.5, s);
+  EXPECT_LT((s.q - q1).norm(), 1e-12);
+  EXPECT_EQ(s.u.norm(), 0.0);
+  EXPECT_EQ(s.du.norm(), 0.0);
+  traj.sample(-1.0, s);
+  EXPECT_LT((s.q - q0).norm(), 1e-12);
+  EXPECT_EQ(s.u.norm(), 0.0);
+}
+
+}  // namespace
+}  // namespace rodyn

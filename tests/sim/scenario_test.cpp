@@ -124,7 +124,7 @@ TEST(Scenario, ErrorsNameTheField) {
       {"model: nowhere.urdf\nduration: 1\n", "test.yaml:1: model", "nowhere.urdf"},
       {"duration: 1\n", "'model' is missing", ""},
       {"model: double_pendulum.urdf\n", "'duration' is missing", ""},
-      {base_scenario("controller: {type: pid9}\n"), "controller.type", "known: gravity_compensation, none"},
+      {base_scenario("controller: {type: pid9}\n"), "controller.type", "known: computed_torque, gravity_compensation"},
       {base_scenario("controller: {type: test_pd, kp: [1, 2, 3]}\n"), "controller.kp",
        "expected 2 values (nv), got 3"},
       {base_scenario("controller: {type: test_pd, kd: 1, kp: 1}\n"), "unknown field 'kd'", "kp"},

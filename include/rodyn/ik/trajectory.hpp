@@ -102,8 +102,8 @@ class JointTrajectory {
   /// Segment boundaries t_0 = 0 < t_1 < … (segments() + 1 values).
   const std::vector<double>& breaks() const { return breaks_; }
 
-  /// q*(t), u*(t), u̇*(t), with t clamped to [0, duration()] (so u* = u̇* = 0 outside when the
-  /// end velocities are zero; at t < 0 / t > T the boundary sample is returned as is).
+  /// q*(t), u*(t), u̇*(t). Outside [0, duration()] the reference holds the nearest end point at
+  /// rest: q* = q(0) or q(T), u* = u̇* = 0 (whatever the boundary velocities).
   /// No heap allocation.
   /// @param out pre-sized by the caller: out.q, out.u, out.du of size dimension()
   /// @throws SizeError if out is not sized, StateError for an empty trajectory,

@@ -1,0 +1,81 @@
+// Simulation steps per second: panda (9 dof) with the operational space controller (model +
+// controller + integrator per step), and the passive model alone for the cost of the
+// integrator (no controller). The MuJoCo mj_step side (same URDF, same step) is in
+// bench/peers/sim_peers_bench.cpp (built with RODYN_WITH_PEERS). Items/s = steps/s.
+
+#include <benchmark/benchmark.h>
+
+#include <string>
+
+#include "rodyn/control/operational_space.hpp"
+#include "rodyn/kinematics/forward_kinematics.hpp"
+#include "rodyn/kinematics/frames.hpp"
+#include "rodyn/model/urdf.hpp"
+#include "rodyn/sim/controller_registry.hpp"
+#include "rodyn/sim/simulator.hpp"
+
+namespace {
+
+using namespace rodyn;
+
+Eigen::VectorXd panda_q0() {
+  Eigen::VectorXd q(9);
+  q << 0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785, 0.02, 0.02;
+  return q;
+}
+
+void run_steps(benchmark::State& state, Simulator& sim, const Eigen::VectorXd& q0) {
+  const Eigen::VectorXd u0 = Eigen::VectorXd::Zero(q0.size());
+  sim.reset(q0, u0);
+  long n = 0;
+  for (auto _ : state) {
+    // back to the start every 2 s (as the MuJoCo side), or when a step stops
+    if (sim.step() != SimulationStatus::Running || (n + 1) % 2000 == 0) {
+      state.PauseTiming();
+      sim.reset(q0, u0);
+      state.ResumeTiming();
+    }
+    ++n;
+  }
+  state.SetItemsProcessed(n);
+}
+
+SimulationOptions options(IntegratorType integrator) {
+  SimulationOptions o;
+  o.dt = 1e-3;
+  o.duration = 1e9;  // never ends inside the benchmark
+  o.integrator = integrator;
+  o.energy_check = false;
+  return o;
+}
+
+void BM_SimPandaOsc(benchmark::State& state) {
+  const Model model = load_urdf(std::string(RODYN_SHARED_MODELS_DIR) + "/panda.urdf");
+  PostureTask posture;
+  posture.q0 = panda_q0();
+  OperationalSpaceController osc(model, "panda_hand_tcp", TaskGains::from_frequency(30.0), posture);
+  Data data(model);
+  forward_kinematics(model, data, panda_q0());
+  Transform T = frame_placement(model, data, model.frame_id("panda_hand_tcp"));
+  T.r.x() += 0.02;
+  osc.reference().set_point(T);
+  Simulator sim(model, osc, Environment(),
+                options(state.range(0) == 0 ? IntegratorType::SemiImplicitEuler : IntegratorType::RK4));
+  run_steps(state, sim, panda_q0());
+  state.SetLabel(state.range(0) == 0 ? "semi_implicit_euler" : "rk4");
+}
+BENCHMARK(BM_SimPandaOsc)->Arg(0)->Arg(1);
+
+void BM_SimPandaPassive(benchmark::State& state) {
+  const Model model = load_urdf(std::string(RODYN_SHARED_MODELS_DIR) + "/panda.urdf");
+  std::unique_ptr<Controller> none = make_controller("none", model);
+  Simulator sim(model, *none, Environment(),
+                options(state.range(0) == 0 ? IntegratorType::SemiImplicitEuler : IntegratorType::RK4));
+  run_steps(state, sim, panda_q0());
+  state.SetLabel(state.range(0) == 0 ? "semi_implicit_euler" : "rk4");
+}
+BENCHMARK(BM_SimPandaPassive)->Arg(0)->Arg(1);
+
+}  // namespace
+
+BENCHMARK_MAIN();

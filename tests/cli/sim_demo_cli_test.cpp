@@ -1,0 +1,155 @@
+// `rodyn sim` and `rodyn demo` contract: outputs, duration override, errors naming the field,
+// partial logs of a stopped run, the demo's summary table.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "cli/cli.hpp"
+
+namespace rodyn {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kExamples = std::string(RODYN_SOURCE_DIR) + "/examples/sim";
+const std::string kModels = RODYN_SHARED_MODELS_DIR;
+
+struct CliResult {
+  int rc;
+  std::string out, err;
+};
+
+CliResult run_cli(std::vector<std::string> args) {
+  args.insert(args.begin(), "rodyn");
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  ::testing::internal::CaptureStdout();
+  ::testing::internal::CaptureStderr();
+  const int rc = cli::run(static_cast<int>(argv.size()), argv.data());
+  CliResult r{rc, ::testing::internal::GetCapturedStdout(), ::testing::internal::GetCapturedStderr()};
+  return r;
+}
+
+fs::path temp_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("rodyn_sim_demo_cli_" + name);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+std::string write(const fs::path& dir, const std::string& file, const std::string& text) {
+  const fs::path p = dir / file;
+  std::ofstream(p) << text;
+  return p.string();
+}
+
+nlohmann::json summary(const fs::path& dir) {
+  std::ifstream in(dir / "summary.json");
+  return nlohmann::json::parse(in);
+}
+
+std::string pendulum(const std::string& controller, const std::string& model = "") {
+  return "model: " + (model.empty() ? kModels + "/double_pendulum.urdf" : model) +
+         "\ninitial: {q: [0.5, 0.0]}\n" + controller + "duration: 1.0\ndt: 0.001\n";
+}
+
+TEST(SimCli, RunsTheDoublePendulumExampleWithADurationOverride) {
+  const fs::path out = temp_dir("swing");
+  const CliResult r = run_cli({"sim", kExamples + "/double_pendulum_swing.yaml", "--out", out.string(),
+                               "--duration", "0.5", "--no-plots"});
+  ASSERT_EQ(r.rc, 0) << r.err;
+  const nlohmann::json j = summary(out);
+  EXPECT_EQ(j["status"], "completed");
+  EXPECT_EQ(j["steps"], 500);
+  EXPECT_NEAR(j["t_end_s"].get<double>(), 0.5, 1e-12);
+  EXPECT_TRUE(j["energy"]["passive"].get<bool>());
+  EXPECT_LT(j["energy"]["relative_drift"].get<double>(), 1e-5);
+  EXPECT_TRUE(fs::exists(out / "log.csv"));
+  EXPECT_NE(r.out.find("energy drift (passive)"), std::string::npos) << r.out;
+}
+
+TEST(SimCli, SettledTrackingIsInTheSummary) {
+  const fs::path out = temp_dir("osc");
+  const CliResult r = run_cli({"sim", kExamples + "/panda_osc_circle.yaml", "--out", out.string(),
+                               "--duration", "2.0", "--no-plots", "--quiet"});
+  ASSERT_EQ(r.rc, 0) << r.err;
+  const nlohmann::json j = summary(out);
+  ASSERT_TRUE(j.contains("tracking_settled"));
+  EXPECT_EQ(j["tracking_settled"][0]["name"], "error_position");
+  EXPECT_LT(j["tracking_settled"][0]["rms"].get<double>(), 1e-3);
+}
+
+TEST(SimCli, BadModelPathIsNamed) {
+  const fs::path d = temp_dir("bad_model");
+  const std::string f = write(d, "s.yaml", pendulum("", "no/such/robot.urdf"));
+  const CliResult r = run_cli({"sim", f, "--out", (d / "out").string(), "--quiet"});
+  EXPECT_EQ(r.rc, 1);
+  EXPECT_NE(r.err.find("model"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("no/such/robot.urdf"), std::string::npos) << r.err;
+}
+
+TEST(SimCli, UnknownControllerIsNamedWithTheKnownOnes) {
+  const fs::path d = temp_dir("bad_ctrl");
+  const std::string f = write(d, "s.yaml", pendulum("controller: {type: pdd}\n"));
+  const CliResult r = run_cli({"sim", f, "--out", (d / "out").string(), "--quiet"});
+  EXPECT_EQ(r.rc, 1);
+  EXPECT_NE(r.err.find("controller.type"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("unknown controller type 'pdd'"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("pd_gravity"), std::string::npos) << r.err;
+}
+
+TEST(SimCli, GainOfTheWrongSizeIsNamed) {
+  const fs::path d = temp_dir("bad_gain");
+  const std::string f = write(d, "s.yaml", pendulum("controller: {type: pd_gravity, kp: [1, 2, 3]}\n"));
+  const CliResult r = run_cli({"sim", f, "--out", (d / "out").string(), "--quiet"});
+  EXPECT_EQ(r.rc, 1);
+  EXPECT_NE(r.err.find("s.yaml"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("controller.kp: expected 2 values (nv), got 3"), std::string::npos) << r.err;
+}
+
+TEST(SimCli, AStoppedRunKeepsItsPartialLog) {
+  const fs::path d = temp_dir("diverge");
+  // far too stiff for explicit Euler at this step: the energy check stops it
+  const std::string f = write(d, "s.yaml",
+                              pendulum("controller: {type: pd, kp: 1.0e5, kd: 0}\n"
+                                       "reference: {q: [0, 0]}\nintegrator: explicit_euler\n"));
+  const fs::path out = d / "out";
+  const CliResult r = run_cli({"sim", f, "--out", out.string(), "--quiet"});
+  EXPECT_EQ(r.rc, 1);
+  EXPECT_NE(r.err.find("simulation stopped"), std::string::npos) << r.err;
+  const nlohmann::json j = summary(out);
+  EXPECT_NE(j["status"], "completed");
+  EXPECT_TRUE(j.contains("hint"));
+  std::ifstream log(out / "log.csv");
+  int lines = 0;
+  for (std::string s; std::getline(log, s);) ++lines;
+  EXPECT_GE(lines, 2);  // header + the rows up to the offending state
+}
+
+TEST(DemoCli, QuickDemoRunsEveryScenarioAndPrintsTheTable) {
+  const fs::path out = temp_dir("demo");
+  const CliResult r = run_cli({"demo", "--quick", "--out", out.string(), "--scenarios", kExamples});
+  EXPECT_EQ(r.rc, 0) << r.out << r.err;
+  for (const char* s : {"double_pendulum_swing", "panda_osc_circle", "panda_hybrid_table",
+                        "ur5_qp_torque_limits", "panda_pd_gravity", "panda_computed_torque"}) {
+    EXPECT_NE(r.out.find(s), std::string::npos) << s;
+    EXPECT_TRUE(fs::exists(out / s / "summary.json")) << s;
+  }
+  for (const char* h : {"scenario", "controller", "status", "steps", "RMS err", "max err",
+                        "max|tau|", "sat [s]", "energy", "RTF"})
+    EXPECT_NE(r.out.find(h), std::string::npos) << h;
+}
+
+TEST(DemoCli, MissingScenarioFolderIsAnError) {
+  const CliResult r = run_cli({"demo", "--scenarios", "/no/such/dir", "--out",
+                               temp_dir("demo_bad").string()});
+  EXPECT_EQ(r.rc, 1);
+  EXPECT_NE(r.err.find("--scenarios"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace rodyn
