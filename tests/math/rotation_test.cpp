@@ -14,6 +14,7 @@
 #include "rodyn/math/quaternion.hpp"
 #include "rodyn/math/skew.hpp"
 #include "rodyn/math/transform.hpp"
+#include "support/math_helpers.hpp"
 
 namespace {
 
@@ -22,64 +23,7 @@ using rodyn::Vector3;
 
 constexpr double kPi = 3.14159265358979323846;
 
-// Seeded generator (STYLE.md §6: never Eigen::Random), reseeded at the start of every test
-// from the test's name so that each test draws the same numbers in any order or filter.
-std::mt19937& rng() {
-  static std::mt19937 g;
-  static const ::testing::TestInfo* current = nullptr;
-  const ::testing::TestInfo* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  if (info != current) {
-    current = info;
-    std::uint32_t h = 2166136261u;  // FNV-1a of "suite.name", xor the file's seed
-    for (const char* s : {info ? info->test_suite_name() : "", ".", info ? info->name() : ""})
-      for (; *s; ++s) h = (h ^ static_cast<unsigned char>(*s)) * 16777619u;
-    g.seed(h ^ 1001u);
-  }
-  return g;
-}
-double uniform(double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng()); }
-[[maybe_unused]] Vector3 random_vector(double a = -1.0, double b = 1.0) {
-  return {uniform(a, b), uniform(a, b), uniform(a, b)};
-}
-[[maybe_unused]] Vector3 random_unit_vector() {
-  std::normal_distribution<double> n(0.0, 1.0);
-  Vector3 v;
-  do v = Vector3(n(rng()), n(rng()), n(rng()));
-  while (v.norm() < 1e-3);
-  return v.normalized();
-}
-// Uniform on SO(3): normalized 4-D Gaussian as a quaternion (Shoemake).
-[[maybe_unused]] Matrix3 random_rotation() {
-  std::normal_distribution<double> n(0.0, 1.0);
-  Eigen::Vector4d q(n(rng()), n(rng()), n(rng()), n(rng()));
-  q.normalize();
-  return rodyn::Quaternion(q).rotation_matrix();
-}
-
-// Elementwise |a − b| ≤ atol + rtol·max(|a|, |b|) (RBDL IsClose), reporting the worst entry.
-::testing::AssertionResult is_close(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
-                                    double rtol, double atol) {
-  if (a.rows() != b.rows() || a.cols() != b.cols())
-    return ::testing::AssertionFailure() << "shape " << a.rows() << "x" << a.cols() << " vs "
-                                         << b.rows() << "x" << b.cols();
-  double worst = 0.0;
-  Eigen::Index wi = 0, wj = 0;
-  bool ok = true;
-  for (Eigen::Index j = 0; j < a.cols(); ++j)
-    for (Eigen::Index i = 0; i < a.rows(); ++i) {
-      const double e = std::abs(a(i, j) - b(i, j));
-      const double lim = atol + rtol * std::max(std::abs(a(i, j)), std::abs(b(i, j)));
-      if (!(e <= lim)) ok = false;
-      if (!(e <= worst)) {
-        worst = e;
-        wi = i;
-        wj = j;
-      }
-    }
-  if (ok) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << "max error " << worst << " at (" << wi << "," << wj
-                                       << ")\n a =\n" << a << "\n b =\n" << b;
-}
+using namespace rodyn::test::math;  // rng, uniform, random_*, is_close
 
 }  // namespace
 
