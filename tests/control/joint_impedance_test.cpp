@@ -11,28 +11,16 @@
 #include "rodyn/dynamics/nonlinear_effects.hpp"
 #include "rodyn/model/urdf.hpp"
 #include "support/no_alloc.hpp"
+#include "support/closed_loop.hpp"
 #include "support/test_models.hpp"
 
 namespace rodyn {
 namespace {
 
-// Measured figures are recorded as test properties (--gtest_output=xml), not printed.
-std::string sci(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3e", v);
-  return buf;
-}
-
-const Model& panda() {
-  static const Model m = load_urdf(test::shared_model_path("panda"), RootJoint::Fixed);
-  return m;
-}
-
-Eigen::VectorXd panda_home() {
-  Eigen::VectorXd q(9);
-  q << 0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785, 0.02, 0.02;
-  return q;
-}
+using test::sci;
+using test::panda;
+using test::panda_home;
+using test::ClosedLoop;
 
 // Arm joints stiff, fingers (15 g each) soft so that the closed loop is not stiff.
 JointImpedanceGains panda_gains(double K_p, double K_d, double K_i = 0.0) {
@@ -42,37 +30,6 @@ JointImpedanceGains panda_gains(double K_p, double K_d, double K_i = 0.0) {
   g.K_i.tail<2>().setZero();
   return g;
 }
-
-// Closed loop q̇ = u, u̇ = aba(q, u, τ(t, q, u)) by classical RK4, the controller evaluated at
-// every stage (a continuous-time control law).
-class ClosedLoop {
- public:
-  ClosedLoop(const Model& m, Controller& c) : m_(m), d_(m), c_(c) {}
-  Eigen::VectorXd accel(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& u) {
-    x_.t = t;
-    x_.q = q;
-    x_.u = u;
-    return aba(m_, d_, q, u, c_.compute(x_));
-  }
-  void step(double& t, Eigen::VectorXd& q, Eigen::VectorXd& u, double h) {
-    const Eigen::VectorXd k1q = u, k1u = accel(t, q, u);
-    const Eigen::VectorXd k2q = u + 0.5 * h * k1u;
-    const Eigen::VectorXd k2u = accel(t + 0.5 * h, q + 0.5 * h * k1q, k2q);
-    const Eigen::VectorXd k3q = u + 0.5 * h * k2u;
-    const Eigen::VectorXd k3u = accel(t + 0.5 * h, q + 0.5 * h * k2q, k3q);
-    const Eigen::VectorXd k4q = u + h * k3u;
-    const Eigen::VectorXd k4u = accel(t + h, q + h * k3q, k4q);
-    q += h / 6.0 * (k1q + 2.0 * k2q + 2.0 * k3q + k4q);
-    u += h / 6.0 * (k1u + 2.0 * k2u + 2.0 * k3u + k4u);
-    t += h;
-  }
-
- private:
-  const Model& m_;
-  Data d_;
-  Controller& c_;
-  RobotState x_;
-};
 
 RobotState state(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& u) {
   RobotState x;

@@ -15,28 +15,15 @@
 #include "rodyn/kinematics/forward_kinematics.hpp"
 #include "rodyn/kinematics/frames.hpp"
 #include "rodyn/model/urdf.hpp"
+#include "support/closed_loop.hpp"
 #include "support/test_models.hpp"
 
 namespace rodyn {
 namespace {
 
-// Measured figures are recorded as test properties (--gtest_output=xml), not printed.
-std::string sci(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3e", v);
-  return buf;
-}
-
-const Model& panda() {
-  static const Model m = load_urdf(test::shared_model_path("panda"), RootJoint::Fixed);
-  return m;
-}
-
-Eigen::VectorXd panda_home() {
-  Eigen::VectorXd q(9);
-  q << 0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785, 0.02, 0.02;
-  return q;
-}
+using test::sci;
+using test::panda;
+using test::panda_home;
 
 Transform tcp_pose(const Eigen::VectorXd& q) {
   const Model& m = panda();
