@@ -16,25 +16,14 @@
 namespace rodyn {
 namespace {
 
-// Achieved value for RecordProperty, in scientific notation.
-std::string sci(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.2e", x);
-  return buf;
-}
+using test::sci;
 
 using test::rel_err;
-
-const Model& shared(const std::string& stem) {
-  for (const auto& nm : test::shared_models())
-    if (nm.name == stem || nm.name == stem + "(ff)") return nm.model;
-  throw std::runtime_error("no shared model " + stem);
-}
 
 TEST(CentroidalMomentumMatrix, MatchesPinocchioAgAndCom) {
   double worst = 0.0;
   for (const std::string& stem : test::reference_stems()) {
-    const Model& m = shared(stem);
+    const Model& m = test::shared_model(stem);
     Data d(m);
     const test::RefModel ref = test::load_reference(stem, m);
     for (const test::RefSample& s : ref.samples) {
@@ -160,7 +149,7 @@ TEST(Centroidal, DoesNotAllocate) {
 
 TEST(Centroidal, SecondCallIsBitIdentical) {
   std::mt19937_64 rng(35);
-  const Model& m = shared("talos_reduced");
+  const Model& m = test::shared_model("talos_reduced");
   Data d(m);
   const test::State x = test::random_state(m, rng);
   const Matrix6X A = centroidal_momentum_matrix(m, d, x.q);
@@ -168,7 +157,7 @@ TEST(Centroidal, SecondCallIsBitIdentical) {
 }
 
 TEST(Centroidal, RejectsBadInput) {
-  const Model& m = shared("solo12");
+  const Model& m = test::shared_model("solo12");
   Data d(m);
   EXPECT_THROW(centroidal_momentum_matrix(m, d, Eigen::VectorXd::Zero(m.nq - 1)), SizeError);
   Eigen::VectorXd q = neutral(m);

@@ -22,18 +22,7 @@
 namespace rodyn {
 namespace {
 
-// Achieved value for RecordProperty, in scientific notation.
-std::string sci(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.2e", x);
-  return buf;
-}
-
-const Model& shared(const std::string& stem) {
-  for (const auto& nm : test::shared_models())
-    if (nm.name == stem || nm.name == stem + "(ff)") return nm.model;
-  throw std::runtime_error("no shared model " + stem);
-}
+using test::sci;
 
 TEST(KineticEnergy, EqualsHalfUTransposeMU) {
   std::mt19937_64 rng(21);
@@ -52,7 +41,7 @@ TEST(KineticEnergy, EqualsHalfUTransposeMU) {
 
 TEST(Energy, MatchesPinocchioReference) {
   for (const std::string& stem : test::reference_stems()) {
-    const Model& m = shared(stem);
+    const Model& m = test::shared_model(stem);
     Data d(m);
     const test::RefModel ref = test::load_reference(stem, m);
     ASSERT_FALSE(ref.samples.empty());
@@ -142,7 +131,7 @@ double energy_drift(const Model& m, const Eigen::VectorXd& q0, const Eigen::Vect
 }
 
 TEST(Energy, DoublePendulumConservesTPlusU) {
-  const Model& m = shared("double_pendulum");
+  const Model& m = test::shared_model("double_pendulum");
   Eigen::VectorXd q(2), u(2);
   q << 1.2, -0.7;
   u << 0.5, 2.0;
@@ -155,7 +144,7 @@ TEST(Energy, DoublePendulumConservesTPlusU) {
 }
 
 TEST(Energy, FloatingRobotInFreeFallConservesTPlusU) {
-  const Model& m = shared("solo12");
+  const Model& m = test::shared_model("solo12");
   std::mt19937_64 rng(23);
   const test::State x = test::random_state(m, rng);
   Eigen::VectorXd q_end;
@@ -170,7 +159,7 @@ TEST(Energy, FloatingRobotInFreeFallConservesTPlusU) {
 }
 
 TEST(PotentialEnergy, IsZeroForCentresOfMassAtHeightZeroAndLinearInHeight) {
-  const Model& m = shared("solo12");
+  const Model& m = test::shared_model("solo12");
   Data d(m);
   Eigen::VectorXd q = neutral(m);
   const double U0 = potential_energy(m, d, q);
@@ -196,7 +185,7 @@ TEST(Energy, DoesNotAllocate) {
 }
 
 TEST(Energy, RejectsBadInput) {
-  const Model& m = shared("panda");
+  const Model& m = test::shared_model("panda");
   Data d(m);
   EXPECT_THROW(kinetic_energy(m, d, Eigen::VectorXd::Zero(m.nq + 1), Eigen::VectorXd::Zero(m.nv)), SizeError);
   Eigen::VectorXd q = neutral(m);

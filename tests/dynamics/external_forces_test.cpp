@@ -16,20 +16,9 @@
 namespace rodyn {
 namespace {
 
-// Achieved value for RecordProperty, in scientific notation.
-std::string sci(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.2e", x);
-  return buf;
-}
+using test::sci;
 
 using test::rel_err;
-
-const Model& shared(const std::string& stem) {
-  for (const auto& nm : test::shared_models())
-    if (nm.name == stem || nm.name == stem + "(ff)") return nm.model;
-  throw std::runtime_error("no shared model " + stem);
-}
 
 Vector3 random_vector(std::mt19937_64& rng, double scale = 1.0) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -97,7 +86,7 @@ TEST(GeneralizedForce, EqualsPointJacobianTransposeAndRneaWithExternalWrenches) 
 TEST(ActuatorGeneralizedForce, RevoluteActuatorTorqueIsAxisComponent) {
   std::mt19937_64 rng(63);
   for (const char* stem : {"panda", "ur5_robot", "solo12"}) {
-    const Model& m = shared(stem);
+    const Model& m = test::shared_model(stem);
     Data d(m);
     const test::State x = test::random_state(m, rng);
     compute_joint_jacobians(m, d, x.q);
@@ -141,7 +130,7 @@ TEST(ActuatorGeneralizedForce, InternalForcePairHasNoBaseComponentAndConsistentP
 }
 
 TEST(GeneralizedForce, AtFrameUsesTheFramesPlacement) {
-  const Model& m = shared("panda");
+  const Model& m = test::shared_model("panda");
   Data d(m);
   std::mt19937_64 rng(65);
   const test::State x = test::random_state(m, rng);
@@ -170,7 +159,7 @@ TEST(GeneralizedForce, DoesNotAllocateAndNeedsJacobians) {
 }
 
 TEST(GeneralizedForce, RejectsBadInput) {
-  const Model& m = shared("panda");
+  const Model& m = test::shared_model("panda");
   Data d(m);
   compute_joint_jacobians(m, d, neutral(m));
   Eigen::VectorXd tau(m.nv), bad(m.nv + 1);

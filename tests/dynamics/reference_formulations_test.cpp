@@ -22,20 +22,9 @@
 namespace rodyn {
 namespace {
 
-// Achieved value for RecordProperty, in scientific notation.
-std::string sci(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.2e", x);
-  return buf;
-}
+using test::sci;
 
 using test::rel_err;
-
-const Model& shared(const std::string& stem) {
-  for (const auto& nm : test::shared_models())
-    if (nm.name == stem || nm.name == stem + "(ff)") return nm.model;
-  throw std::runtime_error("no shared model " + stem);
-}
 
 TEST(Dual, DifferentiatesElementaryFunctionsExactly) {
   using D = Dual<double>;
@@ -81,7 +70,7 @@ TEST(ProjectedNewtonEuler, AgreesWithCrbaAndNonlinearEffects) {
 
 TEST(ProjectedNewtonEuler, MatchesPinocchioReference) {
   for (const std::string& stem : test::reference_stems()) {
-    const Model& m = shared(stem);
+    const Model& m = test::shared_model(stem);
     Data d(m);
     const test::RefModel ref = test::load_reference(stem, m);
     for (const test::RefSample& s : ref.samples) {
@@ -130,7 +119,7 @@ TEST(Lagrange, AgreesWithCrbaNonlinearEffectsAndGravity) {
 
 TEST(Lagrange, MatchesPinocchioReferenceOnFixedBaseModels) {
   for (const char* stem : {"double_pendulum", "panda", "ur5_robot"}) {
-    const Model& m = shared(stem);
+    const Model& m = test::shared_model(stem);
     const test::RefModel ref = test::load_reference(stem, m);
     for (const test::RefSample& s : ref.samples) {
       const LagrangeTerms L = lagrange(m, s.q, s.u);
@@ -178,7 +167,7 @@ TEST(Lagrange, ChristoffelCoriolisEqualsCoriolisMatrix) {
 // not the oracle: the tolerance is the finite differences').
 TEST(Lagrange, MassMatrixDerivativeMatchesFiniteDifferencesOfCrba) {
   std::mt19937_64 rng(54);
-  const Model& m = shared("panda");
+  const Model& m = test::shared_model("panda");
   Data d(m);
   const test::State x = test::random_state(m, rng);
   const LagrangeTerms L = lagrange(m, x.q, x.u);
@@ -193,9 +182,9 @@ TEST(Lagrange, MassMatrixDerivativeMatchesFiniteDifferencesOfCrba) {
 }
 
 TEST(Lagrange, RejectsFloatingBase) {
-  const Model& m = shared("solo12");
+  const Model& m = test::shared_model("solo12");
   EXPECT_THROW(lagrange(m, neutral(m), Eigen::VectorXd::Zero(m.nv)), ModelError);
-  const Model& p = shared("panda");
+  const Model& p = test::shared_model("panda");
   EXPECT_THROW(lagrange(p, Eigen::VectorXd::Zero(p.nq + 1), Eigen::VectorXd::Zero(p.nv)), SizeError);
 }
 

@@ -18,20 +18,9 @@
 namespace rodyn {
 namespace {
 
-// Achieved value for RecordProperty, in scientific notation.
-std::string sci(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.2e", x);
-  return buf;
-}
+using test::sci;
 
 using test::rel_err;
-
-const Model& shared(const std::string& stem) {
-  for (const auto& nm : test::shared_models())
-    if (nm.name == stem || nm.name == stem + "(ff)") return nm.model;
-  throw std::runtime_error("no shared model " + stem);
-}
 
 TEST(JointTorqueRegressor, TimesParametersEqualsRnea) {
   std::mt19937_64 rng(41);
@@ -56,7 +45,7 @@ TEST(JointTorqueRegressor, TimesParametersEqualsRnea) {
 
 TEST(JointTorqueRegressor, TimesParametersEqualsPinocchioRnea) {
   for (const std::string& stem : test::reference_stems()) {
-    const Model& m = shared(stem);
+    const Model& m = test::shared_model(stem);
     Data d(m);
     const Eigen::VectorXd theta = inertial_parameters(m);
     const test::RefModel ref = test::load_reference(stem, m);
@@ -71,7 +60,7 @@ TEST(JointTorqueRegressor, TimesParametersEqualsPinocchioRnea) {
 // parameters changes τ exactly by the block's contribution (linearity in θ).
 TEST(JointTorqueRegressor, IsLinearInEachBodysParameters) {
   std::mt19937_64 rng(42);
-  const Model& m0 = shared("ur5_robot");
+  const Model& m0 = test::shared_model("ur5_robot");
   Model m = m0;
   Data d(m);
   const test::State x = test::random_state(m, rng);
@@ -99,7 +88,7 @@ TEST(JointTorqueRegressor, DoesNotAllocateIntoAPreallocatedMatrix) {
 }
 
 TEST(JointTorqueRegressor, RejectsWrongOutputSize) {
-  const Model& m = shared("panda");
+  const Model& m = test::shared_model("panda");
   Data d(m);
   const Eigen::VectorXd q = neutral(m), z = Eigen::VectorXd::Zero(m.nv);
   Eigen::MatrixXd Y(m.nv, 3);
@@ -108,7 +97,6 @@ TEST(JointTorqueRegressor, RejectsWrongOutputSize) {
 }
 
 // ---- identification (identification.hpp) --------------------------------------------
-
 
 struct Samples {
   std::vector<Eigen::MatrixXd> Y;
@@ -133,7 +121,7 @@ class Identification : public ::testing::TestWithParam<const char*> {};
 // Noise-free data: the base parameters are recovered (θ_B = K θ_true) and predict held-out
 // torques to round-off; the rank is the numerical rank of the stacked regressor (SVD).
 TEST_P(Identification, RecoversBaseParametersFromNoiseFreeData) {
-  const Model& m = shared(GetParam());
+  const Model& m = test::shared_model(GetParam());
   std::mt19937_64 rng(81);
   const Samples train = simulate(m, 60, rng), test_set = simulate(m, 20, rng);
   const IdentificationResult r = identify_base_parameters(train.Y, train.tau);
@@ -163,7 +151,7 @@ TEST_P(Identification, RecoversBaseParametersFromNoiseFreeData) {
 // Gaussian torque noise σ: the held-out prediction error is of the order of σ and the
 // residual rms estimates σ.
 TEST_P(Identification, SmallNoiseGivesSmallError) {
-  const Model& m = shared(GetParam());
+  const Model& m = test::shared_model(GetParam());
   std::mt19937_64 rng(82);
   Samples train = simulate(m, 200, rng);
   const Samples test_set = simulate(m, 20, rng);

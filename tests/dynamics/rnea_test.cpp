@@ -17,12 +17,7 @@
 namespace rodyn {
 namespace {
 
-// Achieved error in scientific notation, for the test report.
-std::string sci(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.2e", x);
-  return buf;
-}
+using test::sci;
 
 using test::rel_err;
 

@@ -14,20 +14,9 @@
 namespace rodyn {
 namespace {
 
-// Achieved value for RecordProperty, in scientific notation.
-std::string sci(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.2e", x);
-  return buf;
-}
+using test::sci;
 
 using test::rel_err;
-
-const Model& shared(const std::string& stem) {
-  for (const auto& nm : test::shared_models())
-    if (nm.name == stem || nm.name == stem + "(ff)") return nm.model;
-  throw std::runtime_error("no shared model " + stem);
-}
 
 Vector3 random_vector(std::mt19937_64& rng, double scale) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -74,7 +63,7 @@ TEST(SpringGeneralizedForce, IsMinusGradientOfSpringEnergy) {
 }
 
 TEST(SpringPotentialEnergy, ClosedFormForAJointSpringAndAddsToGravity) {
-  const Model& m = shared("panda");
+  const Model& m = test::shared_model("panda");
   Data d(m);
   Eigen::VectorXd q = neutral(m);
   q[2] = 0.8;
@@ -87,7 +76,7 @@ TEST(SpringPotentialEnergy, ClosedFormForAJointSpringAndAddsToGravity) {
 }
 
 TEST(SpringGeneralizedForce, CoincidentPointsWithPositiveRestLengthThrow) {
-  const Model& m = shared("panda");
+  const Model& m = test::shared_model("panda");
   Data d(m);
   const Eigen::VectorXd q = neutral(m);
   forward_kinematics(m, d, q);
@@ -102,7 +91,7 @@ TEST(SpringGeneralizedForce, CoincidentPointsWithPositiveRestLengthThrow) {
 }
 
 TEST(Springs, RejectBadDescriptions) {
-  const Model& m = shared("solo12");
+  const Model& m = test::shared_model("solo12");
   Data d(m);
   const Eigen::VectorXd q = neutral(m);
   EXPECT_THROW(spring_potential_energy(m, d, q, {Spring::on_joint(1, 1.0, 0.0)}), ModelError);  // free-flyer

@@ -16,12 +16,7 @@
 namespace rodyn {
 namespace {
 
-// Achieved error for the test report (RecordProperty), in scientific notation.
-std::string sci(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3e", x);
-  return buf;
-}
+using test::sci;
 
 using test::rel_err;
 constexpr double kPi = 3.14159265358979323846;

@@ -24,14 +24,14 @@ KdlModel make_kdl(const Model& model, const std::string& urdf_xml, const std::st
                   const std::string& tip_link) {
   KdlModel k;
   // kdl_parser drops (and warns about) the inertia of the URDF root link: give it a massless
-  // dummy parent. For a fixed base the root link is welded to the world, so nothing is lost.
+  // massless anchor parent. For a fixed base the root link is welded to the world, so nothing is lost.
   std::string xml = urdf_xml;
   const std::string urdf_root = model.floating_base ? model.body_name[1] : model.body_name[0];
   const std::size_t robot = xml.find("<robot");
   if (robot == std::string::npos) throw std::runtime_error("no <robot> element");
   xml.insert(xml.find('>', robot) + 1,
-             "\n  <link name=\"kdl_dummy_root\"/>\n  <joint name=\"kdl_dummy_root_joint\" "
-             "type=\"fixed\"><parent link=\"kdl_dummy_root\"/><child link=\"" + urdf_root +
+             "\n  <link name=\"kdl_root_anchor\"/>\n  <joint name=\"kdl_root_anchor_joint\" "
+             "type=\"fixed\"><parent link=\"kdl_root_anchor\"/><child link=\"" + urdf_root +
              "\"/></joint>\n");
   if (!kdl_parser::treeFromString(xml, k.tree))
     throw std::runtime_error("kdl_parser failed on " + model.name);

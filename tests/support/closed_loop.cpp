@@ -9,12 +9,6 @@
 namespace rodyn {
 namespace test {
 
-std::string sci(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3e", v);
-  return buf;
-}
-
 const Model& panda() {
   static const Model m = load_urdf(shared_model_path("panda"), RootJoint::Fixed);
   return m;

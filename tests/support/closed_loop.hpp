@@ -11,9 +11,6 @@
 namespace rodyn {
 namespace test {
 
-/// "%.3e" of v, for RecordProperty.
-std::string sci(double v);
-
 /// The shared panda URDF, fixed base (loaded once).
 const Model& panda();
 /// A comfortable panda posture (9 coordinates, fingers open 2 cm).

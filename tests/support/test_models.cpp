@@ -1,6 +1,8 @@
 #include "support/test_models.hpp"
 
 #include <Eigen/Geometry>
+#include <cstdio>
+#include <stdexcept>
 
 #include "rodyn/math/quaternion.hpp"
 #include "rodyn/model/builder.hpp"
@@ -91,6 +93,18 @@ const std::vector<NamedModel>& test_models() {
     return out;
   }();
   return models;
+}
+
+const Model& shared_model(const std::string& stem) {
+  for (const auto& nm : shared_models())
+    if (nm.name == stem || nm.name == stem + "(ff)") return nm.model;
+  throw std::runtime_error("no shared model " + stem);
+}
+
+std::string sci(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.2e", x);
+  return buf;
 }
 
 State random_state(const Model& model, std::mt19937_64& rng) {

@@ -36,6 +36,12 @@ struct State {
 };
 State random_state(const Model& model, std::mt19937_64& rng);
 
+/// A shared model by stem ("panda", "solo12"; floating ones are loaded with a free-flyer).
+const Model& shared_model(const std::string& stem);
+
+/// "%.2e" of x: achieved errors recorded with RecordProperty (never printed).
+std::string sci(double x);
+
 /// Max |a − b| / max(1, max|b|): the relative error measure used throughout.
 double rel_err(const Eigen::Ref<const Eigen::MatrixXd>& a, const Eigen::Ref<const Eigen::MatrixXd>& b);
 
