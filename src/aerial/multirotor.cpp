@@ -43,6 +43,8 @@ void check_multirotor(const Multirotor& v) {
       throw DomainError(who + "rotor_position[" + std::to_string(i) + "] not finite");
     if (v.spin[i] != 1 && v.spin[i] != -1)
       throw DomainError(who + "spin[" + std::to_string(i) + "] must be +1 or -1");
+    if (!(v.efficiency[i] >= 0.0 && v.efficiency[i] <= 1.0))
+      throw DomainError(who + "efficiency[" + std::to_string(i) + "] must be in [0, 1]");
   }
 }
 

@@ -56,6 +56,13 @@ int run(int argc, char** argv) {
   c_ik->add_option("--restarts", ik.restarts, "Random restarts of the numerical solver (default 10)");
   c_ik->add_flag("--numerical", ik.numerical, "Use the numerical solver even if a closed form exists");
 
+  PropOptions prop;
+  CLI::App* c_prop = app.add_subcommand("prop", "Propeller BEMT coefficients (thrust, torque, power, FM) vs speed");
+  c_prop->add_option("propeller", prop.propeller, "Propeller description (YAML, see docs/aerial.md)")->required();
+  c_prop->add_option("--rpm", prop.rpm, "Rotor speeds in rev/min (comma-separated)")->required()->delimiter(',');
+  c_prop->add_option("--airspeed", prop.airspeed, "Axial speeds in m/s (comma-separated; default 0)")->delimiter(',');
+  c_prop->add_flag("--json", prop.json, "Machine-readable output");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -67,6 +74,7 @@ int run(int argc, char** argv) {
     if (*c_sim) return sim_command(sim);
     if (*c_demo) return demo_command(demo);
     if (*c_ik) return ik_command(ik);
+    if (*c_prop) return prop_command(prop);
   } catch (const Error& e) {
     std::cerr << "rodyn: error: " << e.what() << "\n";
     return 1;

@@ -34,6 +34,8 @@ struct SimOptions {
 /// Runs a scenario: log.csv, summary.json, plots/*.svg; prints the summary table.
 /// Returns 0 when the run completed, 1 when it stopped early (the outputs are kept).
 int sim_command(const SimOptions& opt);
+/// The aerial branch of sim_command (a scenario with a `vehicle` key; src/cli/flight.cpp).
+int flight_command(const SimOptions& opt);
 
 struct DemoOptions {
   std::string out = "rodyn-demo-out";  ///< output folder (one sub-folder per scenario)
@@ -42,7 +44,8 @@ struct DemoOptions {
   bool no_plots = false;
 };
 /// Runs the default scenarios (double pendulum, panda PD+g / computed torque / OSC circle /
-/// hybrid, UR5 QP) and prints one summary table. Returns 0 when all completed.
+/// hybrid, UR5 QP, quadrotor figure-eight, hexacopter rotor failure; a fixed-wing run once
+/// added) and prints one summary table. Returns 0 when all completed.
 int demo_command(const DemoOptions& opt);
 
 struct IkOptions {
@@ -59,6 +62,16 @@ struct IkOptions {
 /// Solves IK for one frame target (analytic for UR arms, numerical otherwise; see src/cli/ik.cpp).
 /// Returns 0 when solved, 3 when no solution was found.
 int ik_command(const IkOptions& opt);
+
+struct PropOptions {
+  std::string propeller;           ///< propeller description YAML (aerial/propeller_description.hpp)
+  std::vector<double> rpm;         ///< rotor speeds, rev/min
+  std::vector<double> airspeed;    ///< axial speeds, m/s (default 0: hover)
+  bool json = false;
+};
+/// BEMT coefficients of a propeller at each (rpm, airspeed) with momentum theory alongside.
+/// Returns 0, or 3 when an annulus did not converge (reported in the table).
+int prop_command(const PropOptions& opt);
 
 }  // namespace cli
 }  // namespace rodyn

@@ -37,6 +37,8 @@ const DemoScenario kScenarios[] = {
     {"panda_osc_circle.yaml", 2.0},
     {"panda_hybrid_table.yaml", 2.0},
     {"ur5_qp_torque_limits.yaml", 1.0},
+    {"quadrotor_figure8.yaml", 4.0},
+    {"hexa_motor_failure.yaml", 4.0},
 };
 
 bool has_scenarios(const fs::path& dir) {
@@ -153,13 +155,20 @@ int demo_command(const DemoOptions& opt) {
         if (e.value("name", "") == "error_force")
           row.note = "force error RMS " + num(e.value("rms", 0.0)) + " N";
     }
-    row.max_tau = num(j.value("max_abs_tau", 0.0), "%.4g");
+    row.max_tau = j.contains("max_actuator")  // aerial: the largest rotor speed / control
+                      ? num(j.value("max_actuator", 0.0), "%.4g") + " (act)"
+                      : num(j.value("max_abs_tau", 0.0), "%.4g");
     row.sat = num(j.value("saturation_time_s", 0.0), "%.3g");
     if (j.contains("controller_limit_time_s"))  // limits enforced inside the QP
       row.sat += " (QP " + num(j["controller_limit_time_s"].get<double>(), "%.3g") + ")";
-    const auto& en = j["energy"];
-    row.drift = en.value("passive", false) ? num(en.value("relative_drift", 0.0)) + " rel"
-                                           : num(en.value("max_gain_J", 0.0)) + " J gain";
+    if (j.contains("energy")) {
+      const auto& en = j["energy"];
+      row.drift = en.value("passive", false) ? num(en.value("relative_drift", 0.0)) + " rel"
+                                             : num(en.value("max_gain_J", 0.0)) + " J gain";
+    } else {
+      row.drift = "-";
+    }
+    if (j.contains("vehicle")) row.controller += " (" + j["vehicle"].value("name", "") + ")";
     row.rtf = num(j.value("real_time_factor", 0.0));
     if (rc != 0) row.note = j.value("message", "");
     rows.push_back(row);
@@ -195,7 +204,7 @@ int demo_command(const DemoOptions& opt) {
   for (const auto& r : cells) line(r);
   std::printf("\nRMS/max err: tracking error after the controller's settle_time (m, rad or N, "
               "see the name); energy: relative drift of passive runs, else max E - E0 - W_act; "
-              "RTF: real-time factor.\n");
+              "RTF: real-time factor; (act): max rotor speed [rad/s] of an aerial run.\n");
   for (const Row& r : rows)
     if (!r.note.empty()) std::printf("  %s: %s\n", r.scenario.c_str(), r.note.c_str());
   std::printf("logs, summaries and plots: %s/<scenario>/\n", out.string().c_str());

@@ -14,6 +14,8 @@
 
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
+#include "cli/sim_output.hpp"
+#include "rodyn/aerial/flight_scenario.hpp"
 #include "rodyn/core/error.hpp"
 #include "rodyn/sim/logger.hpp"
 #include "rodyn/sim/scenario.hpp"
@@ -26,113 +28,23 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// A progress bar on stdout, redrawn at most every 100 ms (only when stdout is a terminal).
-class ProgressBar {
- public:
-  explicit ProgressBar(bool enabled) : enabled_(enabled) {}
-  void update(double t, double duration) {
-    if (!enabled_) return;
-    const auto now = std::chrono::steady_clock::now();
-    if (t < duration && std::chrono::duration<double>(now - last_).count() < 0.1) return;
-    last_ = now;
-    const double f = duration > 0.0 ? std::min(1.0, t / duration) : 1.0;
-    const int width = 40, filled = static_cast<int>(f * width);
-    std::printf("\r[%s%s] %3d%%  t = %.3f s", std::string(filled, '#').c_str(),
-                std::string(width - filled, ' ').c_str(), static_cast<int>(100.0 * f), t);
-    std::fflush(stdout);
-    drawn_ = true;
-  }
-  void finish() {
-    if (drawn_) std::printf("\n");
-  }
-
- private:
-  bool enabled_;
-  bool drawn_ = false;
-  std::chrono::steady_clock::time_point last_{};
-};
-
-std::string quote(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("''") : std::string(1, c);
-  return out + "'";
-}
-
-// Reads the header of the CSV log.
-std::vector<std::string> csv_header(const std::string& path) {
-  std::ifstream in(path);
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> cols;
-  std::stringstream ss(line);
-  for (std::string c; std::getline(ss, c, ',');) cols.push_back(c);
-  return cols;
-}
-
-struct PlotGroup {
-  std::string file, ylabel;
-  std::vector<int> columns;  // 0-based
-};
-
-// Plots of q, u, τ, contact forces, tracking errors and energy (one SVG each) through one
-// gnuplot script (kept next to the plots so that they can be re-made or restyled).
-// Returns the SVG files made; `note` says why none were made.
-std::vector<std::string> make_plots(const std::string& log_path, const fs::path& dir,
-                                    std::string& note) {
-  std::vector<std::string> made;
-  if (std::system("command -v gnuplot > /dev/null 2>&1") != 0) {
-    note = "gnuplot not found: plots skipped (install gnuplot-nox)";
-    return made;
-  }
-  const std::vector<std::string> cols = csv_header(log_path);
-  std::vector<PlotGroup> groups{{"q.svg", "q [rad or m]", {}},
-                                {"u.svg", "u [rad/s or m/s]", {}},
-                                {"tau.svg", "tau [N m or N]", {}},
-                                {"contact_force.svg", "contact force [N]", {}},
-                                {"error.svg", "controller error", {}},
-                                {"energy.svg", "energy, work [J]", {}}};
-  for (std::size_t i = 1; i < cols.size(); ++i) {
-    const std::string& c = cols[i];
-    auto starts = [&](const char* p) { return c.rfind(p, 0) == 0; };
-    if (starts("q:")) groups[0].columns.push_back(static_cast<int>(i));
-    else if (starts("u:")) groups[1].columns.push_back(static_cast<int>(i));
-    else if (starts("tau:")) groups[2].columns.push_back(static_cast<int>(i));
-    else if (starts("F:")) groups[3].columns.push_back(static_cast<int>(i));
-    else if (starts("ctrl:error")) groups[4].columns.push_back(static_cast<int>(i));
-    else if (c == "energy" || c == "work") groups[5].columns.push_back(static_cast<int>(i));
-  }
-  fs::create_directories(dir);
-  const fs::path script = dir / "plots.gp";
-  std::ofstream gp(script);
-  gp << "# made by `rodyn sim`; re-run with: gnuplot " << script.string() << "\n"
-     << "set datafile separator ','\nset termoption noenhanced\nset grid\n"
-     << "set key outside right\nset xlabel 't [s]'\n";
-  for (const PlotGroup& g : groups) {
-    if (g.columns.empty()) continue;
-    const fs::path out = dir / g.file;
-    gp << "set terminal svg size 960,540 dynamic background rgb 'white'\n"
-       << "set output " << quote(out.string()) << "\nset ylabel " << quote(g.ylabel) << "\nplot ";
-    for (std::size_t k = 0; k < g.columns.size(); ++k) {
-      if (k > 0) gp << ", \\\n     ";
-      gp << quote(log_path) << " using 1:" << g.columns[k] + 1 << " skip 1 with lines title "
-         << quote(cols[g.columns[k]]);
-    }
-    gp << "\nunset output\n";
-    made.push_back(out.string());
-  }
-  gp.close();
-  const std::string cmd = "gnuplot " + quote(script.string()) + " > " +
-                          quote((dir / "gnuplot.log").string()) + " 2>&1";
-  if (std::system(cmd.c_str()) != 0) {
-    note = "gnuplot failed (see " + (dir / "gnuplot.log").string() + ")";
-    made.clear();
-  }
-  return made;
-}
+const std::vector<PlotSpec> kRobotPlots{{"q.svg", "q [rad or m]", {"q:"}},
+                                        {"u.svg", "u [rad/s or m/s]", {"u:"}},
+                                        {"tau.svg", "tau [N m or N]", {"tau:"}},
+                                        {"contact_force.svg", "contact force [N]", {"F:"}},
+                                        {"error.svg", "controller error", {"ctrl:error"}},
+                                        {"energy.svg", "energy, work [J]", {"energy", "work"}}};
 
 }  // namespace
 
 int sim_command(const SimOptions& opt) {
+  bool flight = false;
+  try {
+    flight = is_flight_scenario(load_yaml(opt.scenario));
+  } catch (const ParseError&) {
+    // unreadable or malformed: load_scenario reports it in its own terms
+  }
+  if (flight) return flight_command(opt);
   Scenario sc = load_scenario(opt.scenario);
   if (opt.duration > 0.0) {
     if (!(opt.duration >= sc.options.dt))
@@ -174,7 +86,7 @@ int sim_command(const SimOptions& opt) {
   std::string plot_note;
   if (opt.no_plots || !sc.outputs.plots) plot_note = "plots disabled";
   else if (!sc.outputs.log) plot_note = "no log (outputs.log: false): no plots";
-  else plots = make_plots(log_path, fs::absolute(out_dir / "plots"), plot_note);
+  else plots = make_plots(log_path, fs::absolute(out_dir / "plots"), kRobotPlots, plot_note);
 
   // summary
   const double E0 = r.energy_initial;

@@ -112,6 +112,35 @@ TEST(Allocation, SaturationReducesYawFirstThenScalesRollPitchKeepingThrust) {
   EXPECT_NEAR(c.wrench[0], v.n * v.k_thrust * v.omega_max * v.omega_max, 1e-6);
 }
 
+// Firefly (hexa, alternating spins) without rotor 0: the pseudo-inverse of the remaining five
+// asks rotor 3 (opposite) for a negative ω²; the cascaded inverse fixes it at its bound and
+// redistributes, so hover is exact, and tilt requests stay exact in (T, M_x, M_y) with yaw freed.
+TEST(Allocation, LostHexaRotorIsRedistributedKeepingThrustAndTiltExact) {
+  Multirotor v = multirotor_preset("firefly");
+  v.efficiency[0] = 0.0;
+  const double T = v.mass * 9.81;
+  const Allocation h = allocate(v, Vector4(T, 0, 0, 0));
+  EXPECT_FALSE(h.saturated);
+  EXPECT_EQ(h.omega[0], 0.0);
+  EXPECT_LT(h.omega[3], 1e-3 * h.omega[1]);
+  EXPECT_LT((h.wrench - Vector4(T, 0, 0, 0)).norm(), 1e-9 * T);
+  for (const Vector3& m : {Vector3(0.05, 0.0, 0.0), Vector3(0.0, -0.08, 0.0), Vector3(-0.03, 0.04, 0.0)}) {
+    const Allocation a = allocate(v, Vector4(T, m.x(), m.y(), 0.0));
+    EXPECT_NEAR(a.wrench[0], T, 1e-9 * T);
+    EXPECT_NEAR(a.wrench[1], m.x(), 1e-9);
+    EXPECT_NEAR(a.wrench[2], m.y(), 1e-9);
+    EXPECT_EQ(a.roll_pitch_scale, 1.0);
+    for (int i = 0; i < v.n; ++i) EXPECT_LE(a.omega[i], v.omega_max * (1 + 1e-12));
+  }
+  // Healthy efficiencies scale the wrench matrix: η = 0.5 halves that rotor's column.
+  Multirotor w = multirotor_preset("firefly");
+  const WrenchMatrix A1 = wrench_matrix(w);
+  w.efficiency[2] = 0.5;
+  EXPECT_LT((wrench_matrix(w).col(2) - 0.5 * A1.col(2)).norm(), 1e-20);
+  w.efficiency[2] = 1.5;
+  EXPECT_THROW(check_multirotor(w), DomainError);
+}
+
 TEST(Allocation, AllocateDoesNotAllocate) {
   const Multirotor v = layout(RotorLayout::Octo);
   Allocation a;

@@ -135,13 +135,63 @@ TEST(DemoCli, QuickDemoRunsEveryScenarioAndPrintsTheTable) {
   const CliResult r = run_cli({"demo", "--quick", "--out", out.string(), "--scenarios", kExamples});
   EXPECT_EQ(r.rc, 0) << r.out << r.err;
   for (const char* s : {"double_pendulum_swing", "panda_osc_circle", "panda_hybrid_table",
-                        "ur5_qp_torque_limits", "panda_pd_gravity", "panda_computed_torque"}) {
+                        "ur5_qp_torque_limits", "panda_pd_gravity", "panda_computed_torque",
+                        "quadrotor_figure8", "hexa_motor_failure"}) {
     EXPECT_NE(r.out.find(s), std::string::npos) << s;
     EXPECT_TRUE(fs::exists(out / s / "summary.json")) << s;
   }
   for (const char* h : {"scenario", "controller", "status", "steps", "RMS err", "max err",
                         "max|tau|", "sat [s]", "energy", "RTF"})
     EXPECT_NE(r.out.find(h), std::string::npos) << h;
+}
+
+TEST(SimCli, RunsAFlightScenarioWithLogSummaryAndTracking) {
+  const fs::path out = temp_dir("flight");
+  const CliResult r = run_cli({"sim", kExamples + "/quadrotor_hover.yaml", "--out", out.string(),
+                               "--no-plots", "--duration", "5"});
+  ASSERT_EQ(r.rc, 0) << r.out << r.err;
+  const nlohmann::json j = summary(out);
+  EXPECT_EQ(j["status"], "completed");
+  EXPECT_EQ(j["vehicle"]["type"], "multirotor");
+  EXPECT_EQ(j["steps"], 5000);
+  ASSERT_EQ(j["tracking_settled"][0]["name"], "error_position");
+  EXPECT_LT(j["tracking_settled"][0]["max_abs"].get<double>(), 1e-3);  // hover after the climb
+  std::ifstream log(out / "log.csv");
+  std::string header;
+  std::getline(log, header);
+  EXPECT_EQ(header.rfind("t,r:x,r:y,r:z,", 0), 0u) << header;
+  int lines = 0;
+  for (std::string l; std::getline(log, l);) ++lines;
+  EXPECT_EQ(lines, 5001);
+}
+
+TEST(SimCli, FlightScenarioErrorsNameTheField) {
+  const fs::path dir = temp_dir("flight_bad");
+  struct Case {
+    std::string yaml, expect;
+  };
+  const std::vector<Case> cases{
+      {"vehicle: {type: multirotor, preset: nosuch}\nreference: {type: hover, position: [0, 0, 1]}\nduration: 1\n",
+       "vehicle.preset"},
+      {"vehicle: {type: blimp}\nduration: 1\n", "vehicle.type"},
+      {"vehicle: {type: multirotor, preset: firefly}\nreference: {type: hover, position: [0, 0, 1]}\n"
+       "faults: [{t: 1, rotor: 6}]\nduration: 1\n",
+       "faults[0].rotor"},
+      {"vehicle: {type: multirotor, preset: hummingbird}\nreference: {type: circle}\nduration: 1\n",
+       "reference.type"},
+      {"vehicle: {type: multirotor, preset: hummingbird}\nreference: {type: hover, position: [0, 1]}\n"
+       "duration: 1\n",
+       "reference.position"},
+      {"vehicle: {type: multirotor, preset: hummingbird}\nreference: {type: hover, position: [0, 0, 1]}\n"
+       "controller: {type: position, k_p: [1, 2, 3], kp: 3}\nduration: 1\n",
+       "kp"}};
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const std::string f = write(dir, "bad" + std::to_string(i) + ".yaml", cases[i].yaml);
+    const CliResult r = run_cli({"sim", f, "--out", (dir / "out").string(), "--no-plots"});
+    EXPECT_EQ(r.rc, 1) << cases[i].yaml;
+    EXPECT_NE(r.err.find(cases[i].expect), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("bad" + std::to_string(i) + ".yaml"), std::string::npos) << r.err;
+  }
 }
 
 TEST(DemoCli, MissingScenarioFolderIsAnError) {

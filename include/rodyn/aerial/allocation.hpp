@@ -4,7 +4,8 @@
 /// B_x, B_y, B_z at the CoM), its pseudo-inverse, and prioritized saturation handling.
 /// Axes: body z up, x forward, y left (see multirotor.hpp). Rotor i at B_r_i = (x_i, y_i, z_i)
 /// with thrust (0, 0, bω²) gives the moment B_r_i × (0, 0, T_i) = (y_i T_i, −x_i T_i, 0), so
-///   A = [ b … ;  b y_i … ;  −b x_i … ;  s_i d … ]   (4×n),   w = A u,   u_i = ω_i²
+///   A = [ η_i b … ;  η_i b y_i … ;  −η_i b x_i … ;  s_i η_i d … ]   (4×n),   w = A u,   u_i = ω_i²
+/// with the rotor efficiencies η_i of multirotor.hpp (1 when healthy).
 /// Ref: [notes §6 Rotorcraft], [Mahony, Kumar, Corke 2012, (9)].
 
 #include "rodyn/aerial/multirotor.hpp"
@@ -17,7 +18,7 @@ using WrenchMatrix = Eigen::Matrix<double, 4, Eigen::Dynamic, 0, 4, kMaxRotors>;
 using AllocationMatrix = Eigen::Matrix<double, Eigen::Dynamic, 4, 0, kMaxRotors, 4>;
 
 /// The wrench matrix A of the vehicle, w = A u with u_i = ω_i²:
-///   A_0i = b,  A_1i = b y_i,  A_2i = −b x_i,  A_3i = s_i d
+///   A_0i = η_i b,  A_1i = η_i b y_i,  A_2i = −η_i b x_i,  A_3i = s_i η_i d
 /// Ref: this header. No heap allocation.
 WrenchMatrix wrench_matrix(const Multirotor& vehicle);
 
@@ -51,7 +52,8 @@ struct Allocation {
 ///      u = A⁺(T, 0, 0, 0) + β A⁺(0, M_x, M_y, 0) with the largest β ∈ [0, 1] (roll/pitch scaled
 ///      together, so the tilt direction is kept)
 ///   5. u clamped to the bounds (only rounding is removed for symmetric layouts); ω = √u
-/// Thrust has priority over roll/pitch, roll/pitch over yaw.
+/// Thrust has priority over roll/pitch, roll/pitch over yaw. Thrust bounds are Σ η_i b ω²;
+/// a lost rotor (η_i = 0) has no column in A and is commanded ω_i = 0.
 /// Ref: [Mahony, Kumar, Corke 2012], [Faessler et al. 2016 (priority on thrust and tilt)].
 /// No heap allocation.
 /// @throws DomainError if w_d is not finite or A is rank deficient.

@@ -45,6 +45,10 @@ struct Multirotor {
   double arm_length = 0.0;              ///< ℓ (m), informative (layout factories)
   std::array<Vector3, kMaxRotors> rotor_position{};  ///< B_r_i (m), body axes from the CoM
   std::array<int, kMaxRotors> spin{};               ///< s_i = ±1 (see header comment)
+  /// η_i ∈ [0, 1]: rotor i delivers η_i b ω_i² and η_i d ω_i² (1 healthy, 0 lost, between:
+  /// a damaged propeller or a weak motor). Set it on the simulated plant to inject a fault, and
+  /// on the controller's copy when the fault is known (fault-aware allocation).
+  std::array<double, kMaxRotors> efficiency{1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0};
   Vector3 gravity{0.0, 0.0, -9.81};                 ///< I_g (m/s²), world frame
 };
 
@@ -73,7 +77,7 @@ Multirotor multirotor_preset(const std::string& name);
 Multirotor multirotor_from_urdf(const std::string& path, const Multirotor& base);
 
 /// Validates a description (n, positive m, b, d ≥ 0, ω ranges, SPD Θ, s_i = ±1, finite values).
-///   ok ⇔ 1 ≤ n ≤ kMaxRotors ∧ m > 0 ∧ Θ ≻ 0 ∧ 0 ≤ ω_min < ω_max
+///   ok ⇔ 1 ≤ n ≤ kMaxRotors ∧ m > 0 ∧ Θ ≻ 0 ∧ 0 ≤ ω_min < ω_max ∧ η_i ∈ [0, 1]
 /// Ref: this header. No heap allocation unless throwing.
 /// @throws DomainError naming the offending field.
 void check_multirotor(const Multirotor& vehicle);

@@ -1,0 +1,208 @@
+#include "rodyn/aerial/flight_scenario.hpp"
+
+#include <cmath>
+#include <filesystem>
+
+#include "rodyn/core/error.hpp"
+#include "rodyn/math/euler.hpp"
+
+namespace rodyn {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string resolve(const std::string& base_dir, const std::string& p) {
+  const fs::path path(p);
+  if (path.is_absolute() || base_dir.empty()) return p;
+  return (fs::path(base_dir) / path).lexically_normal().string();
+}
+
+double positive(const ConfigNode& n, bool allow_zero) {
+  const double x = n.as_double();
+  if (!(allow_zero ? x >= 0.0 : x > 0.0))
+    n.fail(std::string("expected a ") + (allow_zero ? "non-negative" : "positive") +
+           " number, got " + n.as_string());
+  return x;
+}
+
+Vector3 vec3(const ConfigNode& n, const Vector3& fallback) {
+  return n.is_null() ? fallback : n.as_vector3();
+}
+
+void parse_multirotor_vehicle(const ConfigNode& v, const std::string& base_dir, FlightScenario& sc) {
+  v.check_keys({"type", "preset", "urdf", "motor_time_constant", "linear_drag", "omega_min",
+                "omega_max"});
+  const ConfigNode& p = v.at("preset");
+  try {
+    sc.multirotor = multirotor_preset(p.as_string());
+  } catch (const NameError& e) {
+    p.fail(e.what());
+  }
+  sc.vehicle_name = p.as_string();
+  if (v.has("urdf")) {
+    const ConfigNode& u = v.at("urdf");
+    const std::string path = resolve(base_dir, u.as_string());
+    try {
+      sc.multirotor = multirotor_from_urdf(path, sc.multirotor);
+    } catch (const Error& e) {
+      u.fail("cannot load '" + u.as_string() + "' (resolved to '" + path + "'): " + e.what());
+    }
+    sc.vehicle_name += " + " + u.as_string();
+  }
+  Multirotor& m = sc.multirotor;
+  if (v.has("motor_time_constant")) m.motor_time_constant = positive(v.at("motor_time_constant"), true);
+  if (v.has("linear_drag")) m.linear_drag = v.at("linear_drag").as_vector3().asDiagonal();
+  if (v.has("omega_min")) m.omega_min = positive(v.at("omega_min"), true);
+  if (v.has("omega_max")) m.omega_max = positive(v.at("omega_max"), false);
+  try {
+    check_multirotor(m);
+  } catch (const DomainError& e) {
+    v.fail(e.what());
+  }
+}
+
+FlightReference parse_reference(const ConfigNode& r) {
+  if (r.is_null()) r.fail("missing (required): the flight reference (type hover, waypoints or figure8)");
+  const std::string type = r.at("type").as_string();
+  try {
+    if (type == "hover") {
+      r.check_keys({"type", "position", "yaw"});
+      return FlightReference::hover(r.at("position").as_vector3(), r.get("yaw", 0.0));
+    }
+    if (type == "waypoints") {
+      r.check_keys({"type", "start", "yaw", "points"});
+      const ConfigNode& pts = r.at("points");
+      if (!pts.is_sequence() || pts.size() == 0) pts.fail("expected a list of {t, position, yaw}");
+      std::vector<Waypoint> wps;
+      for (std::size_t i = 0; i < pts.size(); ++i) {
+        const ConfigNode& w = pts.at(i);
+        w.check_keys({"t", "position", "yaw"});
+        wps.push_back({w.at("t").as_double(), w.at("position").as_vector3(), w.get("yaw", 0.0)});
+      }
+      return FlightReference::waypoints(r.at("start").as_vector3(), r.get("yaw", 0.0), wps);
+    }
+    if (type == "figure8") {
+      r.check_keys({"type", "center", "amplitude", "period", "yaw"});
+      return FlightReference::figure_eight(r.at("center").as_vector3(),
+                                           positive(r.at("amplitude"), true),
+                                           positive(r.at("period"), false), r.get("yaw", 0.0));
+    }
+  } catch (const DomainError& e) {
+    r.fail(e.what());
+  }
+  r.at("type").fail("unknown reference type '" + type + "' (known: hover, waypoints, figure8)");
+}
+
+void parse_multirotor_controller(const ConfigNode& c, FlightScenario& sc) {
+  if (c.is_null()) {
+    sc.controller_type = "position";
+    return;
+  }
+  c.check_keys({"type", "k_p", "k_d", "k_R", "k_w", "max_tilt", "settle_time"});
+  sc.controller_type = c.get("type", "position");
+  if (sc.controller_type != "position")
+    c.at("type").fail("unknown multirotor controller '" + sc.controller_type +
+                      "' (known: position — the cascaded position/attitude controller)");
+  PositionControlGains& g = sc.gains;
+  g.k_p = vec3(c["k_p"], g.k_p);
+  g.k_d = vec3(c["k_d"], g.k_d);
+  g.k_R = vec3(c["k_R"], g.k_R);
+  g.k_w = vec3(c["k_w"], g.k_w);
+  if (c.has("max_tilt")) g.max_tilt = positive(c.at("max_tilt"), false);
+  for (const char* k : {"k_p", "k_d", "k_R", "k_w"})
+    if (c.has(k) && !(c.at(k).as_vector3().minCoeff() >= 0.0))
+      c.at(k).fail("gains must be non-negative");
+  if (c.has("settle_time")) sc.options.settle_time = positive(c.at("settle_time"), true);
+}
+
+void parse_faults(const ConfigNode& f, FlightScenario& sc) {
+  if (f.is_null()) return;
+  if (!f.is_sequence()) f.fail("expected a list of {t, rotor, efficiency, known, detect_delay}");
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    const ConfigNode& e = f.at(i);
+    e.check_keys({"t", "rotor", "efficiency", "known", "detect_delay"});
+    RotorFault rf;
+    rf.t = positive(e.at("t"), true);
+    rf.rotor = e.at("rotor").as_int();
+    if (rf.rotor < 0 || rf.rotor >= sc.multirotor.n)
+      e.at("rotor").fail("rotor index " + std::to_string(rf.rotor) + " outside [0, " +
+                         std::to_string(sc.multirotor.n) + ")");
+    rf.efficiency = e.get("efficiency", 0.0);
+    if (!(rf.efficiency >= 0.0 && rf.efficiency <= 1.0))
+      e.at("efficiency").fail("expected a value in [0, 1]");
+    rf.known = e.get("known", true);
+    if (e.has("detect_delay")) rf.detect_delay = positive(e.at("detect_delay"), true);
+    sc.faults.push_back(rf);
+  }
+}
+
+void parse_multirotor_initial(const ConfigNode& i, FlightScenario& sc) {
+  if (i.is_null()) return;
+  i.check_keys({"position", "rpy", "velocity", "rates"});
+  sc.has_initial = true;
+  const FlatOutput r0 = sc.reference.at(0.0);
+  MultirotorState& x = sc.initial;
+  x = MultirotorState(sc.multirotor, hover_rotor_speed(sc.multirotor));
+  x.r = vec3(i["position"], r0.r);
+  const Vector3 rpy = vec3(i["rpy"], Vector3(0.0, 0.0, r0.yaw));
+  x.xi = Quaternion::from_rotation_matrix(
+      rotation_from_euler(EulerSequence::ZYX, Vector3(rpy[2], rpy[1], rpy[0])));
+  x.v = x.xi.conjugate().rotate(vec3(i["velocity"], r0.v));
+  x.w = vec3(i["rates"], Vector3::Zero());
+}
+
+}  // namespace
+
+bool is_flight_scenario(const ConfigNode& root) { return root.is_map() && root.has("vehicle"); }
+
+FlightScenario load_flight_scenario(const std::string& path) {
+  const ConfigNode root = load_yaml(path);
+  return parse_flight_scenario(root, path, fs::path(path).parent_path().string());
+}
+
+FlightScenario parse_flight_scenario(const ConfigNode& r, const std::string& source,
+                                     const std::string& base_dir) {
+  FlightScenario sc;
+  sc.source = source;
+  sc.root = r;
+  if (!is_flight_scenario(r)) r.fail("a flight scenario is a map with 'vehicle' and 'duration'");
+  r.check_keys({"name", "description", "vehicle", "initial", "controller", "reference", "faults",
+                "duration", "dt", "log_every", "outputs"});
+  sc.name = r.get("name", fs::path(source).stem().string());
+  const ConfigNode& v = r.at("vehicle");
+  const std::string type = v.at("type").as_string();
+  if (type == "multirotor") {
+    sc.kind = VehicleKind::Multirotor;
+    parse_multirotor_vehicle(v, base_dir, sc);
+    sc.reference = parse_reference(r["reference"]);
+    parse_multirotor_controller(r["controller"], sc);
+    parse_faults(r["faults"], sc);
+    parse_multirotor_initial(r["initial"], sc);
+  } else {
+    v.at("type").fail("unknown vehicle type '" + type + "' (known: multirotor)");
+  }
+  sc.options.duration = positive(r.at("duration"), true);
+  if (r.has("dt")) sc.options.dt = positive(r.at("dt"), false);
+  if (sc.options.duration > 0.0 && sc.options.dt > sc.options.duration)
+    r.at("dt").fail("dt is longer than the duration");
+  if (r.has("log_every")) {
+    sc.options.log_every = r.at("log_every").as_int();
+    if (sc.options.log_every < 1) r.at("log_every").fail("expected an integer >= 1");
+  }
+  const ConfigNode out = r["outputs"];
+  out.check_keys({"log", "log_file", "summary", "plots"});
+  sc.outputs.log = out.get("log", sc.outputs.log);
+  sc.outputs.log_file = out.get("log_file", sc.outputs.log_file);
+  sc.outputs.summary = out.get("summary", sc.outputs.summary);
+  sc.outputs.plots = out.get("plots", sc.outputs.plots);
+  return sc;
+}
+
+FlightResult run_flight_scenario(const FlightScenario& sc, Logger& log,
+                                 const std::function<void(double, double)>& progress) {
+  MultirotorFlight flight(sc.multirotor, sc.reference, sc.gains, sc.faults, sc.options);
+  if (sc.has_initial) flight.reset(sc.initial);
+  return flight.run(log, progress);
+}
+
+}  // namespace rodyn

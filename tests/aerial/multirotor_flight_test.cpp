@@ -1,0 +1,140 @@
+// Closed-loop multirotor flight (MultirotorFlight): references, faults, logging, errors.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "rodyn/aerial/flight_reference.hpp"
+#include "rodyn/aerial/multirotor_flight.hpp"
+#include "rodyn/core/error.hpp"
+#include "support/no_alloc.hpp"
+
+namespace rodyn {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+TEST(FlightReference, DerivativesMatchFiniteDifferences) {
+  const FlightReference refs[] = {
+      FlightReference::waypoints(Vector3(0, 0, 1), 0.0,
+                                 {{2.0, Vector3(1, 0, 1), 0.5}, {5.0, Vector3(1, 2, 2), -0.5}}),
+      FlightReference::figure_eight(Vector3(0, 0, 1), 1.5, 6.0, 0.3)};
+  const double h = 1e-5;
+  for (const FlightReference& ref : refs) {
+    for (double t : {0.3, 1.7, 2.6, 4.1, 5.9}) {
+      const FlatOutput f = ref.at(t), fp = ref.at(t + h), fm = ref.at(t - h);
+      EXPECT_LT(((fp.r - fm.r) / (2 * h) - f.v).norm(), 1e-8);
+      EXPECT_LT(((fp.v - fm.v) / (2 * h) - f.a).norm(), 1e-7);
+      EXPECT_LT(((fp.a - fm.a) / (2 * h) - f.j).norm(), 1e-6);
+      EXPECT_NEAR((fp.yaw - fm.yaw) / (2 * h), f.yaw_rate, 1e-8);
+    }
+  }
+}
+
+TEST(FlightReference, WaypointsAreReachedAtRestAndHeldAfter) {
+  const FlightReference ref = FlightReference::waypoints(
+      Vector3(0, 0, 0), 0.0, {{2.0, Vector3(1, 0, 1), 0.5}, {4.0, Vector3(1, 2, 2), -0.5}});
+  for (double t : {2.0, 4.0, 9.0}) {
+    const FlatOutput f = ref.at(t);
+    EXPECT_LT(f.v.norm() + f.a.norm(), 1e-12) << t;
+  }
+  EXPECT_LT((ref.at(2.0).r - Vector3(1, 0, 1)).norm(), 1e-15);
+  EXPECT_LT((ref.at(9.0).r - Vector3(1, 2, 2)).norm(), 1e-15);
+  EXPECT_DOUBLE_EQ(ref.end_time(), 4.0);
+  EXPECT_THROW(FlightReference::waypoints(Vector3::Zero(), 0, {{1.0, Vector3::Zero(), 0},
+                                                               {1.0, Vector3::Zero(), 0}}),
+               DomainError);
+  EXPECT_THROW(FlightReference::figure_eight(Vector3::Zero(), 1.0, 0.0), DomainError);
+}
+
+TEST(MultirotorFlight, HoverStaysPutAtTheClosedFormRotorSpeed) {
+  const Multirotor v = multirotor_preset("hummingbird");
+  MultirotorFlightOptions o;
+  o.duration = 2.0;
+  MultirotorFlight sim(v, FlightReference::hover(Vector3(0, 0, 1)), {}, {}, o);
+  MemoryLogger log;
+  const FlightResult r = sim.run(log);
+  ASSERT_EQ(r.status, SimulationStatus::Completed) << r.message;
+  const double w_h = std::sqrt(v.mass * 9.81 / (4 * v.k_thrust));
+  for (int i = 0; i < 4; ++i) EXPECT_NEAR(sim.last_command().allocation.omega[i], w_h, 1e-9 * w_h);
+  EXPECT_LT(r.tracking[0].max_abs, 1e-12);
+  EXPECT_EQ(r.steps, 2000);
+  EXPECT_EQ(log.rows.size(), 2001u);
+  EXPECT_EQ(log.columns.size(), sim.columns().size());
+  EXPECT_NEAR(log.rows.back()[log.column("rotor:2")], w_h, 1e-9 * w_h);
+}
+
+TEST(MultirotorFlight, FigureEightMatchesTheStandaloneLoopRms) {
+  const Multirotor v = multirotor_preset("hummingbird");
+  MultirotorFlightOptions o;
+  o.duration = 16.0;
+  o.settle_time = 8.0;
+  MultirotorFlight sim(v, FlightReference::figure_eight(Vector3(0, 0, 1), 1.0, 8.0), {}, {}, o);
+  MemoryLogger log;
+  const FlightResult r = sim.run(log);
+  ASSERT_EQ(r.status, SimulationStatus::Completed) << r.message;
+  std::printf("[measured] figure-eight through MultirotorFlight: RMS %.4f m, max %.4f m\n",
+              r.tracking[0].rms, r.tracking[0].max_abs);
+  EXPECT_LT(r.tracking[0].rms, 0.005);
+}
+
+TEST(MultirotorFlight, StepIsAllocationFree) {
+  const Multirotor v = multirotor_preset("firefly");
+  MultirotorFlight sim(v, FlightReference::figure_eight(Vector3(0, 0, 1), 1.0, 8.0),
+                       {}, {{0.5, 0, 0.0, true, 0.0}});
+  sim.step();
+  {
+    test::NoAllocGuard guard;
+    for (int k = 0; k < 1000; ++k) sim.step();
+  }
+  EXPECT_EQ(sim.result().status, SimulationStatus::Running);
+}
+
+// Hexa (Firefly, alternating spins) loses rotor 0 while hovering. A lost clockwise rotor leaves
+// a yaw imbalance the remaining five cannot cancel while keeping thrust and tilt (rotor limits),
+// so the prioritized allocation gives up yaw first: position is held, yaw is not.
+TEST(MultirotorFlight, HexaWithOneRotorLostKeepsPositionWithFaultAwareAllocation) {
+  const Multirotor v = multirotor_preset("firefly");
+  MultirotorFlightOptions o;
+  o.duration = 8.0;
+  o.settle_time = 4.0;
+  MultirotorFlight aware(v, FlightReference::hover(Vector3(0, 0, 2)), {}, {{1.0, 0, 0.0, true, 0.0}}, o);
+  MemoryLogger log;
+  const FlightResult r = aware.run(log);
+  std::printf("[measured] firefly, rotor 0 lost at 1 s (fault-aware): status %s, position RMS "
+              "%.4f m, max %.4f m after 4 s, yaw RMS %.3f rad, saturated %.3f s, "
+              "min yaw scale %.3f, min roll/pitch scale %.3f\n",
+              to_string(r.status), r.tracking[0].rms, r.tracking[0].max_abs, r.tracking[1].rms,
+              r.saturation_time, r.figures[0].second, r.figures[1].second);
+  ASSERT_EQ(r.status, SimulationStatus::Completed) << r.message;
+  EXPECT_LT(r.tracking[0].max_abs, 0.05);
+  EXPECT_EQ(aware.last_command().allocation.omega[0], 0.0);  // the lost rotor is not used
+  EXPECT_EQ(aware.plant().efficiency[0], 0.0);
+
+  MultirotorFlight unaware(v, FlightReference::hover(Vector3(0, 0, 2)), {},
+                           {{1.0, 0, 0.0, false, 0.0}}, o);
+  MemoryLogger log2;
+  const FlightResult r2 = unaware.run(log2);
+  std::printf("[measured] firefly, rotor 0 lost at 1 s (allocation unaware): status %s, "
+              "position max error %.3f m after 4 s\n",
+              to_string(r2.status), r2.tracking[0].max_abs);
+}
+
+TEST(MultirotorFlight, BadInputNamesTheField) {
+  const Multirotor v = multirotor_preset("hummingbird");
+  const FlightReference ref = FlightReference::hover(Vector3::Zero());
+  EXPECT_THROW(MultirotorFlight(v, ref, {}, {{0.0, 4, 0.0, true, 0.0}}), SizeError);
+  EXPECT_THROW(MultirotorFlight(v, ref, {}, {{0.0, 1, 1.5, true, 0.0}}), DomainError);
+  MultirotorFlightOptions o;
+  o.dt = 0.0;
+  EXPECT_THROW(MultirotorFlight(v, ref, {}, {}, o), DomainError);
+  try {
+    MultirotorFlight(v, ref, {}, {{0.0, 7, 0.0, true, 0.0}});
+  } catch (const SizeError& e) {
+    EXPECT_NE(std::string(e.what()).find("faults[0]"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace rodyn
