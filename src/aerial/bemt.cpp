@@ -4,42 +4,13 @@
 #include <cmath>
 #include <string>
 
+#include "aerial/internal/blade.hpp"
 #include "rodyn/core/error.hpp"
 
 namespace rodyn {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-
-void check_basic(double R, double r_hub, int B) {
-  if (!(R > 0.0) || !std::isfinite(R)) throw DomainError("R: must be finite and > 0");
-  if (!(r_hub >= 0.0) || !(r_hub < R)) throw DomainError("r_hub: must lie in [0, R)");
-  if (B < 1) throw DomainError("B: blade count must be >= 1, got " + std::to_string(B));
-}
-
-void check_geometry(const RotorGeometry& g) {
-  check_basic(g.R, g.r_hub, g.B);
-  const std::size_t n = g.r.size();
-  if (n == 0 || g.chord.size() != n || g.twist.size() != n)
-    throw DomainError("RotorGeometry: r, chord, twist must be non-empty and of equal size");
-  for (std::size_t k = 0; k < n; ++k) {
-    if (!std::isfinite(g.r[k]) || !std::isfinite(g.twist[k]) || !std::isfinite(g.chord[k]))
-      throw DomainError("RotorGeometry: station " + std::to_string(k) + " not finite");
-    if (!(g.chord[k] > 0.0))
-      throw DomainError("RotorGeometry: chord[" + std::to_string(k) + "] must be > 0");
-    if (k > 0 && !(g.r[k] > g.r[k - 1]))
-      throw DomainError("RotorGeometry: stations r must be strictly increasing");
-  }
-}
-
-double interp(const std::vector<double>& x, const std::vector<double>& y, double xq) {
-  if (xq <= x.front()) return y.front();
-  if (xq >= x.back()) return y.back();
-  const auto it = std::upper_bound(x.begin(), x.end(), xq);
-  const std::size_t k = static_cast<std::size_t>(it - x.begin());
-  const double t = (xq - x[k - 1]) / (x[k] - x[k - 1]);
-  return (1.0 - t) * y[k - 1] + t * y[k];
-}
 
 struct Annulus {
   double r, dr, c, theta, omega, V, rho, R;
@@ -98,7 +69,7 @@ double airfoil_cd(const Airfoil& af, double alpha) {
 
 RotorGeometry linear_blade(double R, double r_hub, int B, double c_root, double c_tip,
                            double theta_root, double theta_tip) {
-  check_basic(R, r_hub, B);
+  blade::check_basic(R, r_hub, B);
   if (!(c_root > 0.0) || !(c_tip > 0.0)) throw DomainError("chord: must be > 0");
   RotorGeometry g;
   g.R = R;
@@ -112,7 +83,7 @@ RotorGeometry linear_blade(double R, double r_hub, int B, double c_root, double 
 
 RotorGeometry ideal_twist_blade(double R, double r_hub, int B, double c, double theta_tip,
                                 int n) {
-  check_basic(R, r_hub, B);
+  blade::check_basic(R, r_hub, B);
   if (!(c > 0.0)) throw DomainError("c: chord must be > 0");
   if (n < 2) throw DomainError("n: need at least 2 stations");
   if (!(r_hub > 0.0)) throw DomainError("r_hub: ideal twist θ_tip R/r needs r_hub > 0");
@@ -137,7 +108,7 @@ RotorGeometry with_collective(const RotorGeometry& geom, double delta_theta) {
 
 BemtResult bemt_solve(const RotorGeometry& geom, const Airfoil& af, double omega, double V,
                       const BemtOptions& opt, double rho) {
-  check_geometry(geom);
+  blade::check_geometry(geom);
   if (!(omega > 0.0) || !std::isfinite(omega))
     throw DomainError("omega: must be finite and > 0, got " + std::to_string(omega));
   if (!(V >= 0.0) || !std::isfinite(V))
@@ -159,8 +130,8 @@ BemtResult bemt_solve(const RotorGeometry& geom, const Airfoil& af, double omega
     Annulus a{};
     a.r = geom.r_hub + (k + 0.5) * dr;
     a.dr = dr;
-    a.c = interp(geom.r, geom.chord, a.r);
-    a.theta = interp(geom.r, geom.twist, a.r);
+    a.c = blade::interp(geom.r, geom.chord, a.r);
+    a.theta = blade::interp(geom.r, geom.twist, a.r);
     a.omega = omega;
     a.V = V;
     a.rho = rho;

@@ -151,6 +151,97 @@ void parse_multirotor_initial(const ConfigNode& i, FlightScenario& sc) {
   x.w = vec3(i["rates"], Vector3::Zero());
 }
 
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+
+void parse_fixed_wing(const ConfigNode& r, const std::string& base_dir, FlightScenario& sc) {
+  const ConfigNode& v = r.at("vehicle");
+  v.check_keys({"type", "preset", "file"});
+  if (v.has("file")) {
+    const ConfigNode& f = v.at("file");
+    const std::string path = resolve(base_dir, f.as_string());
+    sc.fixed_wing = load_fixed_wing(path);  // ParseError naming the aircraft file's field
+    sc.vehicle_name = f.as_string();
+  } else {
+    const ConfigNode& p = v.at("preset");
+    try {
+      sc.fixed_wing = fixed_wing_preset(p.as_string());
+    } catch (const NameError& e) {
+      p.fail(e.what());
+    }
+    sc.vehicle_name = p.as_string();
+  }
+  // trim
+  const ConfigNode t = r["trim"];
+  t.check_keys({"airspeed", "gamma_deg", "radius"});
+  if (t.has("airspeed")) sc.trim_airspeed = positive(t.at("airspeed"), false);
+  sc.trim_gamma = t.get("gamma_deg", 0.0) * kDeg;
+  if (t.has("radius")) {
+    sc.trim_radius = t.at("radius").as_double();
+    if (sc.trim_radius == 0.0) t.at("radius").fail("turn radius must be non-zero (inf: straight)");
+  }
+  try {
+    sc.trim = fixed_wing_trim(sc.fixed_wing, sc.trim_airspeed, sc.trim_gamma, sc.trim_radius);
+  } catch (const DomainError& e) {
+    (t.is_null() ? r.at("vehicle") : t).fail(std::string("no trim: ") + e.what());
+  }
+  if (!sc.trim.converged)
+    (t.is_null() ? r.at("vehicle") : t).fail("the trim did not converge: " + sc.trim.message);
+  // initial
+  const ConfigNode i = r["initial"];
+  i.check_keys({"altitude", "heading_deg"});
+  sc.initial_altitude = i.get("altitude", -sc.fixed_wing.initial_p_d);
+  sc.initial_heading = i.get("heading_deg", 0.0) * kDeg;
+  // controller
+  const ConfigNode c = r["controller"];
+  c.check_keys({"type", "settle_time", "gains"});
+  sc.controller_type = c.get("type", "autopilot");
+  if (sc.controller_type == "autopilot") sc.fixed_wing_mode = FixedWingControlMode::Autopilot;
+  else if (sc.controller_type == "open_loop") sc.fixed_wing_mode = FixedWingControlMode::OpenLoop;
+  else
+    c.at("type").fail("unknown fixed-wing controller '" + sc.controller_type +
+                      "' (known: autopilot, open_loop — the trim controls held)");
+  if (c.has("settle_time")) sc.options.settle_time = positive(c.at("settle_time"), true);
+  const ConfigNode g = c["gains"];
+  g.check_keys({"omega_phi", "zeta_phi", "W_chi", "zeta_chi", "omega_beta", "zeta_beta",
+                "omega_theta", "zeta_theta", "W_h", "zeta_h", "omega_V", "zeta_V", "phi_max_deg",
+                "dtheta_max_deg", "T_hdot", "h_zone"});
+  AutopilotGains& a = sc.autopilot_gains;
+  const std::pair<const char*, double*> fields[] = {
+      {"omega_phi", &a.omega_phi}, {"zeta_phi", &a.zeta_phi},   {"W_chi", &a.W_chi},
+      {"zeta_chi", &a.zeta_chi},   {"omega_beta", &a.omega_beta}, {"zeta_beta", &a.zeta_beta},
+      {"omega_theta", &a.omega_theta}, {"zeta_theta", &a.zeta_theta}, {"W_h", &a.W_h},
+      {"zeta_h", &a.zeta_h},       {"omega_V", &a.omega_V},     {"zeta_V", &a.zeta_V},
+      {"T_hdot", &a.T_hdot},       {"h_zone", &a.h_zone}};
+  for (const auto& f : fields)
+    if (g.has(f.first)) *f.second = positive(g.at(f.first), std::string(f.first) == "T_hdot");
+  if (g.has("phi_max_deg")) a.phi_max = positive(g.at("phi_max_deg"), false) * kDeg;
+  if (g.has("dtheta_max_deg")) a.dtheta_max = positive(g.at("dtheta_max_deg"), false) * kDeg;
+  // commands
+  const ConfigNode cmds = r["commands"];
+  if (!cmds.is_null()) {
+    if (!cmds.is_sequence()) cmds.fail("expected a list of {t, airspeed, altitude, course_deg}");
+    double t_prev = 0.0;
+    for (std::size_t k = 0; k < cmds.size(); ++k) {
+      const ConfigNode& e = cmds.at(k);
+      e.check_keys({"t", "airspeed", "altitude", "course_deg"});
+      AutopilotStep s;
+      s.t = positive(e.at("t"), true);
+      if (s.t < t_prev) e.at("t").fail("command times must not decrease");
+      t_prev = s.t;
+      if (e.has("airspeed")) s.V_a = positive(e.at("airspeed"), false);
+      if (e.has("altitude")) s.h = e.at("altitude").as_double();
+      if (e.has("course_deg")) s.chi = e.at("course_deg").as_double() * kDeg;
+      sc.commands.push_back(s);
+    }
+  }
+  // environment
+  const ConfigNode w = r["wind"];
+  w.check_keys({"steady", "gust"});
+  sc.fixed_wing_options.wind.N_w_s = vec3(w["steady"], Vector3::Zero());
+  sc.fixed_wing_options.wind.B_w_g = vec3(w["gust"], Vector3::Zero());
+  if (r.has("min_altitude")) sc.fixed_wing_options.min_altitude = r.at("min_altitude").as_double();
+}
+
 }  // namespace
 
 bool is_flight_scenario(const ConfigNode& root) { return root.is_map() && root.has("vehicle"); }
@@ -167,7 +258,8 @@ FlightScenario parse_flight_scenario(const ConfigNode& r, const std::string& sou
   sc.root = r;
   if (!is_flight_scenario(r)) r.fail("a flight scenario is a map with 'vehicle' and 'duration'");
   r.check_keys({"name", "description", "vehicle", "initial", "controller", "reference", "faults",
-                "duration", "dt", "log_every", "outputs"});
+                "trim", "commands", "wind", "min_altitude", "duration", "dt", "log_every",
+                "outputs"});
   sc.name = r.get("name", fs::path(source).stem().string());
   const ConfigNode& v = r.at("vehicle");
   const std::string type = v.at("type").as_string();
@@ -178,9 +270,18 @@ FlightScenario parse_flight_scenario(const ConfigNode& r, const std::string& sou
     parse_multirotor_controller(r["controller"], sc);
     parse_faults(r["faults"], sc);
     parse_multirotor_initial(r["initial"], sc);
+  } else if (type == "fixed_wing") {
+    sc.kind = VehicleKind::FixedWing;
+    for (const char* k : {"reference", "faults"})
+      if (r.has(k)) r.at(k).fail("not used by a fixed-wing scenario (use trim, commands)");
+    parse_fixed_wing(r, base_dir, sc);
+    sc.options.dt = sc.fixed_wing_options.dt;  // the fixed-wing default step
   } else {
-    v.at("type").fail("unknown vehicle type '" + type + "' (known: multirotor)");
+    v.at("type").fail("unknown vehicle type '" + type + "' (known: multirotor, fixed_wing)");
   }
+  if (sc.kind == VehicleKind::Multirotor)
+    for (const char* k : {"trim", "commands", "wind", "min_altitude"})
+      if (r.has(k)) r.at(k).fail("not used by a multirotor scenario");
   sc.options.duration = positive(r.at("duration"), true);
   if (r.has("dt")) sc.options.dt = positive(r.at("dt"), false);
   if (sc.options.duration > 0.0 && sc.options.dt > sc.options.duration)
@@ -200,6 +301,16 @@ FlightScenario parse_flight_scenario(const ConfigNode& r, const std::string& sou
 
 FlightResult run_flight_scenario(const FlightScenario& sc, Logger& log,
                                  const std::function<void(double, double)>& progress) {
+  if (sc.kind == VehicleKind::FixedWing) {
+    FixedWingFlightOptions o = sc.fixed_wing_options;
+    o.dt = sc.options.dt;
+    o.duration = sc.options.duration;
+    o.log_every = sc.options.log_every;
+    o.settle_time = sc.options.settle_time;
+    FixedWingFlight flight(sc.fixed_wing, sc.trim, sc.initial_altitude, sc.initial_heading,
+                           sc.fixed_wing_mode, sc.commands, sc.autopilot_gains, o);
+    return flight.run(log, progress);
+  }
   MultirotorFlight flight(sc.multirotor, sc.reference, sc.gains, sc.faults, sc.options);
   if (sc.has_initial) flight.reset(sc.initial);
   return flight.run(log, progress);

@@ -61,7 +61,16 @@ int run(int argc, char** argv) {
   c_prop->add_option("propeller", prop.propeller, "Propeller description (YAML, see docs/aerial.md)")->required();
   c_prop->add_option("--rpm", prop.rpm, "Rotor speeds in rev/min (comma-separated)")->required()->delimiter(',');
   c_prop->add_option("--airspeed", prop.airspeed, "Axial speeds in m/s (comma-separated; default 0)")->delimiter(',');
+  c_prop->add_option("--inplane", prop.inplane, "In-plane (forward-flight) speeds in m/s: adds H, R_m (comma-separated)")->delimiter(',');
   c_prop->add_flag("--json", prop.json, "Machine-readable output");
+
+  TrimOptions trim;
+  CLI::App* c_trim = app.add_subcommand("trim", "Fixed-wing trim (level, climb, turn) and its modes");
+  c_trim->add_option("aircraft", trim.aircraft, "Aircraft parameter file (YAML) or preset name (aerosonde)")->required();
+  c_trim->add_option("--airspeed", trim.airspeed, "Airspeed V_a in m/s (default 25)");
+  c_trim->add_option("--gamma", trim.gamma_deg, "Flight-path angle in degrees (default 0)");
+  c_trim->add_option("--radius", trim.radius, "Turn radius in m, signed (default: straight)");
+  c_trim->add_flag("--json", trim.json, "Machine-readable output");
 
   try {
     app.parse(argc, argv);
@@ -75,6 +84,7 @@ int run(int argc, char** argv) {
     if (*c_demo) return demo_command(demo);
     if (*c_ik) return ik_command(ik);
     if (*c_prop) return prop_command(prop);
+    if (*c_trim) return trim_command(trim);
   } catch (const Error& e) {
     std::cerr << "rodyn: error: " << e.what() << "\n";
     return 1;

@@ -1,6 +1,7 @@
 #pragma once
 // Options and entry points of each subcommand.
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -44,8 +45,8 @@ struct DemoOptions {
   bool no_plots = false;
 };
 /// Runs the default scenarios (double pendulum, panda PD+g / computed torque / OSC circle /
-/// hybrid, UR5 QP, quadrotor figure-eight, hexacopter rotor failure; a fixed-wing run once
-/// added) and prints one summary table. Returns 0 when all completed.
+/// hybrid, UR5 QP, quadrotor figure-eight, hexacopter rotor failure, Aerosonde autopilot) and
+/// prints one summary table. Returns 0 when all completed.
 int demo_command(const DemoOptions& opt);
 
 struct IkOptions {
@@ -67,11 +68,22 @@ struct PropOptions {
   std::string propeller;           ///< propeller description YAML (aerial/propeller_description.hpp)
   std::vector<double> rpm;         ///< rotor speeds, rev/min
   std::vector<double> airspeed;    ///< axial speeds, m/s (default 0: hover)
+  std::vector<double> inplane;     ///< in-plane (edgewise) speeds, m/s: forward-flight table
   bool json = false;
 };
 /// BEMT coefficients of a propeller at each (rpm, airspeed) with momentum theory alongside.
 /// Returns 0, or 3 when an annulus did not converge (reported in the table).
 int prop_command(const PropOptions& opt);
+
+struct TrimOptions {
+  std::string aircraft;   ///< fixed-wing parameter file (YAML) or a preset name ("aerosonde")
+  double airspeed = 25.0; ///< V_a, m/s
+  double gamma_deg = 0.0; ///< flight-path angle, deg
+  double radius = std::numeric_limits<double>::infinity();  ///< turn radius, m (signed)
+  bool json = false;
+};
+/// Fixed-wing trim and modes. Returns 0; errors (infeasible trim ...) are exceptions.
+int trim_command(const TrimOptions& opt);
 
 }  // namespace cli
 }  // namespace rodyn

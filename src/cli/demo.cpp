@@ -39,6 +39,7 @@ const DemoScenario kScenarios[] = {
     {"ur5_qp_torque_limits.yaml", 1.0},
     {"quadrotor_figure8.yaml", 4.0},
     {"hexa_motor_failure.yaml", 4.0},
+    {"aerosonde_autopilot.yaml", 20.0},
 };
 
 bool has_scenarios(const fs::path& dir) {
@@ -204,7 +205,7 @@ int demo_command(const DemoOptions& opt) {
   for (const auto& r : cells) line(r);
   std::printf("\nRMS/max err: tracking error after the controller's settle_time (m, rad or N, "
               "see the name); energy: relative drift of passive runs, else max E - E0 - W_act; "
-              "RTF: real-time factor; (act): max rotor speed [rad/s] of an aerial run.\n");
+              "RTF: real-time factor; (act): max rotor speed [rad/s] or max throttle of an aerial run.\n");
   for (const Row& r : rows)
     if (!r.note.empty()) std::printf("  %s: %s\n", r.scenario.c_str(), r.note.c_str());
   std::printf("logs, summaries and plots: %s/<scenario>/\n", out.string().c_str());

@@ -3,6 +3,7 @@
 
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -31,6 +32,17 @@ const std::vector<PlotSpec> kMultirotorPlots{
     {"wrench.svg", "thrust [N], moments [N m]", {"wrench:"}},
     {"error.svg", "tracking error [m, rad]", {"error:"}},
     {"allocation.svg", "allocation: saturated, scales", {"alloc:"}}};
+
+const std::vector<PlotSpec> kFixedWingPlots{
+    {"position.svg", "position, world (z up) [m]", {"r:"}},
+    {"altitude.svg", "altitude [m]", {"h", "cmd:h"}},
+    {"airspeed.svg", "airspeed [m/s]", {"V_a", "cmd:V_a"}},
+    {"attitude.svg", "roll, pitch, yaw, course [rad]", {"rpy:", "chi", "cmd:chi"}},
+    {"air_angles.svg", "alpha, beta [rad]", {"alpha", "beta"}},
+    {"rates.svg", "body rates p, q, r [rad/s]", {"w:"}},
+    {"controls.svg", "controls [rad, throttle 0..1]", {"ctrl:"}},
+    {"error.svg", "tracking error [m, m/s, rad]", {"error:"}},
+    {"trim_deviation.svg", "max |xdot - xdot*|", {"xdot_dev"}}};
 
 const char* vehicle_kind(VehicleKind k) {
   return k == VehicleKind::Multirotor ? "multirotor" : "fixed_wing";
@@ -64,7 +76,9 @@ int flight_command(const SimOptions& opt) {
   std::string plot_note;
   if (opt.no_plots || !sc.outputs.plots) plot_note = "plots disabled";
   else if (!sc.outputs.log) plot_note = "no log (outputs.log: false): no plots";
-  else plots = make_plots(log_path, fs::absolute(out_dir / "plots"), kMultirotorPlots, plot_note);
+  else plots = make_plots(log_path, fs::absolute(out_dir / "plots"),
+                           sc.kind == VehicleKind::Multirotor ? kMultirotorPlots : kFixedWingPlots,
+                           plot_note);
 
   nlohmann::json j;
   j["scenario"] = fs::absolute(sc.source).string();
@@ -77,12 +91,22 @@ int flight_command(const SimOptions& opt) {
   j["t_end_s"] = r.t_end;
   j["steps"] = r.steps;
   j["dt_s"] = sc.options.dt;
-  j["integrator"] = "rk4 (SO(3))";
+  j["integrator"] = sc.kind == VehicleKind::Multirotor ? "rk4 (SO(3))" : "rk4 (quaternion)";
   j["wall_time_s"] = r.wall_time_s;
   j["real_time_factor"] = r.real_time_factor();
   j["saturation_time_s"] = r.saturation_time;
   j["max_actuator"] = r.max_actuator;
-  j["max_actuator_unit"] = sc.kind == VehicleKind::Multirotor ? "rad/s (rotor speed)" : "";
+  j["max_actuator_unit"] = sc.kind == VehicleKind::Multirotor ? "rad/s (rotor speed)" : "(max throttle)";
+  if (sc.kind == VehicleKind::FixedWing) {
+    const FixedWingTrim& t = sc.trim;
+    j["trim"] = {{"airspeed_m_s", t.V_a},      {"gamma_rad", t.gamma},
+                 {"radius_m", std::isinf(t.R) ? nlohmann::json("inf") : nlohmann::json(t.R)},
+                 {"alpha_rad", t.alpha},       {"beta_rad", t.beta},
+                 {"phi_rad", t.phi},           {"theta_rad", t.theta},
+                 {"delta_e_rad", t.controls.delta_e}, {"delta_a_rad", t.controls.delta_a},
+                 {"delta_r_rad", t.controls.delta_r}, {"delta_t", t.controls.delta_t},
+                 {"residual", t.residual},     {"feasible", t.feasible}};
+  }
   nlohmann::json tr = nlohmann::json::array();
   for (const TrackingStatistic& t : r.tracking)
     tr.push_back({{"name", t.name}, {"rms", t.rms}, {"max_abs", t.max_abs}});
@@ -107,7 +131,8 @@ int flight_command(const SimOptions& opt) {
     row("status", to_string(r.status));
     std::snprintf(buf, sizeof buf, "%.6g s of %.6g s", r.t_end, sc.options.duration);
     row("simulated", buf);
-    std::snprintf(buf, sizeof buf, "%ld (dt = %g s, RK4 on SO(3))", r.steps, sc.options.dt);
+    std::snprintf(buf, sizeof buf, "%ld (dt = %g s, %s)", r.steps, sc.options.dt,
+                  j["integrator"].get<std::string>().c_str());
     row("steps", buf);
     std::snprintf(buf, sizeof buf, "%.3g s (real-time factor %.3g)", r.wall_time_s,
                   r.real_time_factor());

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.hpp"
+#include "rodyn/aerial/bemt_forward.hpp"
 #include "rodyn/aerial/propeller_description.hpp"
 #include "rodyn/core/error.hpp"
 
@@ -60,9 +61,41 @@ int prop_command(const PropOptions& opt) {
                     P_mom > 0.0 ? r.P / P_mom : 0.0, r.converged ? "" : "  (not converged)");
       }
     }
+  // forward (edgewise) flight: blade elements over the azimuth, Glauert inflow
+  nlohmann::json fwd = nlohmann::json::array();
+  if (!opt.inplane.empty()) {
+    for (double v : opt.inplane)
+      if (!(v >= 0.0) || !std::isfinite(v)) throw ParseError("--inplane: speeds must be >= 0 (m/s)");
+    if (!opt.json) {
+      std::printf("\nforward flight (rigid blades, Glauert uniform inflow, axial speed %.3g m/s): "
+                  "C_H = H/(rho/2 A (wR)^2), C_R = R_m/(rho/2 A (wR)^2 R)\n",
+                  speeds.front());
+      std::printf("%8s %7s %6s %7s %9s %9s %9s %9s %9s %9s %9s %9s\n", "rpm", "Vx[m/s]", "mu",
+                  "lambda", "T[N]", "H[N]", "Q[N m]", "R_m[N m]", "C_T", "C_H", "C_Q", "C_R");
+    }
+    for (double rpm : opt.rpm)
+      for (double Vx : opt.inplane) {
+        const double omega = rpm * 2.0 * kPi / 60.0;
+        const ForwardFlightResult f =
+            bemt_forward_flight(d.geometry, d.airfoil, omega, Vx, speeds.front(), {}, rho);
+        all_converged = all_converged && f.converged;
+        if (opt.json) {
+          fwd.push_back({{"rpm", rpm}, {"V_x_m_s", Vx}, {"V_z_m_s", speeds.front()}, {"mu", f.mu},
+                         {"lambda", f.lambda}, {"v_i_m_s", f.v_i}, {"T_N", f.T}, {"H_N", f.H},
+                         {"Y_N", f.Y}, {"Q_Nm", f.Q}, {"P_W", f.P}, {"R_m_Nm", f.R_m},
+                         {"M_p_Nm", f.M_p}, {"C_T", f.C_T}, {"C_H", f.C_H}, {"C_Q", f.C_Q},
+                         {"C_R", f.C_R}, {"converged", f.converged}});
+        } else {
+          std::printf("%8.0f %7.3g %6.3f %7.4f %9.4g %9.4g %9.4g %9.4g %9.4g %9.4g %9.4g %9.4g%s\n",
+                      rpm, Vx, f.mu, f.lambda, f.T, f.H, f.Q, f.R_m, f.C_T, f.C_H, f.C_Q, f.C_R,
+                      f.converged ? "" : "  (not converged)");
+        }
+      }
+  }
   if (opt.json) {
     nlohmann::json j = {{"propeller", d.name}, {"radius_m", R}, {"blades", d.geometry.B},
                         {"air_density", rho}, {"results", out}};
+    if (!opt.inplane.empty()) j["forward_flight"] = fwd;
     std::cout << j.dump(2) << "\n";
   } else {
     std::printf("\nFM: figure of merit T^1.5/(sqrt(2 rho A) P) (hover); eta = T V / P; P_mom: ideal "

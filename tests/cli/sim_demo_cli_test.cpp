@@ -136,7 +136,7 @@ TEST(DemoCli, QuickDemoRunsEveryScenarioAndPrintsTheTable) {
   EXPECT_EQ(r.rc, 0) << r.out << r.err;
   for (const char* s : {"double_pendulum_swing", "panda_osc_circle", "panda_hybrid_table",
                         "ur5_qp_torque_limits", "panda_pd_gravity", "panda_computed_torque",
-                        "quadrotor_figure8", "hexa_motor_failure"}) {
+                        "quadrotor_figure8", "hexa_motor_failure", "aerosonde_autopilot"}) {
     EXPECT_NE(r.out.find(s), std::string::npos) << s;
     EXPECT_TRUE(fs::exists(out / s / "summary.json")) << s;
   }

@@ -5,8 +5,10 @@
 /// docs/aerial.md "Flight scenarios".
 
 #include <functional>
+#include <limits>
 #include <string>
 
+#include "rodyn/aerial/fixed_wing_flight.hpp"
 #include "rodyn/aerial/multirotor_flight.hpp"
 #include "rodyn/sim/config_node.hpp"
 #include "rodyn/sim/scenario.hpp"
@@ -30,7 +32,18 @@ struct FlightScenario {
   std::vector<RotorFault> faults;
   bool has_initial = false;  ///< false: start on the reference (MultirotorFlight's default)
   MultirotorState initial;
-  MultirotorFlightOptions options;
+  MultirotorFlightOptions options;  ///< dt, duration, log_every, settle_time (both kinds)
+
+  // fixed wing
+  FixedWing fixed_wing;
+  double trim_airspeed = 25.0, trim_gamma = 0.0;                   ///< m/s, rad
+  double trim_radius = std::numeric_limits<double>::infinity();    ///< m (signed; ∞ straight)
+  FixedWingTrim trim;                                              ///< solved at load time
+  FixedWingControlMode fixed_wing_mode = FixedWingControlMode::Autopilot;
+  AutopilotGains autopilot_gains;
+  std::vector<AutopilotStep> commands;
+  double initial_altitude = 100.0, initial_heading = 0.0;          ///< m, rad
+  FixedWingFlightOptions fixed_wing_options;                       ///< wind, min_altitude (+ the above)
 
   ScenarioOutputs outputs;
   ConfigNode root;
