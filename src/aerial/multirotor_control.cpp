@@ -92,6 +92,7 @@ FlatOutput flat_output_from_sample(const JointSample& s) {
   f.r = s.q.head<3>();
   f.v = s.u.head<3>();
   f.a = s.du.head<3>();
+  if (s.ddu.size() == 4) f.j = s.ddu.head<3>();
   f.yaw = s.q[3];
   f.yaw_rate = s.u[3];
   return f;

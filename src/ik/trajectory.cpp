@@ -246,6 +246,8 @@ void JointTrajectory::sample(double t, JointSample& out) const {
   check_size("JointTrajectory::sample out.q", out.q.size(), dim_);
   check_size("JointTrajectory::sample out.u", out.u.size(), dim_);
   check_size("JointTrajectory::sample out.du", out.du.size(), dim_);
+  const bool jerk = out.ddu.size() != 0;
+  if (jerk) check_size("JointTrajectory::sample out.ddu", out.ddu.size(), dim_);
   // Outside [0, T] the reference holds the end point at rest (u = u̇ = 0), whatever the
   // boundary velocities of the polynomial are.
   const bool outside = t < 0.0 || t > breaks_.back();
@@ -262,9 +264,14 @@ void JointTrajectory::sample(double t, JointSample& out) const {
   for (int j = 4; j >= 1; --j) out.u = out.u * tau + double(j) * c.col(j);
   out.du = 20.0 * c.col(5);
   for (int j = 4; j >= 2; --j) out.du = out.du * tau + double(j * (j - 1)) * c.col(j);
+  if (jerk) {  // u⃛ = Σ j(j−1)(j−2) c_j τʲ⁻³
+    out.ddu = 60.0 * c.col(5);
+    for (int j = 4; j >= 3; --j) out.ddu = out.ddu * tau + double(j * (j - 1) * (j - 2)) * c.col(j);
+  }
   if (outside) {
     out.u.setZero();
     out.du.setZero();
+    if (jerk) out.ddu.setZero();
   }
 }
 

@@ -111,6 +111,28 @@ TEST(JointTrajectory, SampleClampsTimeAndAllocatesNothing) {
   EXPECT_THROW(JointTrajectory().sample(0.0, s), StateError);
 }
 
+TEST(JointTrajectory, JerkIsTheDerivativeOfTheAccelerationAndOptional) {
+  std::mt19937_64 rng(5);
+  const Eigen::VectorXd q0 = uniform(rng, 3, -1, 1), q1 = uniform(rng, 3, -1, 1);
+  const JointTrajectory traj = JointTrajectory::via_points(
+      {q0, q1, q0}, {0.0, 0.8, 2.0}, ViaContinuity::QuinticAcceleration);
+  const double h = 1e-5;
+  JointSample s(3), sp(3), sm(3);
+  for (double t : {0.1, 0.5, 1.1, 1.9}) {
+    traj.sample(t, s);
+    traj.sample(t + h, sp);
+    traj.sample(t - h, sm);
+    EXPECT_LT(test::rel_err(s.ddu, (sp.du - sm.du) / (2 * h)), 1e-6) << t;
+  }
+  JointSample no_jerk(3);
+  no_jerk.ddu.resize(0);  // not requested: left empty
+  traj.sample(0.5, no_jerk);
+  EXPECT_EQ(no_jerk.ddu.size(), 0);
+  JointSample wrong(3);
+  wrong.ddu.resize(2);
+  EXPECT_THROW(traj.sample(0.5, wrong), SizeError);
+}
+
 TEST(JointTrajectory, ViaPointsPassThroughPointsAndAreContinuous) {
   std::mt19937_64 rng(4);
   const int n = 3;

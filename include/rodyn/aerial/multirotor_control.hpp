@@ -64,9 +64,9 @@ struct FlatOutput {
 FlatOutput quintic_flat_output(const Vector3& r0, double yaw0, const Vector3& r1, double yaw1,
                                double T, double t);
 
-/// Flat output of a JointTrajectory sample on the 4 coordinates (x, y, z, ψ); the jerk is set
-/// to zero (JointSample carries none: add it for the body-rate feed-forward).
-///   r = q[0:3], ψ = q[3], v = u[0:3], a = u̇[0:3]
+/// Flat output of a JointTrajectory sample on the 4 coordinates (x, y, z, ψ), with the jerk
+/// for the body-rate feed-forward when the sample carries it (s.ddu of size 4; else zero):
+///   r = q[0:3], ψ = q[3], v = u[0:3], a = u̇[0:3], j = u⃛[0:3]
 /// Ref: include/rodyn/ik/trajectory.hpp. No heap allocation.
 /// @throws SizeError if the sample is not of size 4.
 FlatOutput flat_output_from_sample(const JointSample& s);

@@ -24,10 +24,13 @@ namespace rodyn {
 /// Joint-space reference at time t: q*(t) (dimension), u*(t) = q̇*(t), u̇*(t) = q̈*(t).
 struct JointSample {
   Eigen::VectorXd q, u, du;
+  /// Jerk d³q/dt³ (the flat-output feed-forward of multirotors needs it). Filled by
+  /// JointTrajectory::sample when sized n; an empty vector is left alone (not computed).
+  Eigen::VectorXd ddu;
   JointSample() = default;
-  /// All three vectors sized n (zero).
+  /// All four vectors sized n (zero).
   explicit JointSample(int n) : q(Eigen::VectorXd::Zero(n)), u(Eigen::VectorXd::Zero(n)),
-                                du(Eigen::VectorXd::Zero(n)) {}
+                                du(Eigen::VectorXd::Zero(n)), ddu(Eigen::VectorXd::Zero(n)) {}
 };
 
 /// How via_points joins its segments (way points q_k at times t_k, k = 0…K).
