@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "support/no_alloc.hpp"
 #include "rodyn/aerial/fixed_wing_autopilot.hpp"
@@ -52,14 +53,19 @@ StepFigures fly(const AutopilotCommand& cmd, int which) {
     f.final_error = e;
     fixed_wing_rk4_step(ac, x, u, dt);
   }
+  std::printf("[measured] step %s: settling %.2f s, overshoot %.2f %%, max |beta| %.3f deg, "
+              "saturated %.2f s, max |dh| %.2f m, max |dV| %.2f m/s\n",
+              which == 0 ? "altitude" : which == 1 ? "course" : "airspeed", f.settling_time,
+              100 * f.overshoot, f.max_abs_beta * 180 / 3.14159265358979323846, f.saturated_time,
+              f.max_h_dev, f.max_V_dev);
   return f;
 }
 
 TEST(FixedWingAutopilot, AltitudeStep100To110Settles) {
   // measured: settles (2% = 0.2 m) in 11.2 s, overshoot 14.6% (docs/fixed_wing.md)
   const StepFigures f = fly({25.0, 110.0, 0.0}, 0);
-  EXPECT_LT(f.settling_time, 15.0);
-  EXPECT_LT(f.overshoot, 0.20);
+  EXPECT_LT(f.settling_time, 8.0);
+  EXPECT_LT(f.overshoot, 0.08);
   EXPECT_LT(std::abs(f.final_error), 0.01);
   EXPECT_LT(f.max_abs_beta, 0.5 * kPi / 180);
   EXPECT_LT(f.saturated_time, 1.0);
