@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include "aerial/internal/flight_loop.hpp"
 #include "rodyn/core/error.hpp"
 #include "rodyn/math/euler.hpp"
 
@@ -175,35 +176,12 @@ void MultirotorFlight::fill_row(double* row) const {
 }
 
 FlightResult MultirotorFlight::run(Logger& log, const std::function<void(double, double)>& progress) {
-  const std::vector<std::string> cols = columns();
-  std::vector<double> row(cols.size());
-  log.begin(cols);
   const auto t0 = std::chrono::steady_clock::now();
-  const long n_steps = static_cast<long>(std::ceil(options_.duration / options_.dt - 1e-9));
-  struct EndLog {
-    Logger& l;
-    ~EndLog() { l.end(); }
-  } end_log{log};
-  fill_row(row.data());
-  log.row(row.data());
-  bool logged_last = true;
-  while (steps_ < n_steps) {
-    const SimulationStatus s = step();
-    logged_last = false;
-    if (s != SimulationStatus::Running || steps_ % options_.log_every == 0 || steps_ == n_steps) {
-      fill_row(row.data());
-      log.row(row.data());
-      logged_last = true;
-    }
-    if (s != SimulationStatus::Running) break;
-    if (progress && steps_ % 64 == 0) progress(t_, options_.duration);
-  }
-  if (!logged_last) {
-    fill_row(row.data());
-    log.row(row.data());
-  }
+  flight::run_logged(
+      log, columns(), options_.duration, options_.dt, options_.log_every, [this] { return step(); },
+      [this] { return steps_; }, [this] { return t_; }, [this](double* row) { fill_row(row); },
+      progress);
   if (result_.status == SimulationStatus::Running) result_.status = SimulationStatus::Completed;
-  if (progress) progress(t_, options_.duration);
   result_.t_end = t_;
   result_.steps = steps_;
   result_.wall_time_s =

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "cli/cli.hpp"
+#include "cli/cli_runner.hpp"
 #include "rodyn/kinematics/forward_kinematics.hpp"
 #include "rodyn/kinematics/frames.hpp"
 #include "rodyn/math/quaternion.hpp"
@@ -17,21 +17,8 @@
 namespace rodyn {
 namespace {
 
-struct CliResult {
-  int rc;
-  std::string out, err;
-};
-
-CliResult run_cli(std::vector<std::string> args) {
-  args.insert(args.begin(), "rodyn");
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  ::testing::internal::CaptureStdout();
-  ::testing::internal::CaptureStderr();
-  const int rc = cli::run(static_cast<int>(argv.size()), argv.data());
-  CliResult r{rc, ::testing::internal::GetCapturedStdout(), ::testing::internal::GetCapturedStderr()};
-  return r;
-}
+using test::CliResult;
+using test::run_cli;
 
 // "x y z qw qx qy qz" of frame `frame` at q.
 std::string target_string(const std::string& stem, const std::string& frame, const Eigen::VectorXd& q,

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "cli/cli.hpp"
+#include "cli/cli_runner.hpp"
 #include "rodyn/aerial/bemt.hpp"
 #include "rodyn/aerial/propeller_description.hpp"
 #include "rodyn/core/error.hpp"
@@ -16,20 +16,8 @@ namespace {
 
 const std::string kProp = std::string(RODYN_SOURCE_DIR) + "/data/propellers/ten_inch.yaml";
 
-struct CliResult {
-  int rc;
-  std::string out, err;
-};
-
-CliResult run_cli(std::vector<std::string> args) {
-  args.insert(args.begin(), "rodyn");
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  ::testing::internal::CaptureStdout();
-  ::testing::internal::CaptureStderr();
-  const int rc = cli::run(static_cast<int>(argv.size()), argv.data());
-  return {rc, ::testing::internal::GetCapturedStdout(), ::testing::internal::GetCapturedStderr()};
-}
+using test::CliResult;
+using test::run_cli;
 
 TEST(PropCli, JsonEqualsTheLibrarySolveAndScalesAsOmegaSquared) {
   const CliResult r = run_cli({"prop", kProp, "--rpm", "4000,8000", "--airspeed", "0,6", "--json"});

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "cli/cli.hpp"
+#include "cli/cli_runner.hpp"
 
 namespace rodyn {
 namespace {
@@ -18,21 +18,8 @@ namespace fs = std::filesystem;
 const std::string kExamples = std::string(RODYN_SOURCE_DIR) + "/examples/sim";
 const std::string kModels = RODYN_SHARED_MODELS_DIR;
 
-struct CliResult {
-  int rc;
-  std::string out, err;
-};
-
-CliResult run_cli(std::vector<std::string> args) {
-  args.insert(args.begin(), "rodyn");
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  ::testing::internal::CaptureStdout();
-  ::testing::internal::CaptureStderr();
-  const int rc = cli::run(static_cast<int>(argv.size()), argv.data());
-  CliResult r{rc, ::testing::internal::GetCapturedStdout(), ::testing::internal::GetCapturedStderr()};
-  return r;
-}
+using test::CliResult;
+using test::run_cli;
 
 fs::path temp_dir(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("rodyn_sim_demo_cli_" + name);

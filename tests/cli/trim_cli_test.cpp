@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "cli/cli.hpp"
+#include "cli/cli_runner.hpp"
 #include "rodyn/aerial/fixed_wing_trim.hpp"
 
 namespace rodyn {
@@ -19,20 +19,8 @@ namespace fs = std::filesystem;
 
 const std::string kSource = RODYN_SOURCE_DIR;
 
-struct CliResult {
-  int rc;
-  std::string out, err;
-};
-
-CliResult run_cli(std::vector<std::string> args) {
-  args.insert(args.begin(), "rodyn");
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  ::testing::internal::CaptureStdout();
-  ::testing::internal::CaptureStderr();
-  const int rc = cli::run(static_cast<int>(argv.size()), argv.data());
-  return {rc, ::testing::internal::GetCapturedStdout(), ::testing::internal::GetCapturedStderr()};
-}
+using test::CliResult;
+using test::run_cli;
 
 TEST(TrimCli, JsonTrimEqualsTheLibraryAndTheDataFileEqualsThePreset) {
   const CliResult a = run_cli({"trim", kSource + "/data/vehicles/aerosonde.yaml", "--airspeed", "25", "--json"});
