@@ -1,126 +1,113 @@
-// M⁻¹ by the articulated-body recursion, all unit-τ right-hand sides at once.
+// M⁻¹ from the branch-sparse factorization M = Lᵀ D L (Featherstone's LTDL).
 //
-// ABA at u = 0, a_0 = 0 is linear in τ; carried for the unit columns e_k it gives M⁻¹.
-// Body i, parent λ(i); F_i (6×nv) = articulated bias forces pA_i of every unit τ (backward),
-// then the body accelerations of every unit τ (forward). Coordinates of joint i: rows R_i.
-// Backward, leaves to root:
-//   U_i = IA_i S_i,  D_i = S_iᵀ U_i                                             (1)
-//   M⁻¹[R_i, R_i] = D_i⁻¹,  M⁻¹[R_i, subtree(i) \ R_i] = −D_i⁻¹ S_iᵀ F_i         (2)
-//   F_λ += X_iλᵀ (F_i + U_i M⁻¹[R_i, subtree(i)]),  IA_λ += X_iλᵀ (IA_i − U_i D_i⁻¹ U_iᵀ) X_iλ (3)
-// Forward, root to leaves, columns k ≥ idx_v(i) only (the upper triangle):
-//   A = X_iλ F_λ,  M⁻¹[R_i, k] −= D_i⁻¹ U_iᵀ A,  F_i = A + S_i M⁻¹[R_i, k]         (4)
-// Bodies are numbered with λ(i) < i, so subtree(i) ⊂ [idx_v(i), subtree_v_end(i)).
-//                                              Ref: [Carpentier 2018], [RBDA Table 7.1]
+// Velocity coordinates k with parent coordinate λ(k) = dof_parent[k] < k; anc(k) = the
+// coordinates on the path from λ(k) to the root. M_jk ≠ 0 only for j ∈ anc(k) ∪ {k} (or
+// k ∈ anc(j)), and L (unit lower triangular) keeps that pattern, L_km ≠ 0 only for m ∈ anc(k):
+// no fill-in. Written for the lower triangle; the code keeps L in the upper one (L_ki at
+// P(i, k), by symmetry) so that the updates of (2) run down columns.
+//   M_jk = crba(q) for j ∈ anc(k) ∪ {k}, written into the upper triangle of Minv        (1)
+// LTDL, leaves to root, in place (L_ki over M_ki, D_k over M_kk):
+//   for k = nv−1 … 0, for i ∈ anc(k):  a = M_ki / M_kk,
+//     M_ij −= a M_kj  for j ∈ anc(i) ∪ {i},   M_ki = a                                  (2)
+// D_k is the Schur complement of the subtree of k, i.e. the articulated-body D_k = S_kᵀ IA S_k
+// of ABA; D_k ≤ 0 means a singular articulated inertia. Then P = M⁻¹ = L⁻¹ D⁻¹ L⁻ᵀ from
+// L P = D⁻¹ L⁻ᵀ (upper triangular with diagonal D⁻¹), root to leaves, one column at a time:
+//   P_ba = −Σ_{m∈anc(a)} L_am P_bm   (b < a)                                             (3)
+//   P_aa = 1/D_a − Σ_{m∈anc(a)} L_am P_ma                                                (4)
+//   P_ab = P_ba   (b < a; overwrites row a of L, which (3)-(4) no longer need)            (5)
+// (3) reads only the leading a×a block of P, complete from the earlier columns. Cost of (2):
+// Σ_k depth_k²; of (3)-(5): Σ_a a·depth_a multiply-adds as contiguous column updates.
+//                                              Ref: [RBDA 6.5, Table 6.3], [Featherstone 2005]
 #include "rodyn/dynamics/minverse.hpp"
 
-#include <algorithm>
+#include <string>
 
+#include "dynamics/internal/crba_kernel.hpp"
 #include "dynamics/internal/recursive_kernels.hpp"
 #include "rodyn/model/configuration.hpp"
 
 namespace rodyn {
+namespace {
+
+/// Throws DomainError "singular articulated inertia at joint X" unless the pivot D_k is
+/// positive and not negligible against M_kk (as aba's check against IA).
+void check_pivot(const Model& model, int k, double D, double M_kk) {
+  if (!(D > internal::kSingularArticulatedTolerance * M_kk))
+    throw DomainError("compute_minverse: singular articulated inertia at joint '" +
+                      model.joint_name[model.dof_body[k]] + "' (D = " + std::to_string(D) +
+                      "; a massless body on a movable joint with no massive descendants?)");
+}
+
+/// y[0 … n) += α x[0 … n) for non-overlapping x, y (contiguous column segments).
+inline void axpy(int n, double alpha, const double* __restrict x, double* __restrict y) {
+  for (int r = 0; r < n; ++r) y[r] += alpha * x[r];
+}
+/// y[0 … n) = α x[0 … n) for non-overlapping x, y.
+inline void scale(int n, double alpha, const double* __restrict x, double* __restrict y) {
+  for (int r = 0; r < n; ++r) y[r] = alpha * x[r];
+}
+
+}  // namespace
 
 const Eigen::MatrixXd& compute_minverse(const Model& model, Data& data,
                                         const Eigen::Ref<const Eigen::VectorXd>& q) {
   internal::check_dynamics_data(model, data, "compute_minverse");
   check_configuration(model, q, "q");
-  const int n = model.nbodies, nv = model.nv;
-  for (int i = 1; i < n; ++i) {
-    internal::update_joint_placement(model, data, i, q.data());
-    data.IA[i] = model.inertia[i].matrix();
-    data.subtree_v_end[i] = model.idx_v[i] + model.nv_joint[i];
-    data.F_minv[i].rightCols(nv - model.idx_v[i]).setZero();
-  }
-  data.Minv.setZero();
-  for (int i = n - 1; i >= 1; --i) {
-    const int p = model.parent[i];
-    if (p > 0) data.subtree_v_end[p] = std::max(data.subtree_v_end[p], data.subtree_v_end[i]);
-  }
+  const int nv = model.nv;
+  const int* lambda = model.dof_parent.data();
+  Eigen::MatrixXd& P = data.Minv;
+  double* const p = P.data();  // column-major: P(r, c) = p[r + c·nv]
 
-  // (1)-(3): backward pass
-  for (int i = n - 1; i >= 1; --i) {
-    const int iv = model.idx_v[i], p = model.parent[i];
-    const int end = data.subtree_v_end[i];
-    const Matrix6& IA = data.IA[i];
-    Matrix6X& F = data.F_minv[i];
-    if (model.joint_type[i] != JointType::FreeFlyer) {
-      const Vector6 s = data.S.col(iv);
-      const Vector6 Ui = IA * s;
-      data.U.col(iv) = Ui;
-      const double D = s.dot(Ui);
-      internal::check_articulated_scalar(model, i, D, IA, "compute_minverse");
-      const double Dinv = 1.0 / D;
-      data.D_inv[iv] = Dinv;
-      // (2)
-      data.Minv(iv, iv) = Dinv;
-      for (int k = iv + 1; k < end; ++k) data.Minv(iv, k) = -Dinv * s.dot(F.col(k));
-      // (3)
-      if (p > 0) {
-        Matrix6X& Fp = data.F_minv[p];
-        for (int k = iv; k < end; ++k) {
-          const Vector6 pa = F.col(k) + data.Minv(iv, k) * Ui;
-          Fp.col(k) += act(data.T_pB[i], Force(pa)).vector();
-        }
-        const Matrix6 Ia = IA - (Dinv * Ui) * Ui.transpose();
-        internal::add_articulated_to_parent(data.T_pB[i], Ia, data.IA[p]);
-      }
-    } else {
-      const Matrix6 S6 = data.S.middleCols<6>(iv);
-      const Matrix6 U6 = IA * S6;
-      data.U.middleCols<6>(iv) = U6;
-      const Matrix6 D = S6.transpose() * U6;
-      Matrix6& Dinv = data.D6_inv[i];
-      internal::invert_articulated_6(model, i, D, Dinv, "compute_minverse");
-      // (2)
-      data.Minv.block<6, 6>(iv, iv) = Dinv;
-      const Matrix6 DinvSt = Dinv * S6.transpose();
-      for (int k = iv + 6; k < end; ++k)
-        data.Minv.block<6, 1>(iv, k).noalias() = -DinvSt * F.col(k);
-      // (3)
-      if (p > 0) {
-        Matrix6X& Fp = data.F_minv[p];
-        for (int k = iv; k < end; ++k) {
-          const Vector6 pa = F.col(k) + U6 * data.Minv.block<6, 1>(iv, k);
-          Fp.col(k) += act(data.T_pB[i], Force(pa)).vector();
-        }
-        const Matrix6 Ia = IA - U6 * Dinv * U6.transpose();
-        internal::add_articulated_to_parent(data.T_pB[i], Ia, data.IA[p]);
-      }
+  // (1): the upper triangle's ancestor entries are all that (2) reads
+  internal::crba_passes(model, data, q.data(), P, internal::CrbaOutput::UpperStructural);
+
+  // Coordinates 0 … n0−1 form one chain from the root (λ(j) = j − 1; the free-flyer's six and
+  // a first limb): for j < n0, anc(j) ∪ {j} = [0, j], a contiguous column segment.
+  int n0 = 0;
+  while (n0 < nv && lambda[n0] == n0 - 1) ++n0;
+
+  // (2): LTDL, by symmetry in the upper triangle (U = Lᵀ: L_ki at P(i, k), column k), so the
+  // updates M_ji −= a M_jk run down columns
+  for (int k = nv - 1; k >= 0; --k) {
+    double* const P_k = p + static_cast<Eigen::Index>(k) * nv;
+    const double D = P_k[k];
+    check_pivot(model, k, D, data.J.col(k).dot(data.F_crb.col(k)));  // M_kk as crba formed it
+    const double D_inv = 1.0 / D;
+    for (int i = lambda[k]; i >= 0; i = lambda[i]) {
+      double* const P_i = p + static_cast<Eigen::Index>(i) * nv;
+      const double a = P_k[i] * D_inv;
+      int j = i;
+      for (; j >= n0; j = lambda[j]) P_i[j] -= a * P_k[j];
+      axpy(j + 1, -a, P_k, P_i);  // the contiguous rest [0, j]
+      P_k[i] = a;
     }
   }
 
-  // (4): forward pass over the upper triangle
-  for (int i = 1; i < n; ++i) {
-    const int iv = model.idx_v[i], p = model.parent[i];
-    Matrix6X& F = data.F_minv[i];
-    const Transform& T = data.T_pB[i];
-    if (model.joint_type[i] != JointType::FreeFlyer) {
-      const Vector6 s = data.S.col(iv);
-      const Vector6 UDinv = data.D_inv[iv] * data.U.col(iv);
-      for (int k = iv; k < nv; ++k) {
-        Vector6 A = Vector6::Zero();
-        if (p > 0) {
-          A = act_inv(T, Motion(data.F_minv[p].col(k))).vector();
-          data.Minv(iv, k) -= UDinv.dot(A);
-        }
-        F.col(k) = A + data.Minv(iv, k) * s;
-      }
-    } else {
-      const Matrix6 S6 = data.S.middleCols<6>(iv);
-      const Matrix6 UDinvT = data.D6_inv[i] * data.U.middleCols<6>(iv).transpose();
-      for (int k = iv; k < nv; ++k) {
-        Vector6 A = Vector6::Zero();
-        if (p > 0) {
-          A = act_inv(T, Motion(data.F_minv[p].col(k))).vector();
-          data.Minv.block<6, 1>(iv, k).noalias() -= UDinvT * A;
-        }
-        F.col(k).noalias() = A + S6 * data.Minv.block<6, 1>(iv, k);
-      }
+  // (3)-(5): P = M⁻¹, column a from the columns of anc(a)
+  for (int a = 0; a < nv; ++a) {
+    double* const P_a = p + static_cast<Eigen::Index>(a) * nv;  // column a
+    const int m0 = lambda[a];
+    if (m0 < 0) {
+      // no ancestor: L row a is empty, P_ab = P_ba = 0 for b < a (another branch of the world)
+      for (int b = 0; b < a; ++b) P_a[b] = P(a, b) = 0.0;
+      P_a[a] = 1.0 / P_a[a];
+      continue;
     }
+    // L row a from column a (where (2) left it) into row a, freeing column a for (3)
+    for (int m = m0; m >= 0; m = lambda[m]) P(a, m) = P_a[m];
+    // (3): rows 0 … a−1
+    scale(a, -P(a, m0), p + static_cast<Eigen::Index>(m0) * nv, P_a);
+    for (int m = lambda[m0]; m >= 0; m = lambda[m])
+      axpy(a, -P(a, m), p + static_cast<Eigen::Index>(m) * nv, P_a);
+    // (4)
+    double P_aa = 1.0 / P_a[a];
+    for (int m = m0; m >= 0; m = lambda[m]) P_aa -= P(a, m) * P_a[m];
+    P_a[a] = P_aa;
+    // (5)
+    for (int b = 0; b < a; ++b) P(a, b) = P_a[b];
   }
-  data.Minv.triangularView<Eigen::StrictlyLower>() = data.Minv.transpose();
-  data.stage = kStagePositions;
-  return data.Minv;
+  data.stage = kStagePositions | kStageJacobians;
+  return P;
 }
 
 }  // namespace rodyn

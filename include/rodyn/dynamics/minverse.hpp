@@ -1,22 +1,24 @@
 #pragma once
-/// Inverse of the joint-space mass matrix computed directly by an articulated-body recursion.
+/// Inverse of the joint-space mass matrix from its branch-sparse L D Lᵀ factorization.
 
 #include "rodyn/model/data.hpp"
 #include "rodyn/model/model.hpp"
 
 namespace rodyn {
 
-/// M(q)⁻¹ without forming or factorizing M: column k is the ABA response u̇ to τ = e_k at
-/// u = 0 without gravity, all columns at once (upper triangle by the recursion, the lower by
-/// symmetry):
-///   M⁻¹ = aba(q, 0, ·)|_{g=0} applied to the identity
-/// Ref: [Carpentier 2018] (Analytical derivatives of rigid body dynamics algorithms, RSS),
-/// [RBDA 7.3]. O(n²), no heap allocation.
+/// M(q)⁻¹ from the branch-induced sparse factorization M = Lᵀ D L (L unit lower triangular
+/// with L_km ≠ 0 only for ancestor coordinates m of k, so no fill-in), then P = M⁻¹ column by
+/// column from L P = D⁻¹ L⁻ᵀ:
+///   P_ba = −Σ_{m∈anc(a)} L_am P_bm  (b < a),   P_aa = 1/D_a − Σ_{m∈anc(a)} L_am P_ma
+/// D_k are the articulated-body pivots S_kᵀ IA_k S_k of ABA. M comes from the CRBA kernel
+/// (written into data.Minv, data.M is not touched).
+/// Ref: [RBDA 6.5, Table 6.3] (LTDL), [RBDA 7.3]. O(Σ_k depth_k² + Σ_a a·depth_a) ≤ O(n²·depth),
+/// no heap allocation.
 /// @param q  generalized positions (nq)
-/// @return   data.Minv (nv×nv, symmetric, both triangles); also data.IA, U, D_inv, D6_inv,
-///           F_minv and the placements (stage positions)
+/// @return   data.Minv (nv×nv, symmetric, both triangles, exactly symmetric); also data.I_Ic,
+///           data.J, data.F_crb and the placements (stage positions|Jacobians), as crba
 /// @throws   SizeError, DomainError (non-finite q, quaternion off unit norm, singular
-///           articulated inertia as in aba)
+///           articulated inertia: pivot D_k ≤ 1e-14 M_kk, as in aba)
 const Eigen::MatrixXd& compute_minverse(const Model& model, Data& data,
                                         const Eigen::Ref<const Eigen::VectorXd>& q);
 
