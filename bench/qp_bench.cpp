@@ -12,6 +12,7 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <vector>
 
 #include <Eigen/QR>
 
@@ -137,12 +138,34 @@ void setup_and_solve(benchmark::State& state, const QpProblem& p) {
   }
 }
 
+// The control-loop pattern when H, A, C change every tick (inverse dynamics: M(q) in A):
+// update(problem) refactorizes into the storage of setup() (no allocation), then a cold solve.
+// Two problems of the same shape alternate so that every iteration really refactorizes.
+void update_and_solve(benchmark::State& state, const QpProblem& p) {
+  QpProblem p2 = p;
+  p2.H *= 1.01;
+  p2.g *= 0.99;
+  if (p2.A.rows() > 0) p2.A.leftCols(p2.A.cols() / 2) *= 1.01;
+  DenseQpSolver solver(p);
+  solver.solve();
+  bool flip = false;
+  for (auto _ : state) {
+    solver.update(flip ? p : p2);
+    benchmark::DoNotOptimize(solver.solve().x.data());
+    flip = !flip;
+  }
+  if (solver.result().status != rodyn::QpStatus::Optimal)
+    state.SkipWithError(solver.result().message.c_str());
+}
+
 void BM_DenseQp_Id7_Cold(benchmark::State& s) { solve_cold(s, id7_problem()); }
 void BM_DenseQp_Id7_Warm(benchmark::State& s) { solve_warm(s, id7_problem()); }
 void BM_DenseQp_Id7_SetupSolve(benchmark::State& s) { setup_and_solve(s, id7_problem()); }
+void BM_DenseQp_Id7_UpdateSolve(benchmark::State& s) { update_and_solve(s, id7_problem()); }
 void BM_DenseQp_Wbc30_Cold(benchmark::State& s) { solve_cold(s, wbc30_problem()); }
 void BM_DenseQp_Wbc30_Warm(benchmark::State& s) { solve_warm(s, wbc30_problem()); }
 void BM_DenseQp_Wbc30_SetupSolve(benchmark::State& s) { setup_and_solve(s, wbc30_problem()); }
+void BM_DenseQp_Wbc30_UpdateSolve(benchmark::State& s) { update_and_solve(s, wbc30_problem()); }
 
 // Two-level hierarchy of the 7-DoF arm: level 1 = 6-D task, level 2 = posture, torque bounds
 // as an inequality task at level 1, dynamics hard (level 0).
@@ -164,9 +187,14 @@ void BM_HierarchicalQp_Id7_TwoLevels(benchmark::State& state) {
   posture.A = Eigen::MatrixXd::Identity(n, n);
   posture.b = Eigen::VectorXd::Zero(n);
   rodyn::HierarchicalQp hqp;
-  hqp.setup(n, hard, {task, posture});
+  const std::vector<rodyn::HqpLevel> levels = {task, posture};
+  hqp.setup(n, hard, levels);
   if (hqp.solve().status != rodyn::QpStatus::Optimal) state.SkipWithError("not optimal");
-  for (auto _ : state) benchmark::DoNotOptimize(hqp.solve().x.data());
+  // per tick: new data of the same shape (update, no allocation) and the lexicographic solve
+  for (auto _ : state) {
+    hqp.update(hard, levels);
+    benchmark::DoNotOptimize(hqp.solve().x.data());
+  }
   state.counters["qp_solves"] = hqp.result().qp_solves;
 }
 
@@ -175,9 +203,11 @@ void BM_HierarchicalQp_Id7_TwoLevels(benchmark::State& state) {
 BENCHMARK(BM_DenseQp_Id7_Cold)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_DenseQp_Id7_Warm)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_DenseQp_Id7_SetupSolve)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_DenseQp_Id7_UpdateSolve)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_DenseQp_Wbc30_Cold)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_DenseQp_Wbc30_Warm)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_DenseQp_Wbc30_SetupSolve)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_DenseQp_Wbc30_UpdateSolve)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_HierarchicalQp_Id7_TwoLevels)->Unit(benchmark::kMicrosecond);
 
 BENCHMARK_MAIN();

@@ -49,9 +49,18 @@ const Eigen::VectorXd& ComputedTorqueController::compute(const RobotState& x) {
   return tau_;
 }
 
-void ComputedTorqueController::diagnostics(std::vector<Diagnostic>& out) const {
-  out.emplace_back("joint_error_norm", e_.norm());
-  out.emplace_back("joint_error_rate_norm", de_.norm());
+namespace {
+const char* const kComputedTorqueDiagnostics[] = {"joint_error_norm", "joint_error_rate_norm"};
+}  // namespace
+
+void ComputedTorqueController::diagnostic_names(std::vector<std::string>& out) const {
+  internal::append_names(out, kComputedTorqueDiagnostics);
+}
+
+void ComputedTorqueController::diagnostic_values(Eigen::Ref<Eigen::VectorXd> out) const {
+  internal::check_diagnostic_size("ComputedTorqueController", out, kComputedTorqueDiagnostics);
+  out[0] = e_.norm();
+  out[1] = de_.norm();
 }
 
 }  // namespace rodyn

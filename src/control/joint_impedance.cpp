@@ -70,9 +70,19 @@ const Eigen::VectorXd& JointImpedanceController::compute(const RobotState& x) {
   return tau_;
 }
 
-void JointImpedanceController::diagnostics(std::vector<Diagnostic>& out) const {
-  out.emplace_back("joint_error_norm", e_.norm());
-  out.emplace_back("integral_norm", int_e_.norm());
+namespace {
+const char* const kJointImpedanceDiagnostics[] = {"joint_error_norm", "integral_norm"};
+const char* const kPdGravityDiagnostics[] = {"lyapunov_V", "joint_error_norm"};
+}  // namespace
+
+void JointImpedanceController::diagnostic_names(std::vector<std::string>& out) const {
+  internal::append_names(out, kJointImpedanceDiagnostics);
+}
+
+void JointImpedanceController::diagnostic_values(Eigen::Ref<Eigen::VectorXd> out) const {
+  internal::check_diagnostic_size("JointImpedanceController", out, kJointImpedanceDiagnostics);
+  out[0] = e_.norm();
+  out[1] = int_e_.norm();
 }
 
 PdGravityController::PdGravityController(const Model& gravity_model,
@@ -102,9 +112,14 @@ const Eigen::VectorXd& PdGravityController::compute(const RobotState& x) {
   return tau_;
 }
 
-void PdGravityController::diagnostics(std::vector<Diagnostic>& out) const {
-  out.emplace_back("lyapunov_V", V_);
-  out.emplace_back("joint_error_norm", e_.norm());
+void PdGravityController::diagnostic_names(std::vector<std::string>& out) const {
+  internal::append_names(out, kPdGravityDiagnostics);
+}
+
+void PdGravityController::diagnostic_values(Eigen::Ref<Eigen::VectorXd> out) const {
+  internal::check_diagnostic_size("PdGravityController", out, kPdGravityDiagnostics);
+  out[0] = V_;
+  out[1] = e_.norm();
 }
 
 }  // namespace rodyn

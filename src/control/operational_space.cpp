@@ -126,11 +126,23 @@ const Eigen::VectorXd& OperationalSpaceController::compute(const RobotState& x) 
   return tau_;
 }
 
-void OperationalSpaceController::diagnostics(std::vector<Diagnostic>& out) const {
-  out.emplace_back("position_error_norm", error_.head<3>().norm());
-  out.emplace_back("orientation_error_norm", error_.tail<3>().norm());
-  out.emplace_back("lambda_inv_sigma_min", tsd_.sigma_min);
-  out.emplace_back("posture_error_norm", posture_error_);
+namespace {
+const char* const kOscDiagnostics[] = {"position_error_norm", "orientation_error_norm",
+                                       "lambda_inv_sigma_min", "posture_error_norm"};
+const char* const kHybridDiagnostics[] = {"position_error_norm", "orientation_error_norm",
+                                          "lambda_inv_sigma_min", "force_error_norm"};
+}  // namespace
+
+void OperationalSpaceController::diagnostic_names(std::vector<std::string>& out) const {
+  internal::append_names(out, kOscDiagnostics);
+}
+
+void OperationalSpaceController::diagnostic_values(Eigen::Ref<Eigen::VectorXd> out) const {
+  internal::check_diagnostic_size("OperationalSpaceController", out, kOscDiagnostics);
+  out[0] = error_.head<3>().norm();
+  out[1] = error_.tail<3>().norm();
+  out[2] = tsd_.sigma_min;
+  out[3] = posture_error_;
 }
 
 HybridForceMotionController::HybridForceMotionController(
@@ -212,12 +224,16 @@ const Eigen::VectorXd& HybridForceMotionController::compute(const RobotState& x)
   return tau_;
 }
 
-void HybridForceMotionController::diagnostics(std::vector<Diagnostic>& out) const {
-  out.emplace_back("position_error_norm", (S_M_.topLeftCorner<3, 3>() * error_.head<3>()).norm());
-  out.emplace_back("orientation_error_norm",
-                   (S_M_.bottomRightCorner<3, 3>() * error_.tail<3>()).norm());
-  out.emplace_back("lambda_inv_sigma_min", tsd_.sigma_min);
-  out.emplace_back("force_error_norm", force_error_.norm());
+void HybridForceMotionController::diagnostic_names(std::vector<std::string>& out) const {
+  internal::append_names(out, kHybridDiagnostics);
+}
+
+void HybridForceMotionController::diagnostic_values(Eigen::Ref<Eigen::VectorXd> out) const {
+  internal::check_diagnostic_size("HybridForceMotionController", out, kHybridDiagnostics);
+  out[0] = (S_M_.topLeftCorner<3, 3>() * error_.head<3>()).norm();
+  out[1] = (S_M_.bottomRightCorner<3, 3>() * error_.tail<3>()).norm();
+  out[2] = tsd_.sigma_min;
+  out[3] = force_error_.norm();
 }
 
 }  // namespace rodyn

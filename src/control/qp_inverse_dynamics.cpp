@@ -29,6 +29,19 @@ Eigen::VectorXd torque_limits(const Model& model, const QpInverseDynamicsSetting
   return s.tau_max;
 }
 
+// torque_limits() into preallocated storage (settings().tau_max may change between calls).
+void torque_limits_into(const Model& model, const QpInverseDynamicsSettings& s,
+                        Eigen::VectorXd& tau_max) {
+  if (s.tau_max.size() == 0) {
+    tau_max = model.effort_limit.cwiseAbs();
+    return;
+  }
+  check_size("tau_max", s.tau_max.size(), model.nv);
+  for (Eigen::Index i = 0; i < s.tau_max.size(); ++i)
+    if (!(s.tau_max[i] > 0.0)) throw DomainError("tau_max: entries must be > 0 (or +inf)");
+  tau_max = s.tau_max;
+}
+
 void validate_settings(const QpInverseDynamicsSettings& s) {
   check_finite("task_weight", s.task_weight);
   if ((s.task_weight.array() < 0.0).any()) throw DomainError("task_weight: negative entry");
@@ -75,6 +88,13 @@ QpInverseDynamicsController::QpInverseDynamicsController(const Model& control_mo
   problem_.b.setZero(n);
   problem_.x_lower.setConstant(2 * n, -std::numeric_limits<double>::infinity());
   problem_.x_upper.setConstant(2 * n, std::numeric_limits<double>::infinity());
+  tau_max_ = settings_.tau_max;
+  h_.setZero(n);
+  tmp_.setZero(n);
+  rhs_.setZero(n);
+  WJ_.setZero(6, n);
+  K_.setIdentity(n, n);
+  ldlt_.compute(K_);  // sizes every buffer of the fallback's factorization
   du0_.setZero(n);
   du_.setZero(n);
   tau_.setZero(n);
@@ -83,28 +103,34 @@ QpInverseDynamicsController::QpInverseDynamicsController(const Model& control_mo
 const Eigen::VectorXd& QpInverseDynamicsController::compute(const RobotState& x) {
   internal::check_state(model_, x);
   const int n = model_.nv;
-  const Eigen::VectorXd tau_max = torque_limits(model_, settings_);
+  torque_limits_into(model_, settings_, tau_max_);
+  const Eigen::VectorXd& tau_max = tau_max_;
   compute_task_space_dynamics(model_, data_, frame_, x.q, x.u, 0.0, tsd_);
   const PoseSample ref = reference_.sample(x.t);
   dw_cmd_ = task_acceleration_command(ref, tsd_.T_IF, tsd_.I_w_F, gains_, error_);
   internal::posture_acceleration(posture_, x, du0_);
-  const Eigen::MatrixXd M = crba(model_, data_, x.q);
-  const Eigen::VectorXd h = tsd_.b + tsd_.g;
-  const Eigen::MatrixXd WJ = settings_.task_weight.asDiagonal() * tsd_.J;
+  const Eigen::MatrixXd& M = crba(model_, data_, x.q);  // data_.M, untouched until the end
+  Eigen::VectorXd& h = h_;
+  h = tsd_.b + tsd_.g;
+  WJ_.noalias() = settings_.task_weight.asDiagonal() * tsd_.J;
+  const Eigen::MatrixXd& WJ = WJ_;
   const Vector6 a = dw_cmd_ - tsd_.dJu;
   const double w0 = settings_.posture_weight, eps = settings_.torque_regularization;
   // (1)
-  problem_.H.topLeftCorner(n, n) = tsd_.J.transpose() * WJ;
+  problem_.H.topLeftCorner(n, n).noalias() = tsd_.J.transpose() * WJ;
   problem_.H.topLeftCorner(n, n).diagonal().array() += w0;
   problem_.H.bottomRightCorner(n, n) = eps * Eigen::MatrixXd::Identity(n, n);
-  problem_.g.head(n) = -(WJ.transpose() * a) - w0 * du0_;
+  tmp_.noalias() = WJ.transpose() * a;
+  problem_.g.head(n) = -tmp_ - w0 * du0_;
   problem_.g.tail(n).setZero();
   // (2)
   problem_.A.leftCols(n) = M;
   problem_.b = -h;
   problem_.x_lower.tail(n) = -tau_max;
   problem_.x_upper.tail(n) = tau_max;
-  solver_.setup(problem_, settings_.qp);
+  // the first call sets the solver up; later calls refactorize in place (same dimensions)
+  if (solver_.workspace().n == 2 * n) solver_.update(problem_, settings_.qp);
+  else solver_.setup(problem_, settings_.qp);
   const QpResult& r = solver_.solve();
   status_ = r.status;
   iterations_ = r.iterations;
@@ -113,23 +139,44 @@ const Eigen::VectorXd& QpInverseDynamicsController::compute(const RobotState& x)
     du_ = r.x.head(n);
     tau_ = r.x.tail(n).cwiseMax(-tau_max).cwiseMin(tau_max);
   } else {
-    // (3)
-    Eigen::MatrixXd K = problem_.H.topLeftCorner(n, n) + eps * M * M;
-    const Eigen::VectorXd rhs = WJ.transpose() * a + w0 * du0_ - eps * M * h;
-    du_ = K.ldlt().solve(rhs);
-    tau_ = (M * du_ + h).cwiseMax(-tau_max).cwiseMin(tau_max);
+    // (3), in preallocated storage
+    K_.noalias() = M * M;
+    K_ *= eps;
+    K_ += problem_.H.topLeftCorner(n, n);
+    tmp_.noalias() = M * h;
+    rhs_.noalias() = WJ.transpose() * a;
+    rhs_ += w0 * du0_ - eps * tmp_;
+    ldlt_.compute(K_);
+    du_ = ldlt_.solve(rhs_);
+    tmp_.noalias() = M * du_;
+    tau_ = (tmp_ + h).cwiseMax(-tau_max).cwiseMin(tau_max);
   }
   active_limits_ = count_active(tau_, tau_max);
   return tau_;
 }
 
-void QpInverseDynamicsController::diagnostics(std::vector<Diagnostic>& out) const {
-  out.emplace_back("qp_status", static_cast<double>(static_cast<int>(status_)));
-  out.emplace_back("qp_iterations", iterations_);
-  out.emplace_back("fallback", fallback_ ? 1.0 : 0.0);
-  out.emplace_back("active_torque_limits", active_limits_);
-  out.emplace_back("position_error_norm", error_.head<3>().norm());
-  out.emplace_back("orientation_error_norm", error_.tail<3>().norm());
+namespace {
+const char* const kQpDiagnostics[] = {"qp_status",           "qp_iterations",
+                                      "fallback",            "active_torque_limits",
+                                      "position_error_norm", "orientation_error_norm"};
+const char* const kHqpDiagnostics[] = {"qp_status",        "failed_level",
+                                       "fallback",         "task_residual",
+                                       "posture_residual", "position_error_norm",
+                                       "orientation_error_norm"};
+}  // namespace
+
+void QpInverseDynamicsController::diagnostic_names(std::vector<std::string>& out) const {
+  internal::append_names(out, kQpDiagnostics);
+}
+
+void QpInverseDynamicsController::diagnostic_values(Eigen::Ref<Eigen::VectorXd> out) const {
+  internal::check_diagnostic_size("QpInverseDynamicsController", out, kQpDiagnostics);
+  out[0] = static_cast<double>(static_cast<int>(status_));
+  out[1] = iterations_;
+  out[2] = fallback_ ? 1.0 : 0.0;
+  out[3] = active_limits_;
+  out[4] = error_.head<3>().norm();
+  out[5] = error_.tail<3>().norm();
 }
 
 HierarchicalInverseDynamicsController::HierarchicalInverseDynamicsController(
@@ -187,7 +234,13 @@ const Eigen::VectorXd& HierarchicalInverseDynamicsController::compute(const Robo
   levels_[0].A.leftCols(n) = tsd_.J;
   levels_[0].b = dw_cmd_ - tsd_.dJu;
   if (posture_.enabled) levels_[1].b = du0_;
-  hqp_.setup(2 * n, hard_, levels_, settings_.hqp);
+  // the first call sets the hierarchy up; later calls replace its data in place
+  if (hqp_ready_) {
+    hqp_.update(hard_, levels_);
+  } else {
+    hqp_.setup(2 * n, hard_, levels_, settings_.hqp);
+    hqp_ready_ = true;
+  }
   result_ = hqp_.solve();
   fallback_ = result_.status != QpStatus::Optimal;
   if (!fallback_) {
@@ -197,19 +250,27 @@ const Eigen::VectorXd& HierarchicalInverseDynamicsController::compute(const Robo
     du_.setZero();
     tau_ = tsd_.g.cwiseMax(hard_.l).cwiseMin(hard_.u);
   }
-  task_residual_ = (tsd_.J * du_ + tsd_.dJu - dw_cmd_).norm();
+  Vector6 task_error;
+  task_error.noalias() = tsd_.J * du_;
+  task_residual_ = (task_error + tsd_.dJu - dw_cmd_).norm();
   posture_residual_ = (du_ - du0_).norm();
   return tau_;
 }
 
-void HierarchicalInverseDynamicsController::diagnostics(std::vector<Diagnostic>& out) const {
-  out.emplace_back("qp_status", static_cast<double>(static_cast<int>(result_.status)));
-  out.emplace_back("failed_level", result_.failed_level);
-  out.emplace_back("fallback", fallback_ ? 1.0 : 0.0);
-  out.emplace_back("task_residual", task_residual_);
-  out.emplace_back("posture_residual", posture_residual_);
-  out.emplace_back("position_error_norm", error_.head<3>().norm());
-  out.emplace_back("orientation_error_norm", error_.tail<3>().norm());
+void HierarchicalInverseDynamicsController::diagnostic_names(std::vector<std::string>& out) const {
+  internal::append_names(out, kHqpDiagnostics);
+}
+
+void HierarchicalInverseDynamicsController::diagnostic_values(
+    Eigen::Ref<Eigen::VectorXd> out) const {
+  internal::check_diagnostic_size("HierarchicalInverseDynamicsController", out, kHqpDiagnostics);
+  out[0] = static_cast<double>(static_cast<int>(result_.status));
+  out[1] = result_.failed_level;
+  out[2] = fallback_ ? 1.0 : 0.0;
+  out[3] = task_residual_;
+  out[4] = posture_residual_;
+  out[5] = error_.head<3>().norm();
+  out[6] = error_.tail<3>().norm();
 }
 
 }  // namespace rodyn

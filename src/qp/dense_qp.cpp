@@ -87,12 +87,7 @@ DenseQpSolver::DenseQpSolver(const QpProblem& problem, const QpSettings& setting
   setup(problem, settings);
 }
 
-void DenseQpSolver::setup(const QpProblem& p, const QpSettings& settings) {
-  // a failed validation leaves the solver not set up; buffers are kept for reuse
-  convex_ = false;
-  ws_.n = 0;
-  result_.status = QpStatus::NotSetUp;
-  result_.message.clear();
+void DenseQpSolver::validate(const QpProblem& p) {
   const Eigen::Index n = p.g.size();
   if (n < 1) throw SizeError("g: expected at least 1 entry, got 0");
   check_finite("g", p.g);
@@ -128,8 +123,45 @@ void DenseQpSolver::setup(const QpProblem& p, const QpSettings& settings) {
         throw DomainError("H: not symmetric, H(" + std::to_string(i) + "," + std::to_string(j) +
                           ") = " + std::to_string(p.H(i, j)) + " but H(" + std::to_string(j) +
                           "," + std::to_string(i) + ") = " + std::to_string(p.H(j, i)));
+}
 
+void DenseQpSolver::setup(const QpProblem& p, const QpSettings& settings) {
+  // a failed validation leaves the solver not set up; buffers are kept for reuse
+  convex_ = false;
+  ws_.n = 0;
+  result_.status = QpStatus::NotSetUp;
+  result_.message.clear();
+  validate(p);
   settings_ = settings;
+  load(p);
+}
+
+void DenseQpSolver::update(const QpProblem& p) { update(p, settings_); }
+
+void DenseQpSolver::update(const QpProblem& p, const QpSettings& settings) {
+  if (ws_.n == 0) throw StateError("DenseQpSolver::update: setup() has not been called");
+  const auto same = [](const char* what, Eigen::Index got, int expected) {
+    if (got != expected)
+      throw SizeError(std::string("DenseQpSolver::update: ") + what + " changed from " +
+                      std::to_string(expected) + " to " + std::to_string(got) +
+                      " (same dimensions required; call setup() for a new shape)");
+  };
+  same("n = g.size()", p.g.size(), ws_.n);
+  same("m_e = b.size()", p.b.size(), ws_.m_e);
+  same("m_i = l.size()", p.l.size(), ws_.m_i);
+  same("n_box = x_lower.size()", p.x_lower.size(), ws_.n_box);
+  validate(p);  // throws before anything changes: the previous problem stays set up
+  const QpSettings s = settings;  // settings may alias settings_
+  settings_ = s;
+  convex_ = false;
+  load(p);
+}
+
+void DenseQpSolver::load(const QpProblem& p) {
+  // every buffer keeps its size when the dimensions repeat (Eigen resizes are then no-ops),
+  // so that update() allocates nothing
+  const Eigen::Index n = p.g.size(), m_e = p.b.size(), m_i = p.l.size(),
+                     n_box = p.x_lower.size();
   QpWorkspace& w = ws_;
   w.n = static_cast<int>(n);
   w.m_e = static_cast<int>(m_e);

@@ -1,5 +1,6 @@
 #include "rodyn/sim/integrator.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "rodyn/core/error.hpp"
@@ -17,6 +18,7 @@ const char* to_string(IntegratorType type) {
     case IntegratorType::SemiImplicitEuler: return "semi_implicit_euler";
     case IntegratorType::RK4: return "rk4";
     case IntegratorType::ImplicitEuler: return "implicit_euler";
+    case IntegratorType::Variational: return "variational";
   }
   return "?";
 }
@@ -27,8 +29,22 @@ IntegratorType parse_integrator(const std::string& name) {
     return IntegratorType::SemiImplicitEuler;
   if (name == "rk4") return IntegratorType::RK4;
   if (name == "implicit_euler") return IntegratorType::ImplicitEuler;
+  if (name == "variational" || name == "symplectic" || name == "variational_euler")
+    return IntegratorType::Variational;
   throw NameError("unknown integrator '" + name +
-                  "' (known: explicit_euler, semi_implicit_euler, rk4, implicit_euler)");
+                  "' (known: explicit_euler, semi_implicit_euler, rk4, implicit_euler, "
+                  "variational)");
+}
+
+void SecondOrderSystem::mass_matrix(const Eigen::VectorXd&, Eigen::MatrixXd&) {
+  throw StateError("this SecondOrderSystem does not provide mass_matrix(), which the "
+                   "variational integrator needs");
+}
+
+void SecondOrderSystem::variational_force(const Eigen::VectorXd&, const Eigen::VectorXd&,
+                                          Eigen::VectorXd&, Eigen::MatrixXd*) {
+  throw StateError("this SecondOrderSystem does not provide variational_force(), which the "
+                   "variational integrator needs");
 }
 
 namespace {
@@ -65,6 +81,66 @@ void tangent_rate(const Model& model, const Eigen::VectorXd& theta, const Eigen:
   }
 }
 
+// Symplectic Euler (B) of H(q, p) with discrete Lagrange–d'Alembert forcing (integrator.hpp):
+//   p = M(qₙ) uₙ                                                           (1)
+//   M(qₙ) u⁺ = p + h f(qₙ, u⁺),  f = τ + τ_p − g + Cᵀu                    (2)
+//   (M − hD) Δ = p + h f(qₙ, u⁺) − M u⁺,  u⁺ ← u⁺ + Δ                     (3)
+//   qₙ₊₁ = qₙ + h u⁺,  pₙ₊₁ = M(qₙ) u⁺,  uₙ₊₁ = M(qₙ₊₁)⁻¹ pₙ₊₁             (4)
+// Ref: [Hairer, Lubich, Wanner 2006, VI.3 Thm 3.3], [Marsden & West 2001, §3.2].
+bool variational_step(const Model& model, SecondOrderSystem& system, IntegratorWorkspace& ws,
+                      double h, Eigen::VectorXd& q, Eigen::VectorXd& u) {
+  if (model.floating_base)
+    throw DomainError("integrator 'variational': model '" + model.name +
+                      "' has a floating base; the variational scheme is implemented for "
+                      "fixed-base models (q in R^n) only — use rk4 or semi_implicit_euler");
+  ws.iterations = 0;
+  ws.converged = false;
+  // (1)
+  system.mass_matrix(q, ws.M);
+  ws.p.noalias() = ws.M * u;
+  // (3) with the quasi-Newton matrix M − hD at (qₙ, uₙ), from u⁺₀ = uₙ
+  system.variational_force(q, u, ws.f, &ws.D);
+  ws.A = ws.M;
+  ws.A.noalias() -= h * ws.D;
+  ws.ldlt.compute(ws.A);
+  if (ws.ldlt.info() != Eigen::Success || !ws.ldlt.isPositive()) return false;
+  Eigen::VectorXd& u_plus = ws.u_stage;
+  u_plus = u;
+  for (int it = 1; it <= kVariationalMaxIterations; ++it) {
+    ws.iterations = it;
+    // residual of (2): r = p + h f(qₙ, u⁺) − M u⁺ (= h f exactly at u⁺₀ = uₙ, p = M uₙ)
+    if (it == 1) {
+      ws.r = h * ws.f;
+    } else {
+      ws.r = ws.p;
+      ws.r.noalias() += h * ws.f;
+      ws.r.noalias() -= ws.M * u_plus;
+    }
+    ws.ldlt.solveInPlace(ws.r);
+    u_plus += ws.r;
+    if (ws.r.lpNorm<Eigen::Infinity>() <=
+        kVariationalTolerance * std::max(1.0, u_plus.lpNorm<Eigen::Infinity>())) {
+      ws.converged = true;
+      break;
+    }
+    system.variational_force(q, u_plus, ws.f, nullptr);
+  }
+  if (!ws.converged) return false;
+  // (4)
+  ws.p.noalias() = ws.M * u_plus;
+  integrate_into(model, q, u_plus, h, ws.q_stage);
+  system.mass_matrix(ws.q_stage, ws.M);
+  ws.ldlt.compute(ws.M);
+  if (ws.ldlt.info() != Eigen::Success || !ws.ldlt.isPositive()) {
+    ws.converged = false;
+    return false;
+  }
+  q = ws.q_stage;
+  u = ws.p;
+  ws.ldlt.solveInPlace(u);
+  return true;
+}
+
 }  // namespace
 
 void integrate_into(const Model& model, const Eigen::Ref<const Eigen::VectorXd>& q,
@@ -86,7 +162,8 @@ void integrate_into(const Model& model, const Eigen::Ref<const Eigen::VectorXd>&
 IntegratorWorkspace::IntegratorWorkspace(const Model& model)
     : q_stage(model.nq), u_stage(model.nv), theta(model.nv), K1(model.nv), K2(model.nv),
       K3(model.nv), K4(model.nv), L1(model.nv), L2(model.nv), L3(model.nv), L4(model.nv),
-      A(model.nv, model.nv), r(model.nv), ldlt(model.nv) {
+      A(model.nv, model.nv), r(model.nv), ldlt(model.nv), M(model.nv, model.nv),
+      D(model.nv, model.nv), p(model.nv), f(model.nv) {
   // one factorization at construction so that every buffer of the LDLT has its final size
   A.setIdentity();
   ldlt.compute(A);
@@ -147,6 +224,7 @@ bool integrator_step(IntegratorType type, const Model& model, SecondOrderSystem&
       integrate_into(model, q, u, h, q);
       return true;
     }
+    case IntegratorType::Variational: return variational_step(model, system, ws, h, q, u);
   }
   return true;
 }

@@ -141,6 +141,9 @@ Scenario parse_scenario(const std::string& text, const std::string& source,
     } catch (const NameError& e) {
       r.at("integrator").fail(e.what());
     }
+    if (o.integrator == IntegratorType::Variational && sc.model.floating_base)
+      r.at("integrator").fail("'variational' is implemented for fixed-base models only (base: "
+                              "floating) — use rk4, semi_implicit_euler or implicit_euler");
   }
   const ConfigNode opt = r["options"];
   opt.check_keys({"gravity", "joint_damping", "joint_friction", "friction_velocity",

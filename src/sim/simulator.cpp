@@ -72,6 +72,10 @@ Simulator::Simulator(const Model& model, Controller& controller, const Environme
   if (!std::isnan(o.limit_stiffness)) check_nonneg("SimulationOptions.limit_stiffness", o.limit_stiffness);
   if (!std::isnan(o.limit_damping)) check_nonneg("SimulationOptions.limit_damping", o.limit_damping);
   if (!o.gravity) model_.gravity.setZero();
+  if (o.integrator == IntegratorType::Variational && model_.floating_base)
+    throw DomainError("SimulationOptions.integrator: 'variational' is implemented for "
+                      "fixed-base models only, and model '" + model_.name +
+                      "' has a floating base — use rk4, semi_implicit_euler or implicit_euler");
 
   // planes: unit normals, non-negative parameters
   for (std::size_t i = 0; i < env_.planes.size(); ++i) {
@@ -135,7 +139,6 @@ Simulator::Simulator(const Model& model, Controller& controller, const Environme
   d_lim_ = Eigen::VectorXd::Zero(nv);
   x_.q = Eigen::VectorXd::Zero(model_.nq);
   x_.u = Eigen::VectorXd::Zero(nv);
-  diag_.reserve(64);
   total_steps_ = static_cast<long>(std::ceil(o.duration / o.dt - 1e-9));
   reset(neutral(model_), Eigen::VectorXd::Zero(nv), 0.0);
 }
@@ -462,6 +465,15 @@ SimulationStatus Simulator::integrate_and_check() {
     ++result_.saturated_steps;
   }
   W_act_ += 0.5 * h * (u_prev_ + u_).dot(tau_);
+  if (!ok && options_.integrator == IntegratorType::Variational)
+    return fail(SimulationStatus::Diverged,
+                "t = " + fmt(t_) + " s (step " + std::to_string(steps_) +
+                    "): variational step failed: " +
+                    (ws_.converged ? std::string("M(q) is not positive definite")
+                                   : "the momentum equation M u⁺ = M u + h f(q, u⁺) did not "
+                                     "converge in " + std::to_string(ws_.iterations) +
+                                     " iterations (or M − hD is not positive definite)") +
+                    " — reduce dt, or use implicit_euler for stiff damping/friction");
   if (!ok)
     return fail(SimulationStatus::Diverged,
                 "t = " + fmt(t_) + " s (step " + std::to_string(steps_) +
@@ -535,9 +547,13 @@ std::vector<std::string> Simulator::log_columns() {
   }
   cols.push_back("energy");
   cols.push_back("work");
-  diag_.clear();
-  controller_.diagnostics(diag_);
-  for (const Diagnostic& d : diag_) cols.push_back("ctrl:" + d.first);
+  // the controller's diagnostics: names once (set-up), values per row (no allocation)
+  diag_names_.clear();
+  controller_.diagnostic_names(diag_names_);
+  diag_values_.setConstant(static_cast<Eigen::Index>(diag_names_.size()),
+                           std::numeric_limits<double>::quiet_NaN());
+  controller_.diagnostic_values(diag_values_);
+  for (const std::string& n : diag_names_) cols.push_back("ctrl:" + n);
   return cols;
 }
 
@@ -572,37 +588,32 @@ SimulationResult Simulator::run() {
 SimulationResult Simulator::run(Logger& log, const std::function<void(double, double)>& progress) {
   const auto wall0 = std::chrono::steady_clock::now();
   const std::vector<std::string> cols = log_columns();
-  const std::size_t nfixed = cols.size() - diag_.size();
+  const std::size_t ndiag = diag_names_.size();
+  const std::size_t nfixed = cols.size() - ndiag;
   std::vector<double> row(cols.size(), 0.0);
-  log.begin(cols);
 
   // tracking statistics of diagnostics named "error…"
   std::vector<int> err_idx;
-  for (std::size_t i = 0; i < diag_.size(); ++i)
-    if (diag_[i].first.rfind("error", 0) == 0) err_idx.push_back(static_cast<int>(i));
+  for (std::size_t i = 0; i < ndiag; ++i)
+    if (diag_names_[i].rfind("error", 0) == 0) err_idx.push_back(static_cast<int>(i));
   std::vector<double> err_sq(err_idx.size(), 0.0), err_max(err_idx.size(), 0.0);
   long err_n = 0;
   const bool dissipative = (options_.joint_damping && model_.damping.cwiseAbs().sum() > 0.0) ||
                            (options_.joint_friction && model_.friction.cwiseAbs().sum() > 0.0) ||
                            !contacts_.empty();
+  log.begin(cols);  // set-up done: the loop below allocates nothing of its own
 
   auto write_row = [&](bool with_diagnostics) {
     fill_row(row.data());
-    if (with_diagnostics) {
-      diag_.clear();
-      controller_.diagnostics(diag_);
-    }
-    for (std::size_t i = 0; i < cols.size() - nfixed; ++i)
-      row[nfixed + i] = i < diag_.size() ? diag_[i].second : std::nan("");
+    if (with_diagnostics) controller_.diagnostic_values(diag_values_);
+    for (std::size_t i = 0; i < ndiag; ++i) row[nfixed + i] = diag_values_[static_cast<Eigen::Index>(i)];
     log.row(row.data());
   };
 
   auto collect = [&]() {
-    diag_.clear();
-    controller_.diagnostics(diag_);
+    controller_.diagnostic_values(diag_values_);
     for (std::size_t e = 0; e < err_idx.size(); ++e) {
-      const std::size_t i = static_cast<std::size_t>(err_idx[e]);
-      const double v = i < diag_.size() ? diag_[i].second : 0.0;
+      const double v = diag_values_[err_idx[e]];
       err_sq[e] += v * v;
       err_max[e] = std::max(err_max[e], std::abs(v));
     }
@@ -632,6 +643,8 @@ SimulationResult Simulator::run(Logger& log, const std::function<void(double, do
     log.end();
     throw;
   }
+  // the log is complete: end it before the summary below (which builds strings)
+  log.end();
   if (st == SimulationStatus::Running) {
     result_.status = SimulationStatus::Completed;
     result_.t_end = t_;
@@ -639,13 +652,12 @@ SimulationResult Simulator::run(Logger& log, const std::function<void(double, do
     result_.message = "completed " + std::to_string(steps_) + " steps to t = " + fmt(t_) + " s";
   }
   if (progress) progress(t_, options_.duration);
-  log.end();
   result_.work_actuation = W_act_;
   if (dissipative) result_.passive = false;
   result_.tracking.clear();
   for (std::size_t e = 0; e < err_idx.size(); ++e) {
     TrackingStatistic s;
-    s.name = diag_.size() > static_cast<std::size_t>(err_idx[e]) ? diag_[err_idx[e]].first : "error";
+    s.name = diag_names_[static_cast<std::size_t>(err_idx[e])];
     s.rms = err_n > 0 ? std::sqrt(err_sq[e] / static_cast<double>(err_n)) : 0.0;
     s.max_abs = err_max[e];
     result_.tracking.push_back(s);

@@ -5,6 +5,7 @@
 
 #include "sim/internal/standard_controllers.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -15,6 +16,7 @@
 #include "rodyn/control/joint_impedance.hpp"
 #include "rodyn/control/operational_space.hpp"
 #include "rodyn/control/qp_inverse_dynamics.hpp"
+#include "rodyn/core/check.hpp"
 #include "rodyn/core/error.hpp"
 #include "rodyn/dynamics/nonlinear_effects.hpp"
 #include "rodyn/kinematics/forward_kinematics.hpp"
@@ -35,6 +37,8 @@ class ZeroTorque final : public Controller {
   explicit ZeroTorque(const Model& model) : tau_(Eigen::VectorXd::Zero(model.nv)) {}
   const Eigen::VectorXd& compute(const RobotState&) override { return tau_; }
   std::string name() const override { return "none"; }
+  void diagnostic_names(std::vector<std::string>&) const override {}
+  void diagnostic_values(Eigen::Ref<Eigen::VectorXd>) const override {}
 
  private:
   Eigen::VectorXd tau_;
@@ -51,6 +55,8 @@ class GravityCompensation final : public Controller {
     return tau_;
   }
   std::string name() const override { return "gravity_compensation"; }
+  void diagnostic_names(std::vector<std::string>&) const override {}
+  void diagnostic_values(Eigen::Ref<Eigen::VectorXd>) const override {}
 
  private:
   Model model_;  // a copy: the controller may outlive the caller's model
@@ -62,43 +68,44 @@ class GravityCompensation final : public Controller {
 // and adds for every inner diagnostic "X_error_norm" (except the null-space posture)
 //   "error_X"          the same value (the simulator's tracking statistics use "error…")
 //   "settled_rms_X", "settled_max_X"  RMS and max of it over t ≥ settle_time (running)
-// so that a summary can report the tracking after the transient.
+// so that a summary can report the tracking after the transient. Diagnostics, in this order:
+// the inner ones, error_X (each tracked X), settled_rms_X and settled_max_X (each tracked X),
+// then "limit_active_time" when the inner controller reports "active_torque_limits".
+// The inner names are read once here; compute() and diagnostic_values() copy values only
+// (no heap allocation).
 class ScenarioController final : public Controller {
  public:
   ScenarioController(std::unique_ptr<Controller> inner, double settle_time)
       : inner_(std::move(inner)), settle_time_(settle_time) {
-    inner_->diagnostics(buf_);
+    inner_->diagnostic_names(inner_names_);
     const std::string suffix = "_error_norm";
-    for (std::size_t i = 0; i < buf_.size(); ++i) {
-      const std::string& n = buf_[i].first;
+    for (std::size_t i = 0; i < inner_names_.size(); ++i) {
+      const std::string& n = inner_names_[i];
       if (n.size() <= suffix.size() || n.compare(n.size() - suffix.size(), suffix.size(), suffix) != 0)
         continue;
       const std::string x = n.substr(0, n.size() - suffix.size());
       if (x == "posture") continue;
-      tracked_.push_back(static_cast<int>(i));
+      tracked_.push_back(static_cast<Eigen::Index>(i));
       names_.push_back(x);
     }
-    for (std::size_t i = 0; i < buf_.size(); ++i)
-      if (buf_[i].first == "active_torque_limits") limits_idx_ = static_cast<int>(i);
+    for (std::size_t i = 0; i < inner_names_.size(); ++i)
+      if (inner_names_[i] == "active_torque_limits") limits_idx_ = static_cast<Eigen::Index>(i);
+    inner_values_.setZero(static_cast<Eigen::Index>(inner_names_.size()));
     sum_sq_.assign(tracked_.size(), 0.0);
     max_.assign(tracked_.size(), 0.0);
-    buf_.reserve(buf_.size() + 8);
   }
   const Eigen::VectorXd& compute(const RobotState& x) override {
     const Eigen::VectorXd& tau = inner_->compute(x);
     if (!tracked_.empty() || limits_idx_ >= 0) {
-      buf_.clear();
-      inner_->diagnostics(buf_);
+      inner_->diagnostic_values(inner_values_);
       // time with a torque limit active inside the controller (QP), zero-order hold
       if (has_prev_ && limits_on_) limit_time_ += x.t - t_prev_;
-      limits_on_ = limits_idx_ >= 0 && static_cast<std::size_t>(limits_idx_) < buf_.size() &&
-                   buf_[static_cast<std::size_t>(limits_idx_)].second > 0.0;
+      limits_on_ = limits_idx_ >= 0 && inner_values_[limits_idx_] > 0.0;
       t_prev_ = x.t;
       has_prev_ = true;
       if (x.t >= settle_time_ - 1e-12) {
         for (std::size_t k = 0; k < tracked_.size(); ++k) {
-          const std::size_t i = static_cast<std::size_t>(tracked_[k]);
-          const double v = i < buf_.size() ? std::abs(buf_[i].second) : 0.0;
+          const double v = std::abs(inner_values_[tracked_[k]]);
           sum_sq_[k] += v * v;
           max_[k] = std::max(max_[k], v);
         }
@@ -108,30 +115,40 @@ class ScenarioController final : public Controller {
     return tau;
   }
   std::string name() const override { return inner_->name(); }
-  void diagnostics(std::vector<Diagnostic>& out) const override {
-    const std::size_t first = out.size();
-    inner_->diagnostics(out);
-    for (std::size_t k = 0; k < tracked_.size(); ++k) {
-      const std::size_t i = first + static_cast<std::size_t>(tracked_[k]);
-      out.emplace_back("error_" + names_[k], i < out.size() ? out[i].second : 0.0);
+  void diagnostic_names(std::vector<std::string>& out) const override {
+    out.insert(out.end(), inner_names_.begin(), inner_names_.end());
+    for (const std::string& x : names_) out.push_back("error_" + x);
+    for (const std::string& x : names_) {
+      out.push_back("settled_rms_" + x);
+      out.push_back("settled_max_" + x);
     }
+    if (limits_idx_ >= 0) out.push_back("limit_active_time");
+  }
+  void diagnostic_values(Eigen::Ref<Eigen::VectorXd> out) const override {
+    const Eigen::Index n_inner = inner_values_.size();
+    const Eigen::Index n_tracked = static_cast<Eigen::Index>(tracked_.size());
+    const Eigen::Index n = n_inner + 3 * n_tracked + (limits_idx_ >= 0 ? 1 : 0);
+    if (out.size() != n) check_size("ScenarioController::diagnostic_values(out)", out.size(), n);
+    inner_->diagnostic_values(out.head(n_inner));
+    Eigen::Index j = n_inner;
+    for (Eigen::Index k = 0; k < n_tracked; ++k) out[j++] = out[tracked_[static_cast<std::size_t>(k)]];
     for (std::size_t k = 0; k < tracked_.size(); ++k) {
-      const double rms = count_ > 0 ? std::sqrt(sum_sq_[k] / static_cast<double>(count_)) : 0.0;
-      out.emplace_back("settled_rms_" + names_[k], rms);
-      out.emplace_back("settled_max_" + names_[k], max_[k]);
+      out[j++] = count_ > 0 ? std::sqrt(sum_sq_[k] / static_cast<double>(count_)) : 0.0;
+      out[j++] = max_[k];
     }
-    if (limits_idx_ >= 0) out.emplace_back("limit_active_time", limit_time_);
+    if (limits_idx_ >= 0) out[j++] = limit_time_;
   }
 
  private:
   std::unique_ptr<Controller> inner_;
   double settle_time_;
-  std::vector<Diagnostic> buf_;
-  std::vector<int> tracked_;
-  std::vector<std::string> names_;
+  std::vector<std::string> inner_names_;  // the inner controller's diagnostics (construction)
+  Eigen::VectorXd inner_values_;          // their values at the last compute()
+  std::vector<Eigen::Index> tracked_;     // indices of the inner "X_error_norm"
+  std::vector<std::string> names_;        // their X
   std::vector<double> sum_sq_, max_;
   long count_ = 0;
-  int limits_idx_ = -1;
+  Eigen::Index limits_idx_ = -1;
   bool limits_on_ = false, has_prev_ = false;
   double t_prev_ = 0.0, limit_time_ = 0.0;
 };

@@ -486,5 +486,73 @@ TEST(DenseQp, SolveBeforeSetupReportsNotSetUp) {
   EXPECT_STREQ(to_string(QpStatus::Infeasible), "Infeasible");
 }
 
+
+// A problem of the same dimensions as p with new H, g, A, b, C, l, u and box.
+QpProblem same_shape(std::mt19937_64& rng, const QpProblem& p) {
+  return random_problem(rng, static_cast<int>(p.g.size()), static_cast<int>(p.b.size()),
+                        static_cast<int>(p.l.size()), p.x_lower.size() > 0);
+}
+
+TEST(DenseQp, FullUpdateEqualsFreshSetupBitForBit) {
+  std::mt19937_64 rng(21);
+  const QpProblem p = random_problem(rng, 20, 5, 30, true);
+  DenseQpSolver solver(p);
+  solver.solve();
+  for (int trial = 0; trial < 10; ++trial) {
+    const QpProblem p2 = same_shape(rng, p);
+    solver.update(p2);
+    const QpResult& r = solver.solve();
+    const QpResult fresh = solve_qp(p2);
+    ASSERT_EQ(r.status, fresh.status) << "trial " << trial;
+    EXPECT_EQ(r.x, fresh.x) << "trial " << trial;
+    EXPECT_EQ(r.y, fresh.y) << "trial " << trial;
+    EXPECT_EQ(r.z, fresh.z) << "trial " << trial;
+    EXPECT_EQ(r.z_box, fresh.z_box) << "trial " << trial;
+    EXPECT_EQ(r.iterations, fresh.iterations) << "trial " << trial;
+    EXPECT_EQ(r.active_set, fresh.active_set) << "trial " << trial;
+  }
+}
+
+TEST(DenseQp, FullUpdateAndSolveDoNotAllocate) {
+  std::mt19937_64 rng(22);
+  for (const bool box : {false, true}) {
+    const QpProblem p = random_problem(rng, 30, 8, 50, box);
+    const QpProblem p2 = same_shape(rng, p);
+    DenseQpSolver solver(p);
+    const Eigen::VectorXi warm = solver.solve().active_set;
+    {
+      const test::NoAllocGuard guard;
+      solver.update(p2);
+      solver.solve();
+      solver.update(p, solver.settings());
+      solver.solve(warm);
+    }
+    EXPECT_EQ(solver.result().status, QpStatus::Optimal);
+  }
+}
+
+TEST(DenseQp, FullUpdateRejectsOtherDimensionsAndKeepsTheProblem) {
+  std::mt19937_64 rng(23);
+  const QpProblem p = random_problem(rng, 10, 3, 12, true);
+  DenseQpSolver solver;
+  EXPECT_THROW(solver.update(p), StateError);
+  solver.setup(p);
+  const Eigen::VectorXd x = solver.solve().x;
+  const QpProblem bigger = random_problem(rng, 11, 3, 12, true);
+  try {
+    solver.update(bigger);
+    FAIL();
+  } catch (const SizeError& e) {
+    EXPECT_NE(std::string(e.what()).find("n = g.size() changed from 10 to 11"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW(solver.update(random_problem(rng, 10, 4, 12, true)), SizeError);
+  EXPECT_THROW(solver.update(random_problem(rng, 10, 3, 12, false)), SizeError);
+  QpProblem bad = same_shape(rng, p);
+  bad.H(0, 1) += 1.0;  // not symmetric
+  EXPECT_THROW(solver.update(bad), DomainError);
+  EXPECT_EQ(solver.solve().x, x);  // the previous problem stays set up
+}
+
 }  // namespace
 }  // namespace rodyn

@@ -38,6 +38,12 @@ class Oscillator : public SecondOrderSystem {
     A(0, 0) = 1.0 - h * D - h * h * K;
     r[0] = h * ((-w2_ * q[0] - c_ * u[0]) + h * K * u[0]);
   }
+  void mass_matrix(const Eigen::VectorXd&, Eigen::MatrixXd& M) override { M(0, 0) = 1.0; }
+  void variational_force(const Eigen::VectorXd& q, const Eigen::VectorXd& u, Eigen::VectorXd& f,
+                         Eigen::MatrixXd* D) override {
+    f[0] = -w2_ * q[0] - c_ * u[0];
+    if (D) (*D)(0, 0) = -c_;
+  }
 
  private:
   double w2_, c_;
@@ -76,10 +82,13 @@ TEST(Integrator, ConvergenceOrdersOnHarmonicOscillator) {
                                 oscillator_error(IntegratorType::ExplicitEuler, h / 2));
   const double p_ie = std::log2(oscillator_error(IntegratorType::ImplicitEuler, h) /
                                 oscillator_error(IntegratorType::ImplicitEuler, h / 2));
+  const double p_va = std::log2(oscillator_error(IntegratorType::Variational, h) /
+                                oscillator_error(IntegratorType::Variational, h / 2));
   EXPECT_NEAR(p_rk4, 4.0, 0.1);
   EXPECT_NEAR(p_se, 1.0, 0.1);
   EXPECT_NEAR(p_ee, 1.0, 0.1);
   EXPECT_NEAR(p_ie, 1.0, 0.1);
+  EXPECT_NEAR(p_va, 1.0, 0.1);
 }
 
 TEST(Integrator, ImplicitEulerStableWhereExplicitSchemesBlowUp) {
@@ -105,19 +114,63 @@ TEST(Integrator, StepsDoNotAllocate) {
   Eigen::VectorXd q = Eigen::VectorXd::Ones(1), u = Eigen::VectorXd::Zero(1);
   const test::NoAllocGuard guard;
   for (IntegratorType type : {IntegratorType::ExplicitEuler, IntegratorType::SemiImplicitEuler,
-                              IntegratorType::RK4, IntegratorType::ImplicitEuler})
+                              IntegratorType::RK4, IntegratorType::ImplicitEuler,
+                              IntegratorType::Variational})
     integrator_step(type, m, sys, ws, 1e-3, q, u);
 }
 
 TEST(Integrator, NamesRoundTripAndUnknownNameListsKnownOnes) {
   for (IntegratorType type : {IntegratorType::ExplicitEuler, IntegratorType::SemiImplicitEuler,
-                              IntegratorType::RK4, IntegratorType::ImplicitEuler})
+                              IntegratorType::RK4, IntegratorType::ImplicitEuler,
+                              IntegratorType::Variational})
     EXPECT_EQ(parse_integrator(to_string(type)), type);
+  EXPECT_EQ(parse_integrator("symplectic"), IntegratorType::Variational);
+  EXPECT_EQ(parse_integrator("variational_euler"), IntegratorType::Variational);
   try {
     parse_integrator("rk45");
     FAIL();
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("rk4, implicit_euler"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("rk4, implicit_euler, variational"), std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(Integrator, VariationalOnConstantMassUndampedOscillatorIsSemiImplicitEuler) {
+  // M = 1, f independent of u: M u⁺ = M u + h f(q) is u⁺ = u + h f(q), then q⁺ = q + h u⁺
+  const Model m = slider();
+  Oscillator sys(3.0, 0.0);
+  IntegratorWorkspace ws(m);
+  Eigen::VectorXd q1 = Eigen::VectorXd::Ones(1), u1 = Eigen::VectorXd::Zero(1);
+  Eigen::VectorXd q2 = q1, u2 = u1;
+  for (int i = 0; i < 1000; ++i) {
+    ASSERT_TRUE(integrator_step(IntegratorType::Variational, m, sys, ws, 1e-2, q1, u1));
+    integrator_step(IntegratorType::SemiImplicitEuler, m, sys, ws, 1e-2, q2, u2);
+  }
+  EXPECT_NEAR(q1[0], q2[0], 1e-13);
+  EXPECT_NEAR(u1[0], u2[0], 1e-13);
+}
+
+TEST(Integrator, VariationalNeedsTheSystemsMassMatrixAndForce) {
+  // a system without the variational hooks is refused with a StateError naming them
+  class NoHooks : public SecondOrderSystem {
+   public:
+    void acceleration(const Eigen::VectorXd&, const Eigen::VectorXd&, Eigen::VectorXd& du) override {
+      du.setZero();
+    }
+    void implicit_system(const Eigen::VectorXd&, const Eigen::VectorXd&, double, Eigen::MatrixXd& A,
+                         Eigen::VectorXd& r) override {
+      A.setIdentity();
+      r.setZero();
+    }
+  } sys;
+  const Model m = slider();
+  IntegratorWorkspace ws(m);
+  Eigen::VectorXd q = Eigen::VectorXd::Ones(1), u = Eigen::VectorXd::Zero(1);
+  try {
+    integrator_step(IntegratorType::Variational, m, sys, ws, 1e-3, q, u);
+    FAIL();
+  } catch (const StateError& e) {
+    EXPECT_NE(std::string(e.what()).find("mass_matrix"), std::string::npos) << e.what();
   }
 }
 

@@ -173,5 +173,26 @@ TEST(Scenario, FloatingBaseScenarioUsesSevenCoordinateBase) {
   EXPECT_DOUBLE_EQ(sc.q0[2], 0.5);
 }
 
+
+TEST(Scenario, VariationalIntegratorIsNamedAndRefusedForAFloatingBase) {
+  Scenario sc = load_scenario(std::string(RODYN_SOURCE_DIR) +
+                              "/examples/sim/double_pendulum_variational.yaml");
+  EXPECT_EQ(sc.options.integrator, IntegratorType::Variational);
+  sc.options.duration = 10.0;
+  auto ctrl = make_scenario_controller(sc);
+  Simulator sim(sc.model, *ctrl, sc.environment, sc.options);
+  sim.reset(sc.q0, sc.u0);
+  const SimulationResult r = sim.run();
+  ASSERT_EQ(r.status, SimulationStatus::Completed) << r.message;
+  EXPECT_LT(r.energy_max_drift / std::abs(r.energy_initial), 0.1);
+  EXPECT_EQ(parse_scenario(base_scenario("integrator: symplectic\n"), "test.yaml", kModelsDir)
+                .options.integrator,
+            IntegratorType::Variational);
+  const std::string e = error_of(
+      "model: solo12.urdf\nbase: floating\nduration: 0.01\nintegrator: variational\n");
+  EXPECT_TRUE(contains(e, "integrator")) << e;
+  EXPECT_TRUE(contains(e, "fixed-base models only")) << e;
+}
+
 }  // namespace
 }  // namespace rodyn

@@ -40,7 +40,8 @@ class ComputedTorqueController final : public Controller {
 
   const Eigen::VectorXd& compute(const RobotState& x) override;
   std::string name() const override { return "computed_torque"; }
-  void diagnostics(std::vector<Diagnostic>& out) const override;
+  void diagnostic_names(std::vector<std::string>& out) const override;
+  void diagnostic_values(Eigen::Ref<Eigen::VectorXd> out) const override;
 
   JointReference& reference() { return reference_; }
   const ComputedTorqueGains& gains() const { return gains_; }

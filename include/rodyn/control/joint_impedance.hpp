@@ -41,7 +41,8 @@ class JointImpedanceController final : public Controller {
 
   const Eigen::VectorXd& compute(const RobotState& x) override;
   std::string name() const override { return integral_ ? "pid" : "pd"; }
-  void diagnostics(std::vector<Diagnostic>& out) const override;
+  void diagnostic_names(std::vector<std::string>& out) const override;
+  void diagnostic_values(Eigen::Ref<Eigen::VectorXd> out) const override;
 
   JointReference& reference() { return reference_; }
   const JointImpedanceGains& gains() const { return gains_; }
@@ -75,7 +76,8 @@ class PdGravityController final : public Controller {
 
   const Eigen::VectorXd& compute(const RobotState& x) override;
   std::string name() const override { return "pd_gravity"; }
-  void diagnostics(std::vector<Diagnostic>& out) const override;
+  void diagnostic_names(std::vector<std::string>& out) const override;
+  void diagnostic_values(Eigen::Ref<Eigen::VectorXd> out) const override;
 
   JointReference& reference() { return reference_; }
   /// V of the last compute() call.

@@ -66,7 +66,8 @@ class OperationalSpaceController final : public Controller {
 
   const Eigen::VectorXd& compute(const RobotState& x) override;
   std::string name() const override { return "osc"; }
-  void diagnostics(std::vector<Diagnostic>& out) const override;
+  void diagnostic_names(std::vector<std::string>& out) const override;
+  void diagnostic_values(Eigen::Ref<Eigen::VectorXd> out) const override;
 
   TaskReference& reference() { return reference_; }
   PostureTask& posture() { return posture_; }
@@ -128,7 +129,8 @@ class HybridForceMotionController final : public Controller {
 
   const Eigen::VectorXd& compute(const RobotState& x) override;
   std::string name() const override { return "hybrid_force_motion"; }
-  void diagnostics(std::vector<Diagnostic>& out) const override;
+  void diagnostic_names(std::vector<std::string>& out) const override;
+  void diagnostic_values(Eigen::Ref<Eigen::VectorXd> out) const override;
 
   TaskReference& reference() { return reference_; }
   /// Changes the desired wrench (contact axes).

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Cholesky>
 #include <Eigen/Core>
 
 #include "rodyn/control/controller.hpp"
@@ -40,7 +41,9 @@ struct QpInverseDynamicsSettings {
 /// is not Optimal the controller falls back to the unconstrained minimizer (same cost, no
 /// limits) with τ clamped to the limits, and reports it.
 /// Ref: [RD: 6.3 Inverse dynamics as QP], [Goldfarb & Idnani 1983].
-/// compute(): allocates (the QP's H and A depend on q, so the solver is set up each call).
+/// compute(): the first call sets the dense solver up; later calls refactorize the new H, A
+/// (they depend on q) in place with DenseQpSolver::update(problem): no heap allocation after
+/// the first call (the settings, settings().qp included, are read at every call).
 /// Diagnostics: "qp_status" (QpStatus as a number, 0 = Optimal), "qp_iterations",
 /// "fallback" (0/1), "active_torque_limits" (count), "position_error_norm",
 /// "orientation_error_norm".
@@ -54,7 +57,8 @@ class QpInverseDynamicsController final : public Controller {
 
   const Eigen::VectorXd& compute(const RobotState& x) override;
   std::string name() const override { return "qp_inverse_dynamics"; }
-  void diagnostics(std::vector<Diagnostic>& out) const override;
+  void diagnostic_names(std::vector<std::string>& out) const override;
+  void diagnostic_values(Eigen::Ref<Eigen::VectorXd> out) const override;
 
   TaskReference& reference() { return reference_; }
   QpInverseDynamicsSettings& settings() { return settings_; }
@@ -78,6 +82,9 @@ class QpInverseDynamicsController final : public Controller {
   TaskSpaceDynamics tsd_;
   DenseQpSolver solver_;
   QpProblem problem_;
+  Eigen::VectorXd tau_max_, h_, tmp_, rhs_;  // (nv) limits, b + g, scratch
+  Eigen::MatrixXd WJ_, K_;                   // W J (6×nv), fallback matrix (nv×nv)
+  Eigen::LDLT<Eigen::MatrixXd> ldlt_;        // fallback factorization
   QpStatus status_ = QpStatus::NotSetUp;
   bool fallback_ = false;
   int iterations_ = 0;
@@ -96,7 +103,10 @@ class QpInverseDynamicsController final : public Controller {
 /// level 1 holds exactly. Status: a failed hierarchy (not Optimal) falls back to gravity
 /// compensation τ = clamp(g(q)) and reports it.
 /// Ref: [RD: 6.3 Inverse dynamics as QP, hierarchical solve], [Kanoun et al. 2011],
-/// [Escande, Mansard & Wieber 2014]. compute(): allocates (HierarchicalQp).
+/// [Escande, Mansard & Wieber 2014]. compute(): the first call sets the hierarchy up, later
+/// calls update it in place (HierarchicalQp::update): no heap allocation after the first call
+/// while the ranks of the levels repeat (a task Jacobian losing rank reshapes the levels
+/// below it once). settings().hqp is read at the first call.
 /// Diagnostics: "qp_status", "failed_level", "fallback", "task_residual" ‖J u̇ + J̇u − ẇ*‖,
 /// "posture_residual" ‖u̇ − ü₀‖, "position_error_norm", "orientation_error_norm".
 class HierarchicalInverseDynamicsController final : public Controller {
@@ -110,7 +120,8 @@ class HierarchicalInverseDynamicsController final : public Controller {
 
   const Eigen::VectorXd& compute(const RobotState& x) override;
   std::string name() const override { return "hierarchical_inverse_dynamics"; }
-  void diagnostics(std::vector<Diagnostic>& out) const override;
+  void diagnostic_names(std::vector<std::string>& out) const override;
+  void diagnostic_values(Eigen::Ref<Eigen::VectorXd> out) const override;
 
   TaskReference& reference() { return reference_; }
   QpStatus status() const { return result_.status; }
@@ -131,6 +142,7 @@ class HierarchicalInverseDynamicsController final : public Controller {
   TaskReference reference_;
   TaskSpaceDynamics tsd_;
   HierarchicalQp hqp_;
+  bool hqp_ready_ = false;
   HqpLevel hard_;
   std::vector<HqpLevel> levels_;
   HqpResult result_;

@@ -40,8 +40,8 @@ struct QpWorkspace {
 /// multiplier would change sign, until every bound holds (Optimal) or a violated constraint
 /// cannot be satisfied (Infeasible). Every iterate is dual feasible; the primal error falls.
 /// Ref: [Goldfarb & Idnani 1983], [Powell 1985 (QL)], docs/qp.md.
-/// Cost: setup O(n³ + n(m_e + m_i)); each active-set change O(n²) plus O(n m_i) for
-/// the violation scan. solve() and update() do no heap allocation.
+/// Cost: setup and the full update O(n³ + n(m_e + m_i)); each active-set change O(n²) plus
+/// O(n m_i) for the violation scan. solve() and both update()s do no heap allocation.
 class DenseQpSolver final : public QpSolver {
  public:
   DenseQpSolver() = default;
@@ -53,6 +53,16 @@ class DenseQpSolver final : public QpSolver {
               const Eigen::Ref<const Eigen::VectorXd>& b,
               const Eigen::Ref<const Eigen::VectorXd>& l,
               const Eigen::Ref<const Eigen::VectorXd>& u) override;
+  /// Replaces the whole problem (H, g, A, b, C, l, u and the box) by one of the same
+  /// dimensions (n, m_e, m_i, box present or not) and refactorizes it into the storage
+  /// sized by setup(): H = L Lᵀ, J₀ = L⁻ᵀ, and the equalities' part of L⁻¹Aᵀ = Q R.
+  /// The result equals setup(problem, settings()) bit for bit. No heap allocation (except
+  /// for the message of a NotConvex Hessian). Keeps the settings of setup().
+  /// @throws StateError before setup(); SizeError when a dimension differs (naming it),
+  ///         DomainError as setup() — a throw leaves the previous problem set up.
+  void update(const QpProblem& problem) override;
+  /// update(problem) with new settings (max_iterations ≤ 0 selects the default again).
+  void update(const QpProblem& problem, const QpSettings& settings);
   const QpResult& solve() override;
   /// Warm start: the equalities and the rows marked kLowerActive/kUpperActive in warm_start
   /// are made active first (an equality-constrained solve); rows whose multiplier then has the
@@ -66,6 +76,8 @@ class DenseQpSolver final : public QpSolver {
   const QpWorkspace& workspace() const { return ws_; }
 
  private:
+  void validate(const QpProblem& problem);  // throws; touches nothing
+  void load(const QpProblem& problem);      // copies and factorizes (sizes from problem)
   const QpResult& run(bool warm);
   void reset_factorization();
   bool add_constraint();      // appends the constraint whose d = Jᵀn is in ws_.d

@@ -3,9 +3,11 @@
 /// the dense QP solver in the null space of the higher levels (docs/qp.md).
 
 #include <Eigen/Core>
+#include <Eigen/SVD>
 #include <string>
 #include <vector>
 
+#include "rodyn/qp/dense_qp.hpp"
 #include "rodyn/qp/qp_problem.hpp"
 
 namespace rodyn {
@@ -51,6 +53,31 @@ struct HqpResult {
   std::string message;                ///< empty when Optimal
 };
 
+/// Storage of one level of HierarchicalQp::solve() (level 0 = the hard constraints): the SVD
+/// of the projected task, the level's dense QP and its solver, and the null-space basis left
+/// below it. Sized by the first solve(); reused, without allocation, while the level's
+/// dimensions (dim Z, rows) repeat. Read for diagnostics only.
+struct HqpLevelWorkspace {
+  Eigen::MatrixXd M;         ///< (m_A×d) projected task A_k Z
+  Eigen::VectorXd r, Ax;     ///< (m_A) target b_k − A_k x̄ and A_k x̄
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd;  ///< M = U Σ Vᵀ (thin U, full V)
+  Eigen::VectorXd sigma;     ///< (d) singular values, zero-padded
+  Eigen::VectorXd Utr;       ///< (d) Uᵀ r, zero-padded
+  Eigen::MatrixXd V;         ///< (d×d) right singular vectors (identity when m_A = 0)
+  int rank = 0;              ///< numerical rank of M
+  Eigen::MatrixXd ZV;        ///< (n×d) Z V
+  Eigen::MatrixXd GZ, CZV;   ///< (m_G×d) G Z V of the kept rows above, (m_C×d) C_k Z V
+  Eigen::VectorXd Gx, Cx;    ///< G x̄ (m_G), C_k x̄ (m_C)
+  QpProblem qp;              ///< the level's QP in (γ, w) (level 0: in x)
+  QpSettings qp_settings;    ///< HqpSettings::qp with the default iteration limit resolved
+  DenseQpSolver solver;      ///< set up on the first solve, then update()d
+  bool solver_ready = false;
+  Eigen::VectorXd g, g_task, gamma, gamma_prev, Vgamma;  ///< (d + m_C or d) iterates
+  Eigen::VectorXd w;         ///< (m_C) slack of the level's inequality task
+  Eigen::VectorXi warm;      ///< warm-start active set of the proximal re-solves
+  Eigen::MatrixXd Z;         ///< (n×(d − rank)) null-space basis left for the levels below
+};
+
 /// Lexicographic solve of p levels below hard constraints (level 0):
 ///   level 0:  A₀ x = b₀,  l₀ ≤ C₀ x ≤ u₀                       (hard; Infeasible otherwise)
 ///   level k:  min ½‖A_k x − b_k‖² + ½‖w_k‖²  s.t.  l_k ≤ C_k x − w_k ≤ u_k,
@@ -62,7 +89,10 @@ struct HqpResult {
 /// Levels without inequalities anywhere above or at them take the null-space pseudo-inverse
 /// fast path v = (A_k Z)⁺ (b_k − A_k x̄) [Siciliano & Slotine 1991].
 /// Ref: [Kanoun et al. 2011], [Escande, Mansard & Wieber 2014], [RD: hierarchical QP].
-/// Cost: per level one SVD of A_k Z and a dense QP in (dim Z + m_C) variables; allocates.
+/// Cost: per level one SVD of A_k Z and a dense QP in (dim Z + m_C) variables. setup()
+/// allocates; solve() and update() allocate only on the first solve and when a level's
+/// dimensions change (dim Z follows the ranks of the levels above): a control loop whose
+/// hierarchy keeps its shape and ranks runs without heap allocation.
 class HierarchicalQp {
  public:
   /// Validates and stores the hierarchy for n variables.
@@ -71,10 +101,19 @@ class HierarchicalQp {
   void setup(int n, const HqpLevel& hard, const std::vector<HqpLevel>& levels,
              const HqpSettings& settings = HqpSettings());
 
-  /// Solves the hierarchy; allocates (per-level QPs are set up inside).
+  /// Replaces the data of a set-up hierarchy by data of the same shape (the same number of
+  /// levels and the same rows in each part); validated as setup(). No heap allocation.
+  /// @throws StateError before setup(); SizeError when a shape differs (naming level and
+  ///         field), DomainError as setup() — the previous data is then kept.
+  void update(const HqpLevel& hard, const std::vector<HqpLevel>& levels);
+
+  /// Solves the hierarchy. No heap allocation after the first solve while the shape and the
+  /// ranks of the levels repeat (see HqpLevelWorkspace); failures build their message.
   const HqpResult& solve();
 
   const HqpResult& result() const { return result_; }
+  /// Per-level storage, index 0 = hard constraints, k = level k.
+  const std::vector<HqpLevelWorkspace>& workspace() const { return work_; }
 
  private:
   int n_ = 0;
@@ -82,6 +121,10 @@ class HierarchicalQp {
   std::vector<HqpLevel> levels_;
   HqpSettings settings_;
   HqpResult result_;
+  std::vector<HqpLevelWorkspace> work_;  // p + 1 levels
+  Eigen::MatrixXd G_;                     // inequality rows kept from the levels above (all)
+  Eigen::VectorXd G_lo_, G_hi_;           // their bounds (slack-shifted), filled level by level
+  Eigen::VectorXd x_bar_, tmp_n_, Vg_;    // (n) solution so far, scratch
 };
 
 }  // namespace rodyn

@@ -28,6 +28,13 @@ class QpSolver {
                       const Eigen::Ref<const Eigen::VectorXd>& l,
                       const Eigen::Ref<const Eigen::VectorXd>& u) = 0;
 
+  /// Replaces the whole problem by one of the same dimensions (n, m_e, m_i, box) — for
+  /// matrices that change every control cycle, such as M(q) in inverse dynamics — and
+  /// refactorizes it in the storage of setup(). No heap allocation.
+  /// @throws StateError before setup(), SizeError when a dimension differs, DomainError as
+  ///         setup(); after a throw the previous problem stays set up.
+  virtual void update(const QpProblem& problem) = 0;
+
   /// Solves from scratch (cold start). No heap allocation.
   virtual const QpResult& solve() = 0;
 

@@ -11,8 +11,9 @@ namespace rodyn {
 
 /// The fixed-step schemes of the simulator (h = dt, ⊕ = manifold integrate):
 ///   ExplicitEuler      q⁺ = q ⊕ h u,   u⁺ = u + h f(q, u)            order 1, energy grows
-///   SemiImplicitEuler  u⁺ = u + h f(q, u),  q⁺ = q ⊕ h u⁺           order 1, symplectic for
-///                      conservative systems: energy error bounded (oscillates), no drift
+///   SemiImplicitEuler  u⁺ = u + h f(q, u),  q⁺ = q ⊕ h u⁺           order 1; symplectic only
+///                      when M is constant (then it is symplectic Euler of H(q, p)); with
+///                      a configuration-dependent M(q) its energy error is O(h) and drifts
 ///   RK4                classical Runge–Kutta in the tangent space at qₙ (RKMK4, below),
 ///                      order 4, not symplectic: tiny but secular energy drift
 ///   ImplicitEuler      linearly-implicit (one Newton step of backward) Euler, order 1,
@@ -22,6 +23,27 @@ namespace rodyn {
 ///                        u⁺ = u + Δu,  q⁺ = q ⊕ h u⁺
 ///                      with τ_p the passive forces, D = ∂τ_p/∂u, K = ∂τ_p/∂q (tangent space;
 ///                      see SecondOrderSystem::implicit_system).
+///   Variational        symplectic Euler (variant B) of H(q, p) = ½ pᵀM(q)⁻¹p + U(q) in the
+///                      canonical coordinates p = M(q) u, forced by the discrete
+///                      Lagrange–d'Alembert principle (fixed base; order 1, symplectic for
+///                      any M(q): energy error bounded, no drift):
+///                        p = M(qₙ) uₙ
+///                        M(qₙ) u⁺ = p + h f(qₙ, u⁺)          (implicit in u⁺, solved below)
+///                        qₙ₊₁ = qₙ + h u⁺,   pₙ₊₁ = M(qₙ) u⁺,   uₙ₊₁ = M(qₙ₊₁)⁻¹ pₙ₊₁
+///                      with f = −∂H/∂q(qₙ, pₙ₊₁) + τ + τ_p = τ + τ_p(qₙ, u⁺) − g(qₙ) + C(qₙ,u⁺)ᵀu⁺,
+///                      by −∂H/∂q(q, p) = ∂ℒ/∂q(q, u) = ½ uᵀ(∂M/∂q)u − g and the identity
+///                        ½ uᵀ (∂M/∂q_k) u = (C(q,u)ᵀ u)_k
+///                      for the Christoffel-consistent C (C u = b and Ṁ = C + Cᵀ): Lagrange's
+///                      equations give b = Ṁu − ½ uᵀ(∂M/∂q)u, hence ½uᵀ(∂M/∂q)u = Ṁu − Cu = Cᵀu.
+///                      Position forces (springs, contacts, limits) act at qₙ, velocity forces
+///                      (damping, friction) at the discrete velocity u⁺ = (qₙ₊₁ − qₙ)/h.
+///                      The equation in u⁺ is solved by the quasi-Newton iteration
+///                        (M − h D) Δ = p + h f(qₙ, u⁺) − M u⁺,  u⁺ ← u⁺ + Δ,  u⁺₀ = uₙ
+///                      (D = ∂τ_p/∂u at (qₙ, uₙ)) until ‖Δ‖∞ ≤ kVariationalTolerance ·
+///                      max(1, ‖u⁺‖∞), at most kVariationalMaxIterations times; the ∂(Cᵀu)/∂u
+///                      term is left out of the matrix (it is O(h‖u‖) relative to M).
+///                      Free-flyer models are rejected (DomainError): the scheme is written
+///                      for q ∈ ℝⁿ (issue 5 is fixed-base).
 /// RK4 on the manifold (Munthe-Kaas): stage i lies at qᵢ = qₙ ⊕ Θᵢ, and its tangent-space
 /// rate is Kᵢ = dexp⁻¹(Θᵢ) uᵢ (identity for 1-dof joints and the free-flyer translation; for
 /// the free-flyer rotation θ̇ = J_r⁻¹(θ) B_ω = ω + ½ θ×ω + (1/θ² − (1+cos θ)/(2θ sin θ)) θ×(θ×ω)):
@@ -30,14 +52,23 @@ namespace rodyn {
 ///   Θ₃ = h/2 K₂, u₃ = uₙ + h/2 L₂,     K₃ = dexp⁻¹(Θ₃)u₃, L₃ = f(qₙ ⊕ Θ₃, u₃)
 ///   Θ₄ = h K₃,   u₄ = uₙ + h L₃,       K₄ = dexp⁻¹(Θ₄)u₄, L₄ = f(qₙ ⊕ Θ₄, u₄)
 ///   qₙ₊₁ = qₙ ⊕ h/6 (K₁ + 2K₂ + 2K₃ + K₄),  uₙ₊₁ = uₙ + h/6 (L₁ + 2L₂ + 2L₃ + L₄)
-/// Ref: [Hairer, Lubich, Wanner 2006, Geometric Numerical Integration, I.1, IV.8],
-///      [Munthe-Kaas 1998, BIT 38], [Sola 2017, (143)] for J_r.
-enum class IntegratorType { ExplicitEuler, SemiImplicitEuler, RK4, ImplicitEuler };
+/// Ref: [Hairer, Lubich, Wanner 2006, Geometric Numerical Integration, I.1, IV.8, VI.3
+///      (Thm 3.3, symplectic Euler)], [Marsden & West 2001, Discrete mechanics and variational
+///      integrators, Acta Numerica, §3.2 (forced systems)], [Munthe-Kaas 1998, BIT 38],
+///      [Sola 2017, (143)] for J_r.
+enum class IntegratorType { ExplicitEuler, SemiImplicitEuler, RK4, ImplicitEuler, Variational };
 
-/// "explicit_euler", "semi_implicit_euler", "rk4", "implicit_euler".
+/// Convergence tolerance of the variational step's iteration (relative, ∞-norm of Δu).
+constexpr double kVariationalTolerance = 1e-13;
+/// Iterations of the variational step before the step is reported as failed.
+constexpr int kVariationalMaxIterations = 50;
+
+/// "explicit_euler", "semi_implicit_euler", "rk4", "implicit_euler", "variational".
 const char* to_string(IntegratorType type);
 
-/// Parses the names of to_string (also "euler" = explicit, "symplectic_euler" = semi-implicit).
+/// Parses the names of to_string (also "euler" = explicit, "symplectic_euler" = semi-implicit
+/// (kept for existing scenarios; symplectic only for constant M), "symplectic" and
+/// "variational_euler" = variational).
 /// @throws NameError listing the known names
 IntegratorType parse_integrator(const std::string& name);
 
@@ -62,6 +93,15 @@ class SecondOrderSystem {
   /// (nv×nv A, symmetric positive definite for passive springs/dampers; nv r).
   virtual void implicit_system(const Eigen::VectorXd& q, const Eigen::VectorXd& u, double h,
                                Eigen::MatrixXd& A, Eigen::VectorXd& r) = 0;
+  /// The mass matrix M(q) into M (nv×nv), for the variational scheme.
+  /// Default: throws StateError (the system does not support IntegratorType::Variational).
+  virtual void mass_matrix(const Eigen::VectorXd& q, Eigen::MatrixXd& M);
+  /// The generalized force of the variational step at (q, u), into f (nv):
+  ///   f = τ + τ_p(q, u) − g(q) + C(q,u)ᵀ u       (= τ + τ_p + ∂ℒ/∂q, ℒ = ½uᵀMu − U_g)
+  /// and, when D is not null, D = ∂τ_p/∂u (nv×nv; the passive damping, may be 0).
+  /// Default: throws StateError.
+  virtual void variational_force(const Eigen::VectorXd& q, const Eigen::VectorXd& u,
+                                 Eigen::VectorXd& f, Eigen::MatrixXd* D);
 };
 
 /// Preallocated stage storage for integrator_step (sized from the model, reused every step).
@@ -75,12 +115,20 @@ struct IntegratorWorkspace {
   Eigen::MatrixXd A;                  ///< (nv×nv) implicit system matrix
   Eigen::VectorXd r;                  ///< (nv) implicit right-hand side, then Δu
   Eigen::LDLT<Eigen::MatrixXd> ldlt;  ///< factorization of A (preallocated)
+  Eigen::MatrixXd M;                  ///< (nv×nv) M(qₙ) (variational)
+  Eigen::MatrixXd D;                  ///< (nv×nv) ∂τ_p/∂u at (qₙ, uₙ) (variational)
+  Eigen::VectorXd p;                  ///< (nv) momentum M(qₙ) uₙ, then pₙ₊₁ (variational)
+  Eigen::VectorXd f;                  ///< (nv) generalized force f(qₙ, u⁺) (variational)
+  int iterations = 0;                 ///< iterations of the last variational step
+  bool converged = true;              ///< the last variational step converged
 };
 
 /// One step of `type` with step h: (q, u) ← Φ_h(q, u) in place (see IntegratorType).
 /// No heap allocation beyond what `system` does.
-/// @return false when the implicit system matrix is not positive definite (the step is
-///         not taken), true otherwise
+/// @return false when the implicit system matrix is not positive definite, or (variational)
+///         M − hD or M(qₙ₊₁) is not positive definite or the iteration did not converge
+///         (ws.converged = false); (q, u) are then not updated. true otherwise.
+/// @throws DomainError for Variational on a floating-base model
 bool integrator_step(IntegratorType type, const Model& model, SecondOrderSystem& system,
                      IntegratorWorkspace& ws, double h, Eigen::VectorXd& q, Eigen::VectorXd& u);
 

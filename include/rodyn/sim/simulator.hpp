@@ -119,6 +119,10 @@ class Simulator : public SecondOrderSystem {
   /// state too, for its row), the contact forces at state k and the diagnostics. After a
   /// failed step the offending state is logged last (with the previous τ), so the cause is
   /// visible; then log.end() (also when an exception escapes).
+  /// Allocation: the set-up before log.begin() (columns, diagnostic names) and the summary
+  /// after log.end() allocate; the loop between them allocates nothing when the controller's
+  /// compute() and diagnostic_values() and the logger's row() do not (diagnostics are read as
+  /// values only, Controller::diagnostic_values; tests/sim/simulator_alloc_test.cpp).
   /// `progress(t, duration)` is called every 64 steps when set.
   SimulationResult run(Logger& log, const std::function<void(double, double)>& progress = {});
   SimulationResult run();  ///< without a log
@@ -160,6 +164,14 @@ class Simulator : public SecondOrderSystem {
   /// the dependence of friction on F_n are omitted, which keeps A symmetric positive definite.
   void implicit_system(const Eigen::VectorXd& q, const Eigen::VectorXd& u, double h,
                        Eigen::MatrixXd& A, Eigen::VectorXd& r) override;
+  /// M = CRBA(q) (nv×nv). No heap allocation.
+  void mass_matrix(const Eigen::VectorXd& q, Eigen::MatrixXd& M) override;
+  /// f = τ + τ_p(q, u) − g(q) + C(q,u)ᵀ u with the applied τ (C: coriolis_matrix, the
+  /// Christoffel-consistent factorization, so that C(q,u)ᵀu = ½ uᵀ(∂M/∂q)u); D = ∂τ_p/∂u as
+  /// in implicit_system (joint damping and friction secant, contact dampers). No heap
+  /// allocation.
+  void variational_force(const Eigen::VectorXd& q, const Eigen::VectorXd& u, Eigen::VectorXd& f,
+                         Eigen::MatrixXd* D) override;
 
  private:
   struct ResolvedPoint {
@@ -203,7 +215,8 @@ class Simulator : public SecondOrderSystem {
   Eigen::VectorXd u_prev_;
   double E0_ = 0.0, W_act_ = 0.0, energy_limit_ = 0.0;
   SimulationResult result_;
-  std::vector<Diagnostic> diag_;
+  std::vector<std::string> diag_names_;  // controller diagnostics (log_columns, set-up)
+  Eigen::VectorXd diag_values_;          // their values at the last logged row
 };
 
 }  // namespace rodyn

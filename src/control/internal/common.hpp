@@ -1,10 +1,15 @@
 #pragma once
 // Helpers shared by the controllers: argument checks and the state check of compute().
 
+#include <cstddef>
+#include <string>
+#include <vector>
+
 #include <Eigen/Core>
 
 #include "rodyn/control/controller.hpp"
 #include "rodyn/control/operational_space.hpp"
+#include "rodyn/core/check.hpp"
 #include "rodyn/model/model.hpp"
 
 namespace rodyn {
@@ -31,6 +36,22 @@ Transform frame_pose_at_neutral(const Model& model, int frame);
 
 /// ü₀ = K_p0 (q₀ − q) − K_d0 u (enabled) or 0 into du0 (nv). No heap allocation.
 void posture_acceleration(const PostureTask& p, const RobotState& x, Eigen::VectorXd& du0);
+
+/// Appends the N diagnostic names to `out` (Controller::diagnostic_names; allocates).
+template <std::size_t N>
+void append_names(std::vector<std::string>& out, const char* const (&names)[N]) {
+  out.insert(out.end(), names, names + N);
+}
+
+/// Throws SizeError "<controller>::diagnostic_values(out): expected N, got m" unless the
+/// output of Controller::diagnostic_values has one entry per name. No heap allocation.
+template <std::size_t N>
+void check_diagnostic_size(const char* controller, const Eigen::Ref<Eigen::VectorXd>& out,
+                           const char* const (&)[N]) {
+  if (out.size() != static_cast<Eigen::Index>(N))
+    check_size((std::string(controller) + "::diagnostic_values(out)").c_str(), out.size(),
+               static_cast<Eigen::Index>(N));
+}
 
 }  // namespace internal
 }  // namespace rodyn
