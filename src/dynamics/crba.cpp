@@ -16,6 +16,8 @@
 #include "rodyn/dynamics/crba.hpp"
 
 #include <cmath>
+#include <new>
+#include <type_traits>
 
 #include "dynamics/internal/crba_kernel.hpp"
 #include "dynamics/internal/recursive_kernels.hpp"
@@ -30,7 +32,8 @@ namespace {
 /// (j1, j2) the cyclic successors of j:
 ///   C_0 R e_j1 = c C_0 e_j1 + σs C_0 e_j2,   C_0 R e_j2 = c C_0 e_j2 − σs C_0 e_j1
 /// (12 products instead of Rodrigues' matrix and a 3×3 product); any other axis: C_0 R(a, θ).
-inline Matrix3 rotate_about_axis(const Matrix3& C0, const Vector3& a, double s, double c) {
+/// Writes C; returns j, or −1 for an axis that is not ±e_j.
+inline int rotate_about_axis(const Matrix3& C0, const Vector3& a, double s, double c, Matrix3& C) {
   int j = -1;
   if (a.y() == 0.0 && a.z() == 0.0)
     j = 0;
@@ -38,20 +41,25 @@ inline Matrix3 rotate_about_axis(const Matrix3& C0, const Vector3& a, double s, 
     j = 1;
   else if (a.x() == 0.0 && a.y() == 0.0)
     j = 2;
-  if (j < 0) return C0 * axis_rotation(a, s, c);
+  if (j < 0) {
+    C.noalias() = C0 * axis_rotation(a, s, c);
+    return j;
+  }
   const double ss = a[j] > 0.0 ? s : -s;  // a = ±e_j (unit axis)
   const int j1 = j == 2 ? 0 : j + 1, j2 = j == 0 ? 2 : j - 1;
-  Matrix3 C;
   C.col(j) = C0.col(j);
   C.col(j1) = c * C0.col(j1) + ss * C0.col(j2);
   C.col(j2) = c * C0.col(j2) - ss * C0.col(j1);
-  return C;
+  return j;
 }
 
 /// (3), first term: I_i in world axes at the world origin for T_Ii = (C, r), as
 /// SpatialInertia::transformed (inline, one rank-2 update instead of three outer products):
 ///   m' = m,  h' = C h + m r,  Θ' = C Θ Cᵀ + (2 rᵀ(Ch) + m rᵀr) 1 − (Ch) rᵀ − r h'ᵀ
-inline SpatialInertia world_inertia(const SpatialInertia& I, const Transform& T) {
+/// Written into I_world, which is constructed in place: from_parameters' result initializes it
+/// directly (C++17 guaranteed copy elision) instead of being copied over it (measured: the
+/// assignment form costs ~15 % of the CRBA's time).
+inline void world_inertia(const SpatialInertia& I, const Transform& T, SpatialInertia& I_world) {
   const Matrix3& C = T.C;
   const Vector3& r = T.r;
   const double m = I.mass();
@@ -64,7 +72,8 @@ inline SpatialInertia world_inertia(const SpatialInertia& I, const Transform& T)
   Eigen::Matrix<double, 10, 1> p;  // [m, h, Θxx, Θxy, Θyy, Θxz, Θyz, Θzz]
   p << m, h, Theta(0, 0) + d, Theta(0, 1), Theta(1, 1) + d, Theta(0, 2), Theta(1, 2),
       Theta(2, 2) + d;
-  return SpatialInertia::from_parameters(p);
+  static_assert(std::is_trivially_destructible<SpatialInertia>::value, "placement new below");
+  ::new (&I_world) SpatialInertia(SpatialInertia::from_parameters(p));
 }
 
 /// (1), (2) and the first term of (3) for body i.
@@ -79,13 +88,20 @@ inline void forward_body(const Model& model, Data& data, int i, const double* q)
   switch (model.joint_type[i]) {
     case JointType::Revolute:
     case JointType::Continuous: {
-      T_pB.C = rotate_about_axis(T0.C, a, std::sin(qi), std::cos(qi));
+      const int j = rotate_about_axis(T0.C, a, std::sin(qi), std::cos(qi), T_pB.C);
       T_pB.r = T0.r;
       T_IB.C.noalias() = T_Ip.C * T_pB.C;
       T_IB.r = T_Ip.r + T_Ip.C * T_pB.r;
       data.S.col(k).head<3>().setZero();
       data.S.col(k).tail<3>() = a;
-      const Vector3 w = T_IB.C * a;  // ω = C_Ii a
+      // ω = C_Ii a, for a = ±e_j the column ±C_Ii e_j
+      Vector3 w;
+      if (j < 0)
+        w.noalias() = T_IB.C * a;
+      else if (a[j] > 0.0)
+        w = T_IB.C.col(j);
+      else
+        w = -T_IB.C.col(j);
       data.J.col(k).head<3>() = T_IB.r.cross(w);
       data.J.col(k).tail<3>() = w;
       break;
@@ -106,7 +122,7 @@ inline void forward_body(const Model& model, Data& data, int i, const double* q)
       for (int c = k; c < k + 6; ++c) data.J.col(c) = act(T_IB, s_col(data, c)).vector();
       break;
   }
-  data.I_Ic[i] = world_inertia(model.inertia[i], T_IB);
+  world_inertia(model.inertia[i], T_IB, data.I_Ic[i]);
 }
 
 /// (4) and (5) for a 1-dof joint i with coordinate k; the lower triangle too when `both`.

@@ -77,12 +77,5 @@ Eigen::Matrix<double, 10, 1> SpatialInertia::parameters() const {
   return p;
 }
 
-SpatialInertia SpatialInertia::from_parameters(const Eigen::Matrix<double, 10, 1>& p) {
-  SpatialInertia s;
-  s.m_ = p[0];
-  s.h_ = p.segment<3>(1);
-  s.I_ << p[4], p[5], p[7], p[5], p[6], p[8], p[7], p[8], p[9];
-  return s;
-}
 
 }  // namespace rodyn

@@ -58,7 +58,15 @@ class SpatialInertia {
   /// The 10 standard inertial parameters θ = [m, h_x, h_y, h_z, Θxx, Θxy, Θyy, Θxz, Θyz, Θzz]
   /// (Θ about the frame origin), as used by the regressor.
   Eigen::Matrix<double, 10, 1> parameters() const;
-  static SpatialInertia from_parameters(const Eigen::Matrix<double, 10, 1>& theta);
+  /// Inline: the CRBA's inner loop builds the world-axes composite inertias with it.
+  static SpatialInertia from_parameters(const Eigen::Matrix<double, 10, 1>& theta) {
+    SpatialInertia s;
+    s.m_ = theta[0];
+    s.h_ = theta.segment<3>(1);
+    s.I_ << theta[4], theta[5], theta[7], theta[5], theta[6], theta[8], theta[7], theta[8],
+        theta[9];
+    return s;
+  }
 
  private:
   double m_ = 0.0;
