@@ -25,11 +25,11 @@ const char* to_string(IntegratorType type) {
 
 IntegratorType parse_integrator(const std::string& name) {
   if (name == "explicit_euler" || name == "euler") return IntegratorType::ExplicitEuler;
-  if (name == "semi_implicit_euler" || name == "symplectic_euler")
-    return IntegratorType::SemiImplicitEuler;
+  if (name == "semi_implicit_euler") return IntegratorType::SemiImplicitEuler;
   if (name == "rk4") return IntegratorType::RK4;
   if (name == "implicit_euler") return IntegratorType::ImplicitEuler;
-  if (name == "variational" || name == "symplectic" || name == "variational_euler")
+  if (name == "variational" || name == "symplectic" || name == "symplectic_euler" ||
+      name == "variational_euler")
     return IntegratorType::Variational;
   throw NameError("unknown integrator '" + name +
                   "' (known: explicit_euler, semi_implicit_euler, rk4, implicit_euler, "

@@ -125,6 +125,7 @@ TEST(Integrator, NamesRoundTripAndUnknownNameListsKnownOnes) {
                               IntegratorType::Variational})
     EXPECT_EQ(parse_integrator(to_string(type)), type);
   EXPECT_EQ(parse_integrator("symplectic"), IntegratorType::Variational);
+  EXPECT_EQ(parse_integrator("symplectic_euler"), IntegratorType::Variational);
   EXPECT_EQ(parse_integrator("variational_euler"), IntegratorType::Variational);
   try {
     parse_integrator("rk45");

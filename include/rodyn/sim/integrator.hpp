@@ -66,9 +66,9 @@ constexpr int kVariationalMaxIterations = 50;
 /// "explicit_euler", "semi_implicit_euler", "rk4", "implicit_euler", "variational".
 const char* to_string(IntegratorType type);
 
-/// Parses the names of to_string (also "euler" = explicit, "symplectic_euler" = semi-implicit
-/// (kept for existing scenarios; symplectic only for constant M), "symplectic" and
-/// "variational_euler" = variational).
+/// Parses the names of to_string (also "euler" = explicit; "symplectic", "symplectic_euler" and
+/// "variational_euler" = variational, the scheme that is symplectic for any M(q) — the
+/// velocity-form semi-implicit Euler is symplectic only for constant M).
 /// @throws NameError listing the known names
 IntegratorType parse_integrator(const std::string& name);
 
