@@ -6,11 +6,11 @@
 
 #include "aerial/internal/blade.hpp"
 #include "rodyn/core/error.hpp"
+#include "rodyn/math/angle.hpp"
 
 namespace rodyn {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 struct Annulus {
   double r, dr, c, theta, omega, V, rho, R;

@@ -5,11 +5,11 @@
 
 #include "aerial/internal/blade.hpp"
 #include "rodyn/core/error.hpp"
+#include "rodyn/math/angle.hpp"
 
 namespace rodyn {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 struct Loads {
   double T = 0, H = 0, Y = 0, Q = 0, R_m = 0, M_p = 0;

@@ -6,11 +6,11 @@
 #include <sstream>
 
 #include "rodyn/core/error.hpp"
+#include "rodyn/math/angle.hpp"
 
 namespace rodyn {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 [[noreturn]] void bad(const FixedWing& a, const char* field, double value, const char* why) {
   std::ostringstream os;

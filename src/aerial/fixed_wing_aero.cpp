@@ -17,12 +17,12 @@
 #include <unsupported/Eigen/AutoDiff>
 
 #include "rodyn/core/error.hpp"
+#include "rodyn/math/angle.hpp"
 
 namespace rodyn {
 namespace {
 
 using AdScalar = Eigen::AutoDiffScalar<Eigen::Matrix<double, 16, 1>>;
-constexpr double kPi = 3.14159265358979323846;
 
 inline double value_of(double x) { return x; }
 inline double value_of(const AdScalar& x) { return x.value(); }

@@ -8,13 +8,11 @@
 #include <string>
 
 #include "rodyn/core/error.hpp"
+#include "rodyn/math/angle.hpp"
 
 namespace rodyn {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
-double wrap_pi(double a) { return std::remainder(a, 2.0 * kPi); }
 
 double clamp(double x, double lo, double hi) { return std::min(hi, std::max(lo, x)); }
 
@@ -180,7 +178,7 @@ FixedWingControls FixedWingAutopilot::compute(double t, const FixedWingState& x,
   const double p = x.B_omega.x(), q = x.B_omega.y();
 
   const double dt = started_ ? t - t_prev_ : 0.0;
-  const double e_chi = wrap_pi(cmd.chi - chi), e_beta = -air.beta, e_h = cmd.h - h,
+  const double e_chi = wrap_angle(cmd.chi - chi), e_beta = -air.beta, e_h = cmd.h - h,
                e_V = cmd.V_a - air.V_a;
   if (!started_) {
     e_chi_prev_ = e_chi;

@@ -6,23 +6,10 @@
 
 #include "aerial/internal/flight_loop.hpp"
 #include "rodyn/core/error.hpp"
+#include "rodyn/math/angle.hpp"
 
 namespace rodyn {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-
-double wrap(double a) {
-  a = std::fmod(a + kPi, 2.0 * kPi);
-  if (a < 0.0) a += 2.0 * kPi;
-  return a - kPi;
-}
-
-std::string num(double x) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.6g", x);
-  return b;
-}
 
 FixedWingState start_state(const FixedWingTrim& trim, double h0, double psi0) {
   FixedWingEulerState e = trim.state;
@@ -46,7 +33,7 @@ FixedWingFlight::FixedWingFlight(const FixedWing& aircraft, const FixedWingTrim&
   check_fixed_wing(ac_);
   if (!trim_.converged) throw DomainError("fixed-wing flight: the trim did not converge: " + trim_.message);
   if (!(std::isfinite(options_.dt) && options_.dt > 0.0))
-    throw DomainError("fixed-wing flight: dt must be positive, got " + num(options_.dt));
+    throw DomainError("fixed-wing flight: dt must be positive, got " + flight::format_number(options_.dt));
   if (!(std::isfinite(options_.duration) && options_.duration >= 0.0))
     throw DomainError("fixed-wing flight: duration must be >= 0");
   if (options_.log_every < 1) throw DomainError("fixed-wing flight: log_every must be >= 1");
@@ -57,7 +44,7 @@ FixedWingFlight::FixedWingFlight(const FixedWing& aircraft, const FixedWingTrim&
     const AutopilotStep& s = steps_in_[k];
     const std::string who = "fixed-wing flight: commands[" + std::to_string(k) + "]: ";
     if (!(std::isfinite(s.t) && s.t >= t_prev))
-      throw DomainError(who + "time " + num(s.t) + " must be >= " + num(t_prev) + " s");
+      throw DomainError(who + "time " + flight::format_number(s.t) + " must be >= " + flight::format_number(t_prev) + " s");
     if (std::isinf(s.V_a) || std::isinf(s.h) || std::isinf(s.chi))
       throw DomainError(who + "values must be finite");
     if (!std::isnan(s.V_a) && !(s.V_a > 0.0)) throw DomainError(who + "airspeed must be positive");
@@ -100,7 +87,7 @@ double FixedWingFlight::trim_deviation() const {
 
 SimulationStatus FixedWingFlight::fail(SimulationStatus s, const std::string& msg) {
   result_.status = s;
-  result_.message = "t = " + num(t_) + " s (step " + std::to_string(steps_) + "): " + msg;
+  result_.message = "t = " + flight::format_number(t_) + " s (step " + std::to_string(steps_) + "): " + msg;
   return s;
 }
 
@@ -124,8 +111,8 @@ SimulationStatus FixedWingFlight::step() {
       !x_.xi_NB.wxyz().allFinite())
     return fail(SimulationStatus::Diverged, "the flight state is not finite");
   if (altitude(x_) < options_.min_altitude)
-    return fail(SimulationStatus::Diverged, "altitude " + num(altitude(x_)) + " m below " +
-                                                num(options_.min_altitude) + " m (ground)");
+    return fail(SimulationStatus::Diverged, "altitude " + flight::format_number(altitude(x_)) + " m below " +
+                                                flight::format_number(options_.min_altitude) + " m (ground)");
   update_command();
   try {
     control();
@@ -137,7 +124,7 @@ SimulationStatus FixedWingFlight::step() {
     const AirData a = air_data(x_.B_v, x_.xi_NB.rotation_matrix(), options_.wind);
     e_h_.add(cmd_.h - altitude(x_));
     e_V_.add(cmd_.V_a - a.V_a);
-    e_chi_.add(wrap(cmd_.chi - course_angle(x_)));
+    e_chi_.add(wrap_angle(cmd_.chi - course_angle(x_)));
   }
   return SimulationStatus::Running;
 }
@@ -175,7 +162,7 @@ void FixedWingFlight::fill_row(double* row) const {
   row[k++] = u_.delta_t;
   row[k++] = cmd_.h - altitude(x_);
   row[k++] = cmd_.V_a - f.V_a;
-  row[k++] = wrap(cmd_.chi - course_angle(x_));
+  row[k++] = wrap_angle(cmd_.chi - course_angle(x_));
   row[k++] = f.Omega;
   row[k++] = f.T_p;
   row[k++] = trim_deviation();

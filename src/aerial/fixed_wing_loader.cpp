@@ -3,12 +3,12 @@
 
 #include "rodyn/aerial/fixed_wing.hpp"
 #include "rodyn/core/error.hpp"
+#include "rodyn/math/angle.hpp"
 #include "rodyn/sim/config_node.hpp"
 
 namespace rodyn {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 double num(const ConfigNode& map, const char* key) { return map.at(key).as_double(); }
 

@@ -15,12 +15,12 @@
 
 #include "rodyn/aerial/fixed_wing_aero.hpp"
 #include "rodyn/core/error.hpp"
+#include "rodyn/math/angle.hpp"
 
 namespace rodyn {
 namespace {
 
 using AdScalar = Eigen::AutoDiffScalar<Eigen::Matrix<double, 16, 1>>;
-constexpr double kPi = 3.14159265358979323846;
 
 }  // namespace
 

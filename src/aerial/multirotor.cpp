@@ -5,6 +5,7 @@
 
 #include "rodyn/core/error.hpp"
 #include "rodyn/kinematics/forward_kinematics.hpp"
+#include "rodyn/math/angle.hpp"
 #include "rodyn/math/skew.hpp"
 #include "rodyn/model/configuration.hpp"
 #include "rodyn/model/data.hpp"
@@ -13,7 +14,6 @@
 namespace rodyn {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 bool positive(double x) { return std::isfinite(x) && x > 0.0; }
 

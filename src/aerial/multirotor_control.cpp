@@ -5,21 +5,15 @@
 
 #include "rodyn/core/error.hpp"
 #include "rodyn/ik/trajectory.hpp"
+#include "rodyn/math/angle.hpp"
 #include "rodyn/math/euler.hpp"
 #include "rodyn/math/rotation_rates.hpp"
 
 namespace rodyn {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 Vector3 vee(const Matrix3& S) { return Vector3(S(2, 1), S(0, 2), S(1, 0)); }
-
-double wrap(double a) {
-  a = std::fmod(a + kPi, 2.0 * kPi);
-  if (a < 0.0) a += 2.0 * kPi;
-  return a - kPi;
-}
 
 }  // namespace
 
@@ -53,7 +47,7 @@ Vector3 attitude_control_tait_bryan(const Multirotor& v, const MultirotorState& 
     *status = std::abs(std::cos(rpy[1])) <= gimbal_tol ? TaitBryanStatus::GimbalLock
                                                        : TaitBryanStatus::Ok;
   Vector3 e;
-  for (int i = 0; i < 3; ++i) e[i] = wrap(rpy_d[i] - rpy[i]);
+  for (int i = 0; i < 3; ++i) e[i] = wrap_angle(rpy_d[i] - rpy[i]);
   const Vector3 w_cmd = tait_bryan_J_r(rpy) * k_p.cwiseProduct(e);
   return v.inertia * k_d.cwiseProduct(w_cmd - x.w) + x.w.cross(v.inertia * x.w);
 }

@@ -6,26 +6,10 @@
 
 #include "aerial/internal/flight_loop.hpp"
 #include "rodyn/core/error.hpp"
+#include "rodyn/math/angle.hpp"
 #include "rodyn/math/euler.hpp"
 
 namespace rodyn {
-namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-
-double wrap(double a) {
-  a = std::fmod(a + kPi, 2.0 * kPi);
-  if (a < 0.0) a += 2.0 * kPi;
-  return a - kPi;
-}
-
-std::string num(double x) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.6g", x);
-  return b;
-}
-
-}  // namespace
 
 MultirotorFlight::MultirotorFlight(const Multirotor& vehicle, FlightReference reference,
                                    PositionControlGains gains, std::vector<RotorFault> faults,
@@ -39,9 +23,9 @@ MultirotorFlight::MultirotorFlight(const Multirotor& vehicle, FlightReference re
       options_(options) {
   check_multirotor(vehicle_);
   if (!(std::isfinite(options_.dt) && options_.dt > 0.0))
-    throw DomainError("multirotor flight: dt must be positive, got " + num(options_.dt));
+    throw DomainError("multirotor flight: dt must be positive, got " + flight::format_number(options_.dt));
   if (!(std::isfinite(options_.duration) && options_.duration >= 0.0))
-    throw DomainError("multirotor flight: duration must be >= 0, got " + num(options_.duration));
+    throw DomainError("multirotor flight: duration must be >= 0, got " + flight::format_number(options_.duration));
   if (options_.log_every < 1) throw DomainError("multirotor flight: log_every must be >= 1");
   for (std::size_t k = 0; k < faults_.size(); ++k) {
     const RotorFault& f = faults_[k];
@@ -50,7 +34,7 @@ MultirotorFlight::MultirotorFlight(const Multirotor& vehicle, FlightReference re
       throw SizeError(who + "rotor " + std::to_string(f.rotor) + " outside [0, " +
                       std::to_string(vehicle_.n) + ")");
     if (!(f.efficiency >= 0.0 && f.efficiency <= 1.0))
-      throw DomainError(who + "efficiency must be in [0, 1], got " + num(f.efficiency));
+      throw DomainError(who + "efficiency must be in [0, 1], got " + flight::format_number(f.efficiency));
     if (!(std::isfinite(f.t) && f.t >= 0.0 && std::isfinite(f.detect_delay) &&
           f.detect_delay >= 0.0))
       throw DomainError(who + "time and detect_delay must be >= 0");
@@ -105,7 +89,7 @@ SimulationStatus MultirotorFlight::control() {
 
 SimulationStatus MultirotorFlight::fail(SimulationStatus s, const std::string& msg) {
   result_.status = s;
-  result_.message = "t = " + num(t_) + " s (step " + std::to_string(steps_) + "): " + msg;
+  result_.message = "t = " + flight::format_number(t_) + " s (step " + std::to_string(steps_) + "): " + msg;
   return s;
 }
 
@@ -128,11 +112,11 @@ SimulationStatus MultirotorFlight::step() {
   const double rpy_yaw = euler_from_quat(EulerSequence::ZYX, x_.xi)[0];
   if (t_ >= options_.settle_time - 1e-12) {
     e_pos_.add(e);
-    e_yaw_.add(wrap(rpy_yaw - ref_now_.yaw));
+    e_yaw_.add(wrap_angle(rpy_yaw - ref_now_.yaw));
   }
   if (e > options_.max_position_error)
-    return fail(SimulationStatus::Diverged, "position error " + num(e) + " m exceeds " +
-                                                num(options_.max_position_error) +
+    return fail(SimulationStatus::Diverged, "position error " + flight::format_number(e) + " m exceeds " +
+                                                flight::format_number(options_.max_position_error) +
                                                 " m (vehicle lost)");
   return SimulationStatus::Running;
 }
@@ -164,7 +148,7 @@ void MultirotorFlight::fill_row(double* row) const {
   for (int i = 0; i < 3; ++i) row[k++] = ref_now_.r[i];
   row[k++] = ref_now_.yaw;
   row[k++] = (x_.r - ref_now_.r).norm();
-  row[k++] = wrap(ypr[0] - ref_now_.yaw);
+  row[k++] = wrap_angle(ypr[0] - ref_now_.yaw);
   const Allocation& a = cmd_.allocation;
   for (int i = 0; i < vehicle_.n; ++i) row[k++] = a.omega[i];
   const Vector4 w = rotor_wrench(plant_, a.omega);

@@ -4,11 +4,11 @@
 #include <string>
 
 #include "rodyn/core/error.hpp"
+#include "rodyn/math/angle.hpp"
 
 namespace rodyn {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 void check_geometry(double R, double rho) {
   if (!(R > 0.0) || !std::isfinite(R))

@@ -10,12 +10,12 @@
 #include "rodyn/aerial/bemt_forward.hpp"
 #include "rodyn/aerial/propeller_description.hpp"
 #include "rodyn/core/error.hpp"
+#include "rodyn/math/angle.hpp"
 
 namespace rodyn {
 namespace cli {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 }  // namespace
 
 int prop_command(const PropOptions& opt) {

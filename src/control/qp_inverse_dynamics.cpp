@@ -51,6 +51,19 @@ void validate_settings(const QpInverseDynamicsSettings& s) {
     throw DomainError("torque_regularization: must be finite and > 0");
 }
 
+// What both QP controllers check and fill at construction: fixed base, gains, posture,
+// settings, the effective torque limits and a set-point at the frame's neutral pose.
+void prepare_qp_controller(const char* who, const Model& model, int frame, const TaskGains& gains,
+                           PostureTask& posture, QpInverseDynamicsSettings& settings,
+                           TaskReference& reference) {
+  internal::require_fixed_base(model, who);
+  internal::validate_task_gains(gains);
+  internal::prepare_posture(model, posture);
+  validate_settings(settings);
+  settings.tau_max = torque_limits(model, settings);
+  reference.set_point(internal::frame_pose_at_neutral(model, frame));
+}
+
 int count_active(const Eigen::VectorXd& tau, const Eigen::VectorXd& tau_max) {
   int n = 0;
   for (Eigen::Index i = 0; i < tau.size(); ++i)
@@ -74,12 +87,8 @@ QpInverseDynamicsController::QpInverseDynamicsController(const Model& control_mo
       posture_(posture),
       settings_(settings),
       tsd_(model_) {
-  internal::require_fixed_base(model_, "QpInverseDynamicsController");
-  internal::validate_task_gains(gains_);
-  internal::prepare_posture(model_, posture_);
-  validate_settings(settings_);
-  settings_.tau_max = torque_limits(model_, settings_);
-  reference_.set_point(internal::frame_pose_at_neutral(model_, frame_));
+  prepare_qp_controller("QpInverseDynamicsController", model_, frame_, gains_, posture_, settings_,
+                        reference_);
   const int n = model_.nv;
   problem_.H.setZero(2 * n, 2 * n);
   problem_.g.setZero(2 * n);
@@ -189,12 +198,8 @@ HierarchicalInverseDynamicsController::HierarchicalInverseDynamicsController(
       posture_(posture),
       settings_(settings),
       tsd_(model_) {
-  internal::require_fixed_base(model_, "HierarchicalInverseDynamicsController");
-  internal::validate_task_gains(gains_);
-  internal::prepare_posture(model_, posture_);
-  validate_settings(settings_);
-  settings_.tau_max = torque_limits(model_, settings_);
-  reference_.set_point(internal::frame_pose_at_neutral(model_, frame_));
+  prepare_qp_controller("HierarchicalInverseDynamicsController", model_, frame_, gains_, posture_, settings_,
+                        reference_);
   const int n = model_.nv;
   hard_.A.setZero(n, 2 * n);
   hard_.A.rightCols(n) = -Eigen::MatrixXd::Identity(n, n);

@@ -24,21 +24,16 @@
 
 #include "rodyn/core/check.hpp"
 #include "rodyn/core/error.hpp"
+#include "rodyn/math/angle.hpp"
 
 namespace rodyn {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kHalfPi = 0.5 * kPi;
 // Relative tolerance on cos/sin arguments: |x| within 1 + kEdge of 1 counts as the boundary.
 constexpr double kEdge = 1e-12;
 // sin θ below this is treated as a singular (aligned) configuration.
 constexpr double kSingular = 1e-9;
-
-double wrap(double a) {
-  a = std::remainder(a, 2.0 * kPi);
-  return a <= -kPi ? a + 2.0 * kPi : a;
-}
 
 struct Angles2 {
   double t1, t2;
@@ -75,11 +70,11 @@ AnalyticIkResult finish(std::vector<Eigen::VectorXd> sols, bool singular) {
   AnalyticIkResult r;
   // drop duplicates (coincident solutions at singularities)
   for (auto& s : sols) {
-    for (int i = 0; i < s.size(); ++i) s[i] = wrap(s[i]);
+    for (int i = 0; i < s.size(); ++i) s[i] = wrap_angle(s[i]);
     bool dup = false;
     for (const auto& t : r.solutions) {
       Eigen::VectorXd d = s - t;
-      for (int i = 0; i < d.size(); ++i) d[i] = wrap(d[i]);
+      for (int i = 0; i < d.size(); ++i) d[i] = wrap_angle(d[i]);
       if (d.cwiseAbs().maxCoeff() < 1e-9) dup = true;
     }
     if (!dup) r.solutions.push_back(s);

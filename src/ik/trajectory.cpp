@@ -20,13 +20,13 @@
 
 #include "rodyn/core/check.hpp"
 #include "rodyn/core/error.hpp"
+#include "rodyn/math/angle.hpp"
 #include "rodyn/math/rotation.hpp"
 #include "rodyn/math/rotation_vector.hpp"
 
 namespace rodyn {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 void check_duration(const char* what, double T) {
   if (!std::isfinite(T) || !(T > 0.0))

@@ -8,6 +8,7 @@
 #include "rodyn/core/error.hpp"
 #include "rodyn/kinematics/forward_kinematics.hpp"
 #include "rodyn/kinematics/frames.hpp"
+#include "rodyn/math/angle.hpp"
 #include "rodyn/model/configuration.hpp"
 #include "rodyn/model/data.hpp"
 
@@ -23,7 +24,6 @@ namespace rodyn {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 long long flat(const VoxelGrid& g, int ix, int iy, int iz) {
   return ix + static_cast<long long>(g.dims.x()) *

@@ -5,6 +5,7 @@
 
 #include "rodyn/core/check.hpp"
 #include "rodyn/core/error.hpp"
+#include "rodyn/math/angle.hpp"
 #include "rodyn/math/quaternion.hpp"
 #include "rodyn/math/rotation.hpp"
 #include "rodyn/math/skew.hpp"
@@ -21,7 +22,6 @@
 namespace rodyn {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 double coef_a(double t) {
   if (t < 1e-4) return 1.0 - t * t / 6.0;

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "rodyn/core/check.hpp"
+#include "rodyn/math/angle.hpp"
 #include "rodyn/math/quaternion.hpp"
 #include "rodyn/math/skew.hpp"
 
@@ -10,7 +11,6 @@ namespace rodyn {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 Quaternion quat_at(const Eigen::Ref<const Eigen::VectorXd>& q, int i) {
   return Quaternion(q[i], q[i + 1], q[i + 2], q[i + 3]);

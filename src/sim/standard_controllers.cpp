@@ -415,9 +415,24 @@ QpInverseDynamicsSettings qp_settings(const Model& model, const ConfigNode& c) {
 const std::vector<std::string> kQpKeys = {"task_weight", "posture_weight", "torque_regularization",
                                           "tau_max", "tau_max_scale", "max_iterations"};
 
-template <class F>
-void add(const char* name, const char* description, F&& factory) {
-  register_controller_type(name, ControllerFactory(std::forward<F>(factory)), description);
+// The two QP inverse-dynamics controllers: same keys, same construction, same reference.
+template <class QpController>
+void register_qp_controller(const char* name, const char* description) {
+  register_controller_type(
+      name,
+      [](const Model& model, const ConfigNode& c, const ConfigNode& r) {
+        c.check_keys(with(kTaskKeys, kQpKeys));
+        const int frame = frame_of(model, c);
+        const TaskGains g = task_gains(c);
+        const PostureTask p = posture_task(model, c);
+        const QpInverseDynamicsSettings s = qp_settings(model, c);
+        auto ctrl = at_field(c, [&] {
+          return std::make_unique<QpController>(model, model.frames[frame].name, g, p, s);
+        });
+        task_reference(model, frame, r, false, ctrl->reference());
+        return wrap(c, std::move(ctrl));
+      },
+      description);
 }
 
 }  // namespace
@@ -542,36 +557,11 @@ void register_standard_controllers() {
         return wrap(c, std::move(ctrl));
       },
       "hybrid force/motion control of `frame` (reference: force, sigma_p, sigma_r, contact_rotation, path)");
-  register_controller_type(
+  register_qp_controller<QpInverseDynamicsController>(
       "qp_inverse_dynamics",
-      [](const Model& model, const ConfigNode& c, const ConfigNode& r) {
-        c.check_keys(with(kTaskKeys, kQpKeys));
-        const int frame = frame_of(model, c);
-        const TaskGains g = task_gains(c);
-        const PostureTask p = posture_task(model, c);
-        const QpInverseDynamicsSettings s = qp_settings(model, c);
-        auto ctrl = at_field(c, [&] {
-          return std::make_unique<QpInverseDynamicsController>(model, model.frames[frame].name, g, p, s);
-        });
-        task_reference(model, frame, r, false, ctrl->reference());
-        return wrap(c, std::move(ctrl));
-      },
       "weighted QP inverse dynamics with torque limits (tau_max or tau_max_scale, task_weight, posture_weight)");
-  register_controller_type(
+  register_qp_controller<HierarchicalInverseDynamicsController>(
       "hierarchical_inverse_dynamics",
-      [](const Model& model, const ConfigNode& c, const ConfigNode& r) {
-        c.check_keys(with(kTaskKeys, kQpKeys));
-        const int frame = frame_of(model, c);
-        const TaskGains g = task_gains(c);
-        const PostureTask p = posture_task(model, c);
-        const QpInverseDynamicsSettings s = qp_settings(model, c);
-        auto ctrl = at_field(c, [&] {
-          return std::make_unique<HierarchicalInverseDynamicsController>(model, model.frames[frame].name,
-                                                                         g, p, s);
-        });
-        task_reference(model, frame, r, false, ctrl->reference());
-        return wrap(c, std::move(ctrl));
-      },
       "strict hierarchy: dynamics + torque limits > frame task > posture (tau_max or tau_max_scale)");
 }
 

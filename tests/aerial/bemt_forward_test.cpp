@@ -9,11 +9,11 @@
 #include "rodyn/aerial/bemt.hpp"
 #include "rodyn/aerial/bemt_forward.hpp"
 #include "rodyn/core/error.hpp"
+#include "rodyn/math/angle.hpp"
 
 namespace rodyn {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 Airfoil linear_airfoil(double a, double cd0) {
   Airfoil af;

@@ -6,11 +6,11 @@
 
 #include "rodyn/aerial/bemt.hpp"
 #include "rodyn/core/error.hpp"
+#include "rodyn/math/angle.hpp"
 
 namespace rodyn {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 Airfoil no_drag() {
   Airfoil af;

@@ -6,11 +6,11 @@
 #include "support/no_alloc.hpp"
 #include "rodyn/aerial/fixed_wing_autopilot.hpp"
 #include "rodyn/core/error.hpp"
+#include "rodyn/math/angle.hpp"
 
 namespace rodyn {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 struct StepFigures {
   double settling_time = 0.0;   // last time outside the ±band around the target (s)

@@ -8,12 +8,12 @@
 
 #include "rodyn/aerial/fixed_wing_aero.hpp"
 #include "rodyn/core/error.hpp"
+#include "rodyn/math/angle.hpp"
 #include "rodyn/sim/config_node.hpp"
 
 namespace rodyn {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 const std::string kAerosonde = std::string(RODYN_SOURCE_DIR) + "/data/vehicles/aerosonde.yaml";
 
 std::string read_file(const std::string& path) {

@@ -8,13 +8,13 @@
 #include "support/test_models.hpp"
 #include "rodyn/aerial/multirotor_control.hpp"
 #include "rodyn/ik/trajectory.hpp"
+#include "rodyn/math/angle.hpp"
 #include "rodyn/math/euler.hpp"
 #include "rodyn/math/so3.hpp"
 
 namespace rodyn {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 double angle_between(const Quaternion& a, const Matrix3& R_d) {
   const Matrix3 E = R_d.transpose() * a.rotation_matrix();

@@ -8,12 +8,12 @@
 #include "rodyn/aerial/flight_reference.hpp"
 #include "rodyn/aerial/multirotor_flight.hpp"
 #include "rodyn/core/error.hpp"
+#include "rodyn/math/angle.hpp"
 #include "support/no_alloc.hpp"
 
 namespace rodyn {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 TEST(FlightReference, DerivativesMatchFiniteDifferences) {
   const FlightReference refs[] = {

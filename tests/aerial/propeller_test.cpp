@@ -4,11 +4,11 @@
 
 #include "rodyn/aerial/propeller.hpp"
 #include "rodyn/core/error.hpp"
+#include "rodyn/math/angle.hpp"
 
 namespace rodyn {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 TEST(Propeller, CoefficientFormsMatchLectureDefinitions) {
   const double R = 0.12, w = 800.0, rho = 1.1, CT = 0.02, CQ = 0.002;

@@ -9,6 +9,7 @@
 #include "rodyn/core/error.hpp"
 #include "rodyn/kinematics/forward_kinematics.hpp"
 #include "rodyn/kinematics/frames.hpp"
+#include "rodyn/math/angle.hpp"
 #include "rodyn/math/rotation_vector.hpp"
 #include "rodyn/model/builder.hpp"
 #include "rodyn/model/configuration.hpp"
@@ -18,7 +19,6 @@
 namespace rodyn {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 // Planar chain of revolute z-joints with the given link lengths; frame "ee" at the tip.
 Model planar_chain(const std::vector<double>& l) {

@@ -7,6 +7,7 @@
 #include <random>
 
 #include "rodyn/core/error.hpp"
+#include "rodyn/math/angle.hpp"
 #include "rodyn/math/rotation.hpp"
 #include "rodyn/math/rotation_vector.hpp"
 #include "support/no_alloc.hpp"
@@ -15,7 +16,6 @@
 namespace rodyn {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 Eigen::VectorXd uniform(std::mt19937_64& rng, int n, double lo, double hi) {
   std::uniform_real_distribution<double> d(lo, hi);

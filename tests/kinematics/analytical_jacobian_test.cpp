@@ -9,6 +9,7 @@
 #include "rodyn/core/error.hpp"
 #include "rodyn/kinematics/forward_kinematics.hpp"
 #include "rodyn/kinematics/jacobian.hpp"
+#include "rodyn/math/angle.hpp"
 #include "rodyn/model/builder.hpp"
 #include "rodyn/model/configuration.hpp"
 #include "support/test_models.hpp"
@@ -19,7 +20,6 @@ namespace {
 using test::sci;
 
 using test::rel_err;
-constexpr double kPi = 3.14159265358979323846;
 
 // x(t) = [I_r_IF; χ(C_IF)] at q(t) = integrate(q, u, t).
 Eigen::VectorXd pose_at(const Model& m, Data& d, const Eigen::VectorXd& q,

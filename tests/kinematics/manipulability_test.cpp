@@ -9,6 +9,7 @@
 
 #include "rodyn/core/error.hpp"
 #include "rodyn/kinematics/jacobian.hpp"
+#include "rodyn/math/angle.hpp"
 #include "rodyn/model/builder.hpp"
 #include "rodyn/model/configuration.hpp"
 #include "rodyn/model/urdf.hpp"
@@ -20,7 +21,6 @@ namespace {
 using test::sci;
 
 using test::rel_err;
-constexpr double kPi = 3.14159265358979323846;
 
 // Planar 2R in the x-y plane: joint 1 about z at the origin, joint 2 about z at (l1, 0, 0),
 // end-effector frame "ee" at (l2, 0, 0) on link 2.

@@ -8,6 +8,7 @@
 #include "rodyn/core/error.hpp"
 #include "rodyn/kinematics/forward_kinematics.hpp"
 #include "rodyn/kinematics/frames.hpp"
+#include "rodyn/math/angle.hpp"
 #include "rodyn/model/builder.hpp"
 #include "rodyn/model/urdf.hpp"
 #include "support/test_models.hpp"
@@ -17,7 +18,6 @@ namespace {
 
 using test::sci;
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double l1 = 1.0, l2 = 0.6;
 
 // Planar 2R in the x-y plane (l1 = 1, l2 = 0.6), end-effector frame "ee"; optional limits on q2.

@@ -1,4 +1,5 @@
 // Tests of rodyn/math/rotation_vector.hpp.
+#include "rodyn/math/angle.hpp"
 #include "rodyn/math/rotation_vector.hpp"
 
 #include <gtest/gtest.h>
@@ -20,7 +21,6 @@ namespace {
 using rodyn::Matrix3;
 using rodyn::Vector3;
 
-constexpr double kPi = 3.14159265358979323846;
 
 using namespace rodyn::test::math;  // rng, uniform, random_*, is_close
 

@@ -10,6 +10,7 @@
 #include "rodyn/kinematics/forward_kinematics.hpp"
 #include "rodyn/kinematics/frames.hpp"
 #include "rodyn/kinematics/jacobian.hpp"
+#include "rodyn/math/angle.hpp"
 #include "rodyn/math/skew.hpp"
 #include "rodyn/model/configuration.hpp"
 #include "support/test_models.hpp"
@@ -20,7 +21,6 @@ namespace {
 using test::sci;
 
 using test::rel_err;
-constexpr double kPi = 3.14159265358979323846;
 
 // ---- independent oracle: the textbook closed-form 4×4 DH matrices ---------------------------
 // Standard [Siciliano (2.52)]:  Rot_z(θ) Trans_z(d) Trans_x(a) Rot_x(α)

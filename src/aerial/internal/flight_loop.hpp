@@ -4,6 +4,7 @@
 // log.end() also when an exception escapes.
 
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <string>
 #include <vector>
@@ -13,6 +14,13 @@
 
 namespace rodyn {
 namespace flight {
+
+/// x with 6 significant digits, for the messages of a stopped run.
+inline std::string format_number(double x) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.6g", x);
+  return b;
+}
 
 /// step() → SimulationStatus, steps() → steps taken, t() → time, fill(double*) → one row.
 template <class Step, class Steps, class Time, class Fill>
