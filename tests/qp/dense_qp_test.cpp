@@ -19,22 +19,9 @@ namespace rodyn {
 namespace {
 
 using test::rel_err;
+using test::record;
+using test::gaussian;
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-// Achieved values go to the XML report (--gtest_output=xml), never to stdout.
-void record(const char* key, double value) {
-  std::ostringstream os;
-  os << value;
-  ::testing::Test::RecordProperty(key, os.str());
-}
-
-Eigen::MatrixXd gaussian(std::mt19937_64& rng, int rows, int cols) {
-  std::normal_distribution<double> N(0.0, 1.0);
-  Eigen::MatrixXd M(rows, cols);
-  for (int j = 0; j < cols; ++j)
-    for (int i = 0; i < rows; ++i) M(i, j) = N(rng);
-  return M;
-}
 
 // Random feasible strictly convex QP around a known feasible point x_f: rows of C are
 // two-sided, lower-only, upper-only or equalities (l = u); g is large so that many bounds

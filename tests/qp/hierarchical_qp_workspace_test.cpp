@@ -16,20 +16,15 @@
 
 #include "rodyn/core/error.hpp"
 #include "rodyn/qp/dense_qp.hpp"
+#include "support/test_models.hpp"
 #include "support/no_alloc.hpp"
 
 namespace rodyn {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
+using test::gaussian;
 
-Eigen::MatrixXd gaussian(std::mt19937_64& rng, int rows, int cols) {
-  std::normal_distribution<double> N(0.0, 1.0);
-  Eigen::MatrixXd M(rows, cols);
-  for (int j = 0; j < cols; ++j)
-    for (int i = 0; i < rows; ++i) M(i, j) = N(rng);
-  return M;
-}
+constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // ---- baseline: the solver before the workspace rewrite (commit 3812cca) ----------------------
 

@@ -2,6 +2,9 @@
 
 #include <Eigen/Geometry>
 #include <cstdio>
+#include <sstream>
+
+#include <gtest/gtest.h>
 #include <stdexcept>
 
 #include "rodyn/math/quaternion.hpp"
@@ -105,6 +108,20 @@ std::string sci(double x) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.2e", x);
   return buf;
+}
+
+Eigen::MatrixXd gaussian(std::mt19937_64& rng, int rows, int cols) {
+  std::normal_distribution<double> N(0.0, 1.0);
+  Eigen::MatrixXd M(rows, cols);
+  for (int j = 0; j < cols; ++j)
+    for (int i = 0; i < rows; ++i) M(i, j) = N(rng);
+  return M;
+}
+
+void record(const char* key, double value) {
+  std::ostringstream os;
+  os << value;
+  ::testing::Test::RecordProperty(key, os.str());
 }
 
 State random_state(const Model& model, std::mt19937_64& rng) {
