@@ -42,7 +42,7 @@ void composite_inertias(const Model& model, Data& data) {
   for (int i = 1; i < model.nbodies; ++i) data.Ic[i] = model.inertia[i];
   for (int i = model.nbodies - 1; i > 1; --i) {
     const int p = model.parent[i];
-    if (p > 0) data.Ic[p] += data.Ic[i].transformed(data.T_pB[i]);
+    if (p > 0) data.Ic[p].add_transformed(data.Ic[i], data.T_pB[i]);
   }
 }
 

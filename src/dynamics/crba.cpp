@@ -1,23 +1,23 @@
-// Composite-rigid-body algorithm in world axes at the world origin (as Pinocchio's crba):
-// there the Jacobian column J_k of coordinate k is the same for every body that k moves,
-// composite inertias add without transforms, and every entry of M is one 6-vector dot.
-// Body i, parent λ(i), coordinate k of joint i, unit axis a (joint frame):
-//   T_Ii = T_Iλ T_λi(q_i),  T_λi = T_parent_joint[i] X_J(q_i)              (1) root to leaves
-//   J_k = Ad(T_Ii) S_k:  revolute [r × ω; ω], ω = C_Ii a;  prismatic [C_Ii a; 0]   (2)
-//   I^c_i = Ad*(T_Ii) I_i Ad(T_Ii)⁻¹ + Σ_{c: λ(c)=i} I^c_c                  (3) leaves to root
-//   F_k = I^c_i J_k                                                       (4)
-//   M_jk = M_kj = J_jᵀ F_k   for j = k's own and ancestor coordinates        (5)
-// (5) is the body-frame M_jk = S_jᵀ X_jᵀ I^c_i S_k of [RBDA Table 6.2] without propagating
-// F_k up the tree (in world axes every X is the identity). For a depth-first-ordered tree the
-// non-zeros of row k to the right of the diagonal are the contiguous block subtree(i):
-//   M(k, subtree(i)) = J_kᵀ F_subtree(i)                                  (5')
-// Every kernel is fixed size: 1-dof joints a 6-vector J_k and F_k, the free-flyer a 6×6 J.
-//                                  Ref: [RBDA 6.2, Table 6.2], [Carpentier 2019] (Pinocchio)
+// Composite-rigid-body algorithm in body axes (Featherstone's CRBA, [RBDA Table 6.2]).
+// Body i, parent λ(i), coordinate k of joint i with motion subspace S_k (body axes),
+// T_λi = (C, r) the placement of body i in its parent:
+//   T_λi = T_parent_joint[i] X_J(q_i)                                    (1) root to leaves
+//   I^c_i = I_i + Σ_{c: λ(c)=i} X_icᵀ I^c_c X_ic                           (2) leaves to root
+//   F = I^c_i S_k,   M_kk = S_kᵀ F                                         (3)
+//   then up the ancestors j of i:  F ← X_λ(j)jᵀ F,  M_jk = M_kj = S_jᵀ F     (4)
+// with the force transform X_λjᵀ [f; n] = [C f; C n + r × C f] and the inertia step (2) as
+// SpatialInertia::add_transformed. Revolute joints: S_k = [0; a], F = [a × h; Θ a],
+// M_jk = a_j · n; prismatic: S_k = [a; 0], F = [m a; h × a], M_jk = a_j · f; the free-flyer:
+// S = [C_Jᵀ 0; 0 1] (u = [I_v_B; B_ω_IB]), so its rows of M are [C_J f; n] and its own block
+//   Sᵀ I^c S = [m 1, C_J S(h)ᵀ; S(h) C_Jᵀ, Θ]                               (5)
+// No world placements and no Jacobian columns are formed (the world-axes variant needs both:
+// one 3×3 product per body and one 6-dot per entry of M); (4) costs one 6-vector transform
+// per (coordinate, ancestor body) pair, which wins on the shallow trees of legged robots and
+// humanoids and stays below the world-axes form on 7-dof arms (docs/benchmarks.md). The walk
+// (4) needs only λ(i) < i, any body order.                Ref: [RBDA 6.2, Table 6.2]
 #include "rodyn/dynamics/crba.hpp"
 
 #include <cmath>
-#include <new>
-#include <type_traits>
 
 #include "dynamics/internal/crba_kernel.hpp"
 #include "dynamics/internal/recursive_kernels.hpp"
@@ -32,8 +32,8 @@ namespace {
 /// (j1, j2) the cyclic successors of j:
 ///   C_0 R e_j1 = c C_0 e_j1 + σs C_0 e_j2,   C_0 R e_j2 = c C_0 e_j2 − σs C_0 e_j1
 /// (12 products instead of Rodrigues' matrix and a 3×3 product); any other axis: C_0 R(a, θ).
-/// Writes C; returns j, or −1 for an axis that is not ±e_j.
-inline int rotate_about_axis(const Matrix3& C0, const Vector3& a, double s, double c, Matrix3& C) {
+inline void rotate_about_axis(const Matrix3& C0, const Vector3& a, double s, double c,
+                              Matrix3& C) {
   int j = -1;
   if (a.y() == 0.0 && a.z() == 0.0)
     j = 0;
@@ -43,146 +43,114 @@ inline int rotate_about_axis(const Matrix3& C0, const Vector3& a, double s, doub
     j = 2;
   if (j < 0) {
     C.noalias() = C0 * axis_rotation(a, s, c);
-    return j;
+    return;
   }
   const double ss = a[j] > 0.0 ? s : -s;  // a = ±e_j (unit axis)
   const int j1 = j == 2 ? 0 : j + 1, j2 = j == 0 ? 2 : j - 1;
   C.col(j) = C0.col(j);
   C.col(j1) = c * C0.col(j1) + ss * C0.col(j2);
   C.col(j2) = c * C0.col(j2) - ss * C0.col(j1);
-  return j;
 }
 
-/// (3), first term: I_i in world axes at the world origin for T_Ii = (C, r), as
-/// SpatialInertia::transformed (inline, one rank-2 update instead of three outer products):
-///   m' = m,  h' = C h + m r,  Θ' = C Θ Cᵀ + (2 rᵀ(Ch) + m rᵀr) 1 − (Ch) rᵀ − r h'ᵀ
-/// Written into I_world, which is constructed in place: from_parameters' result initializes it
-/// directly (C++17 guaranteed copy elision) instead of being copied over it (measured: the
-/// assignment form costs ~15 % of the CRBA's time).
-inline void world_inertia(const SpatialInertia& I, const Transform& T, SpatialInertia& I_world) {
-  const Matrix3& C = T.C;
-  const Vector3& r = T.r;
-  const double m = I.mass();
-  const Vector3 Ch = C * I.first_moment();
-  const Vector3 h = Ch + m * r;
-  Matrix3 Theta;
-  Theta.noalias() = C * I.inertia_origin() * C.transpose();
-  Theta.noalias() -= Ch * r.transpose() + r * h.transpose();
-  const double d = 2.0 * r.dot(Ch) + m * r.squaredNorm();
-  Eigen::Matrix<double, 10, 1> p;  // [m, h, Θxx, Θxy, Θyy, Θxz, Θyz, Θzz]
-  p << m, h, Theta(0, 0) + d, Theta(0, 1), Theta(1, 1) + d, Theta(0, 2), Theta(1, 2),
-      Theta(2, 2) + d;
-  static_assert(std::is_trivially_destructible<SpatialInertia>::value, "placement new below");
-  ::new (&I_world) SpatialInertia(SpatialInertia::from_parameters(p));
-}
-
-/// (1), (2) and the first term of (3) for body i.
-inline void forward_body(const Model& model, Data& data, int i, const double* q) {
-  const int k = model.idx_v[i];
-  const double qi = q[model.idx_q[i]];
+/// (1) for body i into T (data.T_crba[i]). A free-flyer attaches to the world, whose placement
+/// crba never uses: T holds its joint rotation C_J(ξ) instead, as (5) and (4) need.
+inline void placement(const Model& model, int i, const double* q, Transform& T) {
   const Transform& T0 = model.T_parent_joint[i];
-  const Transform& T_Ip = data.T_IB[model.parent[i]];
-  Transform& T_pB = data.T_pB[i];
-  Transform& T_IB = data.T_IB[i];
+  const double* qi = q + model.idx_q[i];
   const Vector3& a = model.joint_axis[i];
   switch (model.joint_type[i]) {
     case JointType::Revolute:
-    case JointType::Continuous: {
-      const int j = rotate_about_axis(T0.C, a, std::sin(qi), std::cos(qi), T_pB.C);
-      T_pB.r = T0.r;
-      T_IB.C.noalias() = T_Ip.C * T_pB.C;
-      T_IB.r = T_Ip.r + T_Ip.C * T_pB.r;
-      data.S.col(k).head<3>().setZero();
-      data.S.col(k).tail<3>() = a;
-      // ω = C_Ii a, for a = ±e_j the column ±C_Ii e_j
-      Vector3 w;
-      if (j < 0)
-        w.noalias() = T_IB.C * a;
-      else if (a[j] > 0.0)
-        w = T_IB.C.col(j);
-      else
-        w = -T_IB.C.col(j);
-      data.J.col(k).head<3>() = T_IB.r.cross(w);
-      data.J.col(k).tail<3>() = w;
+    case JointType::Continuous:
+      rotate_about_axis(T0.C, a, std::sin(qi[0]), std::cos(qi[0]), T.C);
+      T.r = T0.r;
+      break;
+    case JointType::Prismatic:
+      T.C = T0.C;
+      T.r.noalias() = T0.C * a;
+      T.r = T0.r + qi[0] * T.r;
+      break;
+    case JointType::FreeFlyer: {
+      // the quaternion [w, x, y, z] at q[3…6], normalized locally (checked near unit norm)
+      const double n = std::sqrt(qi[3] * qi[3] + qi[4] * qi[4] + qi[5] * qi[5] + qi[6] * qi[6]);
+      const double w = qi[3] / n, x = qi[4] / n, y = qi[5] / n, z = qi[6] / n;
+      T.C << 1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y),  //
+          2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x),     //
+          2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y);
+      T.r.setZero();
       break;
     }
-    case JointType::Prismatic: {
-      T_pB.C = T0.C;
-      T_pB.r = T0.r + qi * (T0.C * a);
-      T_IB.C.noalias() = T_Ip.C * T_pB.C;
-      T_IB.r = T_Ip.r + T_Ip.C * T_pB.r;
-      data.S.col(k).head<3>() = a;
-      data.S.col(k).tail<3>().setZero();
-      data.J.col(k).head<3>() = T_IB.C * a;
-      data.J.col(k).tail<3>().setZero();
-      break;
-    }
-    case JointType::FreeFlyer:
-      update_joint_placement(model, data, i, q);
-      for (int c = k; c < k + 6; ++c) data.J.col(c) = act(T_IB, s_col(data, c)).vector();
-      break;
   }
-  world_inertia(model.inertia[i], T_IB, data.I_Ic[i]);
 }
 
-/// (4) and (5) for a 1-dof joint i with coordinate k; the lower triangle too when `both`.
-inline void backward_1dof(const Model& model, Data& data, int i, Eigen::MatrixXd& M, bool both) {
+/// (5): the free-flyer's own 6×6 block (upper triangle; the lower one too when `both`).
+inline void free_flyer_block(const Model& model, const Data& data, int i, Eigen::MatrixXd& M,
+                             bool both) {
   const int k = model.idx_v[i];
-  const Vector6 J_k = data.J.col(k);
-  // (4)
-  data.F_crb.col(k) = (data.I_Ic[i] * Motion(J_k)).vector();
-  if (model.subtrees_contiguous) {
-    // (5'): row k over subtree(i) = [k, k + subtree_nv), mirrored into column k
-    const int end = k + model.subtree_nv[i];
-    M(k, k) = J_k.dot(data.F_crb.col(k));
-    for (int c = k + 1; c < end; ++c) {
-      const double x = J_k.dot(data.F_crb.col(c));
-      M(k, c) = x;
-      if (both) M(c, k) = x;
+  const SpatialInertia& Ic = data.Ic[i];
+  const Matrix3& C_J = data.T_crba[i].C;
+  const double m = Ic.mass();
+  const Vector3& h = Ic.first_moment();
+  const Matrix3& Theta = Ic.inertia_origin();
+  for (int r = 0; r < 3; ++r) {
+    M(k + r, k + r) = m;
+    for (int c = r + 1; c < 3; ++c) {
+      M(k + r, k + c) = 0.0;
+      if (both) M(k + c, k + r) = 0.0;
     }
-  } else {
-    // (5): column k over the ancestors of k (any body order with λ(i) < i)
-    const Vector6 F_k = data.F_crb.col(k);
-    M(k, k) = J_k.dot(F_k);
-    for (int j = model.dof_parent[k]; j >= 0; j = model.dof_parent[j]) {
-      const double x = data.J.col(j).dot(F_k);
-      M(j, k) = x;
-      if (both) M(k, j) = x;
+  }
+  for (int a = 0; a < 3; ++a) {
+    const Vector3 x = C_J * Vector3::Unit(a).cross(h);  // column a of C_J S(h)ᵀ
+    for (int l = 0; l < 3; ++l) {
+      M(k + l, k + 3 + a) = x[l];
+      if (both) M(k + 3 + a, k + l) = x[l];
+    }
+    for (int b = 0; b <= a; ++b) {
+      M(k + 3 + b, k + 3 + a) = Theta(b, a);
+      if (both) M(k + 3 + a, k + 3 + b) = Theta(b, a);
     }
   }
 }
 
-/// (4) and (5) for a free-flyer joint i with coordinates k0 … k0+5 (6×6 fixed-size blocks).
-inline void backward_free_flyer(const Model& model, Data& data, int i, Eigen::MatrixXd& M,
-                                bool both) {
-  const int k0 = model.idx_v[i];
-  const Matrix6 J6 = data.J.middleCols<6>(k0);
-  // (4)
-  for (int c = 0; c < 6; ++c)
-    data.F_crb.col(k0 + c) = (data.I_Ic[i] * Motion(Vector6(J6.col(c)))).vector();
-  // (5) own 6×6 block: upper triangle J_rᵀ F_c (r ≤ c), mirrored, so M is exactly symmetric
-  for (int c = 0; c < 6; ++c)
-    for (int r = 0; r <= c; ++r) {
-      const double x = J6.col(r).dot(data.F_crb.col(k0 + c));
-      M(k0 + r, k0 + c) = x;
-      if (both) M(k0 + c, k0 + r) = x;
-    }
-  if (model.subtrees_contiguous) {
-    // (5'): M(k0…k0+5, c) = J6ᵀ F_c for c in subtree(i) beyond the joint's own coordinates
-    const int end = k0 + model.subtree_nv[i];
-    for (int c = k0 + 6; c < end; ++c) {
-      const Vector6 x = J6.transpose() * data.F_crb.col(c);
-      M.block<6, 1>(k0, c) = x;
-      if (both) M.block<1, 6>(c, k0) = x.transpose();
-    }
+/// (3) and (4) for the coordinate k of 1-dof joint i.
+inline void column(const Model& model, const Data& data, int i, Eigen::MatrixXd& M, bool both) {
+  const int k = model.idx_v[i];
+  const SpatialInertia& Ic = data.Ic[i];
+  const Vector3& a = model.joint_axis[i];
+  Vector3 f, n;  // F = I^c_i S_k
+  if (model.joint_type[i] == JointType::Prismatic) {
+    f = Ic.mass() * a;
+    n = Ic.first_moment().cross(a);
+    M(k, k) = a.dot(f);
   } else {
-    // (5): the ancestors of k0 (a free-flyer that is not the root)
-    for (int c = 0; c < 6; ++c) {
-      const Vector6 F_k = data.F_crb.col(k0 + c);
-      for (int j = model.dof_parent[k0]; j >= 0; j = model.dof_parent[j]) {
-        const double x = data.J.col(j).dot(F_k);
-        M(j, k0 + c) = x;
-        if (both) M(k0 + c, j) = x;
+    f = a.cross(Ic.first_moment());
+    n.noalias() = Ic.inertia_origin() * a;
+    M(k, k) = a.dot(n);
+  }
+  for (int j = i; model.parent[j] > 0;) {
+    const Transform& T = data.T_crba[j];
+    const Vector3 f_p = T.C * f;  // F ← X_λ(j)jᵀ F
+    n = T.C * n + T.r.cross(f_p);
+    f = f_p;
+    j = model.parent[j];
+    const int kj = model.idx_v[j];
+    switch (model.joint_type[j]) {
+      case JointType::Revolute:
+      case JointType::Continuous:
+      case JointType::Prismatic: {
+        const double x = model.joint_axis[j].dot(model.joint_type[j] == JointType::Prismatic ? f : n);
+        M(kj, k) = x;
+        if (both) M(k, kj) = x;
+        break;
+      }
+      case JointType::FreeFlyer: {
+        const Vector3 top = data.T_crba[j].C * f;  // C_J f
+        M.block<3, 1>(kj, k) = top;
+        M.block<3, 1>(kj + 3, k) = n;
+        if (both) {
+          M.block<1, 3>(k, kj) = top.transpose();
+          M.block<1, 3>(k, kj + 3) = n.transpose();
+        }
+        break;
       }
     }
   }
@@ -192,20 +160,24 @@ inline void backward_free_flyer(const Model& model, Data& data, int i, Eigen::Ma
 
 void crba_passes(const Model& model, Data& data, const double* q, Eigen::MatrixXd& M,
                  CrbaOutput output) {
-  const int n = model.nbodies;
+  const int nb = model.nbodies;
   const bool both = output == CrbaOutput::Full;
-  // (1)-(3) first term: forward pass
-  for (int i = 1; i < n; ++i) forward_body(model, data, i, q);
-  // (4), (5) and the sum of (3): backward pass; I^c_i is complete when body i is reached
+  // (1), and the first term of (2)
+  for (int i = 1; i < nb; ++i) {
+    placement(model, i, q, data.T_crba[i]);
+    data.Ic[i] = model.inertia[i];
+  }
   // zeros between branches (one memset: cheaper than zeroing the strided row tails)
   if (both) M.setZero();
-  for (int i = n - 1; i >= 1; --i) {
-    if (model.joint_type[i] == JointType::FreeFlyer)
-      backward_free_flyer(model, data, i, M, both);
-    else
-      backward_1dof(model, data, i, M, both);
+  // (3)-(5) and the sum of (2); I^c_i is complete when body i is reached
+  for (int i = nb - 1; i >= 1; --i) {
+    if (model.joint_type[i] == JointType::FreeFlyer) {
+      free_flyer_block(model, data, i, M, both);  // attached to the world: no ancestors
+      continue;
+    }
+    column(model, data, i, M, both);
     const int p = model.parent[i];
-    if (p > 0) data.I_Ic[p] += data.I_Ic[i];
+    if (p > 0) data.Ic[p].add_transformed(data.Ic[i], data.T_crba[i]);
   }
 }
 
@@ -216,7 +188,6 @@ const Eigen::MatrixXd& crba(const Model& model, Data& data,
   internal::check_dynamics_data(model, data, "crba");
   check_configuration(model, q, "q");
   internal::crba_passes(model, data, q.data(), data.M, internal::CrbaOutput::Full);
-  data.stage = kStagePositions | kStageJacobians;
   return data.M;
 }
 

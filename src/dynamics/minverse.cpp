@@ -66,13 +66,18 @@ const Eigen::MatrixXd& compute_minverse(const Model& model, Data& data,
   int n0 = 0;
   while (n0 < nv && lambda[n0] == n0 - 1) ++n0;
 
+  // M_kk before (2) changes it: the scale of the pivot check
+  Eigen::VectorXd& D_inv_all = data.D_inv;
+  D_inv_all = P.diagonal();
+
   // (2): LTDL, by symmetry in the upper triangle (U = Lᵀ: L_ki at P(i, k), column k), so the
   // updates M_ji −= a M_jk run down columns
   for (int k = nv - 1; k >= 0; --k) {
     double* const P_k = p + static_cast<Eigen::Index>(k) * nv;
     const double D = P_k[k];
-    check_pivot(model, k, D, data.J.col(k).dot(data.F_crb.col(k)));  // M_kk as crba formed it
+    check_pivot(model, k, D, D_inv_all[k]);
     const double D_inv = 1.0 / D;
+    D_inv_all[k] = D_inv;
     for (int i = lambda[k]; i >= 0; i = lambda[i]) {
       double* const P_i = p + static_cast<Eigen::Index>(i) * nv;
       const double a = P_k[i] * D_inv;
@@ -106,7 +111,6 @@ const Eigen::MatrixXd& compute_minverse(const Model& model, Data& data,
     // (5)
     for (int b = 0; b < a; ++b) P(a, b) = P_a[b];
   }
-  data.stage = kStagePositions | kStageJacobians;
   return P;
 }
 

@@ -134,6 +134,7 @@ Data::Data(const Model& model)
       a_gf(model.nbodies),
       f(model.nbodies),
       Ic(model.nbodies),
+      T_crba(model.nbodies),
       I_Ic(model.nbodies),
       IA(model.nbodies, Matrix6::Zero()),
       pA(model.nbodies),
@@ -142,9 +143,6 @@ Data::Data(const Model& model)
       D_inv(Eigen::VectorXd::Zero(model.nv)),
       D6_inv(model.nbodies, Matrix6::Zero()),
       u_aba(Eigen::VectorXd::Zero(model.nv)),
-      F_minv(model.nbodies, Matrix6X::Zero(6, model.nv)),
-      subtree_v_end(model.nbodies, 0),
-      F_crb(Matrix6X::Zero(6, model.nv)),
       I_Bc(model.nbodies, Matrix6::Zero()),
       J_com(Eigen::Matrix<double, 3, Eigen::Dynamic>::Zero(3, model.nv)),
       A_G(Matrix6X::Zero(6, model.nv)) {}

@@ -9,6 +9,7 @@
 #include "rodyn/dynamics/nonlinear_effects.hpp"
 #include "rodyn/dynamics/rnea.hpp"
 #include "rodyn/kinematics/forward_kinematics.hpp"
+#include "rodyn/kinematics/jacobian.hpp"
 #include "rodyn/model/configuration.hpp"
 #include "support/no_alloc.hpp"
 #include "support/test_models.hpp"
@@ -86,6 +87,51 @@ TEST(Crba, KineticEnergyEqualsSumOfBodyKineticEnergies) {
     for (int i = 1; i < m.nbodies; ++i) T += m.inertia[i].kinetic_energy(d.v[i]);
     const Eigen::MatrixXd M = crba(m, d, x.q);
     EXPECT_NEAR(0.5 * x.u.dot(M * x.u), T, 1e-12 * std::max(1.0, T)) << nm.name;
+  }
+}
+
+TEST(Crba, LeavesKinematicsResultsAndStageAsTheyWere) {
+  // crba works on its own placements (data.T_crba): poses and Jacobians of an earlier q stay
+  std::mt19937_64 rng(206);
+  for (const auto& nm : test::test_models()) {
+    const Model& m = nm.model;
+    Data d(m);
+    const Eigen::VectorXd q1 = test::random_state(m, rng).q;
+    const Eigen::VectorXd q2 = test::random_state(m, rng).q;
+    compute_joint_jacobians(m, d, q1);
+    const std::uint32_t stage = d.stage;
+    const std::vector<Transform> T_IB = d.T_IB, T_pB = d.T_pB;
+    const Matrix6X J = d.J, S = d.S;
+    const Eigen::MatrixXd M2 = crba(m, d, q2);
+    EXPECT_EQ(d.stage, stage) << nm.name;
+    EXPECT_EQ(d.J, J) << nm.name;
+    EXPECT_EQ(d.S, S) << nm.name;
+    for (int i = 0; i < m.nbodies; ++i) {
+      EXPECT_EQ(d.T_IB[i].C, T_IB[i].C) << nm.name;
+      EXPECT_EQ(d.T_IB[i].r, T_IB[i].r) << nm.name;
+      EXPECT_EQ(d.T_pB[i].C, T_pB[i].C) << nm.name;
+    }
+    Data fresh(m);
+    EXPECT_EQ(crba(m, fresh, q2), M2) << nm.name;  // no dependence on what Data held
+  }
+}
+
+TEST(Crba, CompositeInertiasEqualSubtreeSumsInBodyAxes) {
+  // data.Ic[i] = Σ_{b ∈ subtree(i)} I_b moved into body i's axes, from forward kinematics
+  std::mt19937_64 rng(207);
+  for (const auto& nm : test::test_models()) {
+    const Model& m = nm.model;
+    Data d(m);
+    const Eigen::VectorXd q = test::random_state(m, rng).q;
+    forward_kinematics(m, d, q);
+    crba(m, d, q);
+    for (int i = 1; i < m.nbodies; ++i) {
+      Matrix6 sum = Matrix6::Zero();
+      for (int b = i; b < m.nbodies; ++b)
+        if (m.supports(i, b))
+          sum += m.inertia[b].transformed(d.T_IB[i].inv_times(d.T_IB[b])).matrix();
+      EXPECT_LT(rel_err(d.Ic[i].matrix(), sum), 1e-12) << nm.name << " body " << i;
+    }
   }
 }
 

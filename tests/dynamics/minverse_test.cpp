@@ -56,6 +56,29 @@ TEST(Minverse, ColumnsEqualAbaOfUnitTorquesWithoutVelocityAndGravity) {
   }
 }
 
+TEST(Minverse, PivotsEqualArticulatedBodyPivotsOfAba) {
+  // D_k of M = Lᵀ D L is the Schur complement of the subtree of k: the articulated-body
+  // D_k = S_kᵀ IA_k S_k that aba forms for a 1-dof joint [RBDA 6.5]
+  std::mt19937_64 rng(405);
+  double worst = 0.0;
+  for (const auto& nm : test::test_models()) {
+    const Model& m = nm.model;
+    Data d(m);
+    const test::State x = test::random_state(m, rng);
+    compute_minverse(m, d, x.q);
+    const Eigen::VectorXd D_inv_ltdl = d.D_inv;
+    aba(m, d, x.q, x.u, Eigen::VectorXd::Zero(m.nv));
+    for (int i = 1; i < m.nbodies; ++i) {
+      if (m.joint_type[i] == JointType::FreeFlyer) continue;
+      const int k = m.idx_v[i];
+      const double e = std::abs(D_inv_ltdl[k] - d.D_inv[k]) / std::abs(d.D_inv[k]);
+      worst = std::max(worst, e);
+      EXPECT_LT(e, 1e-10) << nm.name << " joint " << m.joint_name[i];
+    }
+  }
+  RecordProperty("worst_rel_err", sci(worst));
+}
+
 TEST(Minverse, DoesNotAllocateAndIsRepeatable) {
   std::mt19937_64 rng(403);
   for (const auto& nm : test::test_models()) {

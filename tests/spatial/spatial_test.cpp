@@ -96,6 +96,22 @@ TEST(SpatialInertia, TransformEqualsCongruenceWithDualAdjoint) {
   }
 }
 
+TEST(SpatialInertia, AddTransformedEqualsSumWithTransformedAndStaysSymmetric) {
+  Rng r;
+  for (int t = 0; t < 50; ++t) {
+    const Matrix3 A = Matrix3::NullaryExpr([&]() { return r(); });
+    const SpatialInertia I_A =
+        SpatialInertia::from_com(1.0 + r() * r(), r.v3(), A * A.transpose() + Matrix3::Identity());
+    const SpatialInertia I_B =
+        SpatialInertia::from_com(2.0 + r(), r.v3(), A.transpose() * A + 0.5 * Matrix3::Identity());
+    const Transform T = r.T();
+    SpatialInertia sum = I_A;
+    sum.add_transformed(I_B, T);
+    EXPECT_LT(rel_err(sum.matrix(), (I_A + I_B.transformed(T)).matrix()), 1e-14);
+    EXPECT_EQ(sum.inertia_origin(), sum.inertia_origin().transpose());
+  }
+}
+
 TEST(SpatialInertia, AdditionAndParametersRoundTrip) {
   Rng r;
   const SpatialInertia a = r.I(), b = r.I();

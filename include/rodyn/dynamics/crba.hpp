@@ -6,19 +6,19 @@
 
 namespace rodyn {
 
-/// Mass matrix M(q) by the composite-rigid-body algorithm, in world axes at the world origin:
-///   M_jk = M_kj = J_jᵀ I^c_i J_k   (k on joint i, j an ancestor-or-self coordinate of k)
-/// with J_k = Ad(T_Ii) S_k the joint Jacobian column and I^c_i = Σ_{b ∈ subtree(i)} I_b the
-/// composite inertia (world axes); equal to the body-frame S_jᵀ X_jᵀ I^c S_k of [RBDA Table 6.2].
-/// Entries of coordinate pairs on different branches are zero. Both triangles are filled,
-/// exactly symmetric. The free-flyer block uses S = [Cᵀ 0; 0 1], consistent with
-/// u_b = [I_v_B; B_ω_IB] (kinetic energy ½ uᵀMu). Fixed-size per-joint kernels (1-dof joints:
-/// 6-vectors, free-flyer: 6×6), any joint axis.
-/// Ref: [RBDA 6.2, Table 6.2], [RD: mass matrix]. O(n·depth), no heap allocation.
+/// Mass matrix M(q) by the composite-rigid-body algorithm in body axes:
+///   M_jk = M_kj = S_jᵀ X_jiᵀ I^c_i S_k   (k on joint i, j an ancestor-or-self coordinate of k)
+/// with S_k the motion subspace (body axes), X_ji the force transform from body i up to body j
+/// and I^c_i = Σ_{b ∈ subtree(i)} X_ibᵀ I_b X_ib the composite inertia of the subtree of i
+/// [RBDA Table 6.2]. Entries of coordinate pairs on different branches are zero. Both
+/// triangles are filled, exactly symmetric. The free-flyer block uses S = [C_Jᵀ 0; 0 1],
+/// consistent with u_b = [I_v_B; B_ω_IB] (kinetic energy ½ uᵀMu). Fixed-size per-joint
+/// kernels (6-vector force columns), any joint axis, any body order with λ(i) < i.
+/// Ref: [RBDA 6.2, Table 6.2], [RD: mass matrix]. O(Σ_k depth_k), no heap allocation.
 /// @param q  generalized positions (nq)
-/// @return   data.M (nv×nv, symmetric positive definite); also data.I_Ic (composite inertias,
-///           world axes at the world origin), data.J (joint Jacobian columns as
-///           compute_joint_jacobians), data.F_crb and the placements (stage positions|Jacobians)
+/// @return   data.M (nv×nv, symmetric positive definite); also data.Ic (composite inertias,
+///           body axes) and data.T_crba (joint placements). No world placements or Jacobians
+///           are formed: data.stage and the kinematics results are left as they were
 /// @throws   SizeError, DomainError (non-finite q, quaternion off unit norm)
 const Eigen::MatrixXd& crba(const Model& model, Data& data,
                             const Eigen::Ref<const Eigen::VectorXd>& q);

@@ -15,8 +15,9 @@ namespace rodyn {
 /// Ref: [RBDA 6.5, Table 6.3] (LTDL), [RBDA 7.3]. O(Σ_k depth_k² + Σ_a a·depth_a) ≤ O(n²·depth),
 /// no heap allocation.
 /// @param q  generalized positions (nq)
-/// @return   data.Minv (nv×nv, symmetric, both triangles, exactly symmetric); also data.I_Ic,
-///           data.J, data.F_crb and the placements (stage positions|Jacobians), as crba
+/// @return   data.Minv (nv×nv, symmetric, both triangles, exactly symmetric); also data.D_inv
+///           (1/D_k), data.Ic and data.T_crba as crba; data.stage and the kinematics results
+///           are left as they were
 /// @throws   SizeError, DomainError (non-finite q, quaternion off unit norm, singular
 ///           articulated inertia: pivot D_k ≤ 1e-14 M_kk, as in aba)
 const Eigen::MatrixXd& compute_minverse(const Model& model, Data& data,

@@ -59,24 +59,23 @@ struct Data {
                              ///< (a_0 = −I_g), body axes; rnea, aba (data.a stays kinematic)
   std::vector<Force> f;   ///< body forces (nbodies), body axes at the body origin; rnea's
                           ///< backward pass: wrench transmitted from λ(i) to i through joint i
-  std::vector<SpatialInertia> Ic;  ///< composite inertias (nbodies), body axes (workspace of
-                                   ///< the centroidal algorithms)
+  std::vector<SpatialInertia> Ic;  ///< composite inertias I^c_i (nbodies), body axes at the
+                                   ///< body origin; crba, compute_minverse (workspace of the
+                                   ///< centroidal algorithms too)
+  std::vector<Transform> T_crba;   ///< (nbodies) crba, compute_minverse: T_λ(i)i(q) of their
+                                   ///< own pass, so that the kinematics results and stages stay
+                                   ///< as they were; a free-flyer's entry holds C_J(ξ) only
   std::vector<SpatialInertia> I_Ic;  ///< composite inertias (nbodies) at the world origin,
-                                     ///< world axes; crba, coriolis_matrix
-  std::vector<Matrix6> IA;         ///< articulated inertias (nbodies), body axes; aba, minverse
+                                     ///< world axes; coriolis_matrix
+  std::vector<Matrix6> IA;         ///< articulated inertias (nbodies), body axes; aba
   std::vector<Force> pA;           ///< articulated bias forces (nbodies), body axes; aba
   std::vector<Motion> c_aba;       ///< (nbodies) velocity-product acceleration
                                    ///< c_i = Ṡ_i u_i + v_i ×ₘ S_i u_i, body axes; aba
-  Matrix6X U;                      ///< (6×nv) U_i = IA_i S_i per joint columns; aba, minverse
-  Eigen::VectorXd D_inv;           ///< (nv) D⁻¹ = (Sᵀ IA S)⁻¹ at idx_v of 1-dof joints
-  std::vector<Matrix6> D6_inv;     ///< (nbodies) 6×6 D⁻¹ for free-flyer joints; aba, minverse
+  Matrix6X U;                      ///< (6×nv) U_i = IA_i S_i per joint columns; aba
+  Eigen::VectorXd D_inv;           ///< (nv) D⁻¹ = (Sᵀ IA S)⁻¹ at idx_v of 1-dof joints; aba.
+                                   ///< compute_minverse: 1/D_k of M = Lᵀ D L, every k
+  std::vector<Matrix6> D6_inv;     ///< (nbodies) 6×6 D⁻¹ for free-flyer joints; aba
   Eigen::VectorXd u_aba;           ///< (nv) τ − Sᵀ pA; aba
-  std::vector<Matrix6X> F_minv;    ///< (nbodies, 6×nv each) compute_minverse: articulated
-                                   ///< bias forces of unit τ (backward), then the body
-                                   ///< accelerations of unit τ (forward), body axes
-  std::vector<int> subtree_v_end;  ///< (nbodies) one past the last velocity index of the
-                                   ///< subtree of body i; compute_minverse
-  Matrix6X F_crb;                  ///< (6×nv) crba: I^c_b(k) J_k, composite-inertia force columns (world)
   std::vector<Matrix6> I_Bc;       ///< (nbodies) composite Coriolis factor B(v) (world); coriolis_matrix
 
   // ---- centroidal -----------------------------------------------------------------------------

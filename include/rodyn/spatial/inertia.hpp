@@ -52,6 +52,31 @@ class SpatialInertia {
   ///   m' = m, h' = C h + m r, Θ'_O = C Θ_O Cᵀ − S(r)S(C h) − S(C h + m r)S(r)
   SpatialInertia transformed(const Transform& T_AB) const;
 
+  /// Adds inertia I_B of frame B, expressed in frame A (T_AB = pose of B in A), without a
+  /// temporary: the composite-inertia step I^c_λ += X_iλᵀ I^c_i X_iλ of the CRBA.
+  ///   m += m_B,  h += C h_B + m_B r,
+  ///   Θ += C Θ_B Cᵀ + (2 rᵀ(C h_B) + m_B rᵀr) 1 − (C h_B) rᵀ − r (C h_B + m_B r)ᵀ
+  /// Only the upper triangle of the added Θ is formed; Θ stays exactly symmetric.
+  void add_transformed(const SpatialInertia& I_B, const Transform& T_AB) {
+    const Matrix3& C = T_AB.C;
+    const Vector3& r = T_AB.r;
+    const double m = I_B.m_;
+    const Vector3 Ch = C * I_B.h_;
+    const Vector3 h = Ch + m * r;
+    Matrix3 Th;
+    Th.noalias() = C * I_B.I_ * C.transpose();
+    Th.noalias() -= Ch * r.transpose() + r * h.transpose();
+    const double d = 2.0 * r.dot(Ch) + m * r.squaredNorm();
+    m_ += m;
+    h_ += h;
+    I_(0, 0) += Th(0, 0) + d;
+    I_(1, 1) += Th(1, 1) + d;
+    I_(2, 2) += Th(2, 2) + d;
+    I_(1, 0) = I_(0, 1) += Th(0, 1);
+    I_(2, 0) = I_(0, 2) += Th(0, 2);
+    I_(2, 1) = I_(1, 2) += Th(1, 2);
+  }
+
   /// 6×6 matrix [m·1 −S(h); S(h) Θ_O].
   Matrix6 matrix() const;
 

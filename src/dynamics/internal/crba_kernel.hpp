@@ -16,9 +16,8 @@ enum class CrbaOutput {
 };
 
 /// M(q) by the composite-rigid-body algorithm (src/dynamics/crba.cpp), written into `M`
-/// (nv×nv) as `output` says. Also sets data.T_pB, T_IB, S (stage positions), J (stage
-/// Jacobians), I_Ic and F_crb; does not touch data.stage. `q` (nq) must have been validated.
-/// No heap allocation.
+/// (nv×nv) as `output` says. Also sets data.T_crba and data.Ic; touches neither the kinematics
+/// results nor data.stage. `q` (nq) must have been validated. No heap allocation.
 void crba_passes(const Model& model, Data& data, const double* q, Eigen::MatrixXd& M,
                  CrbaOutput output);
 
