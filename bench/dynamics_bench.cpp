@@ -79,6 +79,12 @@ void BM_compute_minverse(benchmark::State& st) {
   st.SetLabel(kNames[st.range(0)]);
   for (auto _ : st) benchmark::DoNotOptimize(compute_minverse(f.model, f.data, f.q).data());
 }
+void BM_compute_minverse_articulated(benchmark::State& st) {
+  Fixture& f = fixture(static_cast<int>(st.range(0)));
+  st.SetLabel(kNames[st.range(0)]);
+  for (auto _ : st)
+    benchmark::DoNotOptimize(compute_minverse_articulated(f.model, f.data, f.q).data());
+}
 void BM_centroidal_momentum_matrix(benchmark::State& st) {
   Fixture& f = fixture(static_cast<int>(st.range(0)));
   st.SetLabel(kNames[st.range(0)]);
@@ -97,6 +103,7 @@ RODYN_DYN_BENCH(BM_generalized_gravity);
 RODYN_DYN_BENCH(BM_crba);
 RODYN_DYN_BENCH(BM_aba);
 RODYN_DYN_BENCH(BM_compute_minverse);
+RODYN_DYN_BENCH(BM_compute_minverse_articulated);
 RODYN_DYN_BENCH(BM_coriolis_matrix);
 RODYN_DYN_BENCH(BM_centroidal_momentum_matrix);
 

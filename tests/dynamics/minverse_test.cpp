@@ -79,6 +79,58 @@ TEST(Minverse, PivotsEqualArticulatedBodyPivotsOfAba) {
   RecordProperty("worst_rel_err", sci(worst));
 }
 
+TEST(MinverseArticulated, EqualsLtdlInverseAndInvertsTheMassMatrix) {
+  // the direct articulated-body recursion (M never formed) against the LᵀDL of crba's M
+  std::mt19937_64 rng(406);
+  double worst = 0.0;
+  for (const auto& nm : test::test_models()) {
+    const Model& m = nm.model;
+    Data d(m);
+    for (int s = 0; s < 3; ++s) {
+      const Eigen::VectorXd q = test::random_state(m, rng).q;
+      const Eigen::MatrixXd P_ltdl = compute_minverse(m, d, q);
+      const Eigen::MatrixXd P_aba = compute_minverse_articulated(m, d, q);
+      const Eigen::MatrixXd M = crba(m, d, q);
+      EXPECT_EQ(P_aba, P_aba.transpose()) << nm.name;
+      const double e = rel_err(P_aba, P_ltdl);
+      worst = std::max(worst, e);
+      EXPECT_LT(e, 1e-11) << nm.name;
+      EXPECT_LT(rel_err(P_aba * M, Eigen::MatrixXd::Identity(m.nv, m.nv)), 1e-10) << nm.name;
+    }
+  }
+  RecordProperty("worst_rel_err", sci(worst));
+}
+
+TEST(MinverseArticulated, DoesNotAllocateAndRejectsBadInput) {
+  std::mt19937_64 rng(407);
+  for (const auto& nm : test::test_models()) {
+    const Model& m = nm.model;
+    Data d(m);
+    const Eigen::VectorXd q = test::random_state(m, rng).q;
+    compute_minverse_articulated(m, d, q);
+    const Eigen::MatrixXd first = d.Minv;
+    {
+      const test::NoAllocGuard guard;
+      compute_minverse_articulated(m, d, q);
+    }
+    EXPECT_EQ(d.Minv, first) << nm.name;
+  }
+  const Model& m = test::test_models()[1].model;
+  Data d(m);
+  EXPECT_THROW(compute_minverse_articulated(m, d, Eigen::VectorXd::Zero(m.nq + 1)), SizeError);
+  Eigen::VectorXd q = neutral(m);
+  q[1] = std::nan("");
+  EXPECT_THROW(compute_minverse_articulated(m, d, q), DomainError);
+  ModelBuilder b("massless_leaf");
+  const int b1 = b.add_joint(0, JointType::Revolute, "j1", Transform(), Vector3::UnitZ(), "l1",
+                             SpatialInertia::from_com(1.0, Vector3(0.5, 0, 0), Matrix3::Identity()));
+  b.add_joint(b1, JointType::Prismatic, "j2", Transform(), Vector3::UnitX(), "l2",
+              SpatialInertia::Zero());
+  const Model ml = b.build();
+  Data dl(ml);
+  EXPECT_THROW(compute_minverse_articulated(ml, dl, Eigen::VectorXd::Zero(2)), DomainError);
+}
+
 TEST(Minverse, DoesNotAllocateAndIsRepeatable) {
   std::mt19937_64 rng(403);
   for (const auto& nm : test::test_models()) {

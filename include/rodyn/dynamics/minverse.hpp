@@ -23,4 +23,19 @@ namespace rodyn {
 const Eigen::MatrixXd& compute_minverse(const Model& model, Data& data,
                                         const Eigen::Ref<const Eigen::VectorXd>& q);
 
+/// M(q)⁻¹ computed directly by the articulated-body recursion, without forming or factorizing
+/// M: column k is the ABA response u̇ to τ = e_k at u = 0 without gravity, all columns at once
+/// (upper triangle by the recursion, the lower one by symmetry):
+///   M⁻¹ = aba(q, 0, ·)|_{g=0} applied to the identity
+/// An independent second algorithm for compute_minverse, which is 3.5–5× faster
+/// (docs/benchmarks.md). Ref: [Carpentier 2018] (Analytical derivatives of rigid body
+/// dynamics algorithms, RSS), [RBDA 7.3]. O(n²), no heap allocation.
+/// @param q  generalized positions (nq)
+/// @return   data.Minv (nv×nv, both triangles, exactly symmetric); also data.IA, U, D_inv,
+///           D6_inv, F_minv and the placements (stage positions)
+/// @throws   SizeError, DomainError (non-finite q, quaternion off unit norm, singular
+///           articulated inertia as in aba)
+const Eigen::MatrixXd& compute_minverse_articulated(const Model& model, Data& data,
+                                                    const Eigen::Ref<const Eigen::VectorXd>& q);
+
 }  // namespace rodyn

@@ -67,7 +67,7 @@ struct Data {
                                    ///< as they were; a free-flyer's entry holds C_J(ξ) only
   std::vector<SpatialInertia> I_Ic;  ///< composite inertias (nbodies) at the world origin,
                                      ///< world axes; coriolis_matrix
-  std::vector<Matrix6> IA;         ///< articulated inertias (nbodies), body axes; aba
+  std::vector<Matrix6> IA;         ///< articulated inertias (nbodies), body axes; aba, compute_minverse_articulated
   std::vector<Force> pA;           ///< articulated bias forces (nbodies), body axes; aba
   std::vector<Motion> c_aba;       ///< (nbodies) velocity-product acceleration
                                    ///< c_i = Ṡ_i u_i + v_i ×ₘ S_i u_i, body axes; aba
@@ -76,6 +76,11 @@ struct Data {
                                    ///< compute_minverse: 1/D_k of M = Lᵀ D L, every k
   std::vector<Matrix6> D6_inv;     ///< (nbodies) 6×6 D⁻¹ for free-flyer joints; aba
   Eigen::VectorXd u_aba;           ///< (nv) τ − Sᵀ pA; aba
+  std::vector<Matrix6X> F_minv;    ///< (nbodies, 6×nv each) compute_minverse_articulated:
+                                   ///< articulated bias forces of unit τ (backward), then the
+                                   ///< body accelerations of unit τ (forward), body axes
+  std::vector<int> subtree_v_end;  ///< (nbodies) one past the last velocity index of the
+                                   ///< subtree of body i; compute_minverse_articulated
   std::vector<Matrix6> I_Bc;       ///< (nbodies) composite Coriolis factor B(v) (world); coriolis_matrix
 
   // ---- centroidal -----------------------------------------------------------------------------
