@@ -44,13 +44,9 @@ void aba_passes(const Model& model, Data& data, const double* q, const double* u
     const int iv = model.idx_v[i], p = model.parent[i];
     const Matrix6& IA = data.IA[i];
     if (model.joint_type[i] != JointType::FreeFlyer) {
+      const double Dinv = internal::articulated_pivot(model, data, i, "aba");
       const Vector6 s = data.S.col(iv);
-      const Vector6 Ui = IA * s;
-      data.U.col(iv) = Ui;
-      const double D = s.dot(Ui);
-      internal::check_articulated_scalar(model, i, D, IA, "aba");
-      const double Dinv = 1.0 / D;
-      data.D_inv[iv] = Dinv;
+      const Vector6 Ui = data.U.col(iv);
       const double ui = tau[iv] - s.dot(data.pA[i].vector());
       data.u_aba[iv] = ui;
       if (p > 0) {

@@ -69,16 +69,10 @@ inline void placement(const Model& model, int i, const double* q, Transform& T) 
       T.r.noalias() = T0.C * a;
       T.r = T0.r + qi[0] * T.r;
       break;
-    case JointType::FreeFlyer: {
-      // the quaternion [w, x, y, z] at q[3…6], normalized locally (checked near unit norm)
-      const double n = std::sqrt(qi[3] * qi[3] + qi[4] * qi[4] + qi[5] * qi[5] + qi[6] * qi[6]);
-      const double w = qi[3] / n, x = qi[4] / n, y = qi[5] / n, z = qi[6] / n;
-      T.C << 1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y),  //
-          2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x),     //
-          2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y);
+    case JointType::FreeFlyer:
+      T.C = free_flyer_rotation(qi);
       T.r.setZero();
       break;
-    }
   }
 }
 

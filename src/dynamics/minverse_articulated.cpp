@@ -46,13 +46,9 @@ const Eigen::MatrixXd& compute_minverse_articulated(const Model& model, Data& da
     const Matrix6& IA = data.IA[i];
     Matrix6X& F = data.F_minv[i];
     if (model.joint_type[i] != JointType::FreeFlyer) {
+      const double Dinv = internal::articulated_pivot(model, data, i, "compute_minverse_articulated");
       const Vector6 s = data.S.col(iv);
-      const Vector6 Ui = IA * s;
-      data.U.col(iv) = Ui;
-      const double D = s.dot(Ui);
-      internal::check_articulated_scalar(model, i, D, IA, "compute_minverse_articulated");
-      const double Dinv = 1.0 / D;
-      data.D_inv[iv] = Dinv;
+      const Vector6 Ui = data.U.col(iv);
       // (2)
       data.Minv(iv, iv) = Dinv;
       for (int k = iv + 1; k < end; ++k) data.Minv(iv, k) = -Dinv * s.dot(F.col(k));

@@ -19,6 +19,11 @@ using test::sci;
 
 using test::rel_err;
 
+/// The two M⁻¹ algorithms: LᵀDL of the CRBA entries, and the direct articulated-body recursion.
+using MinverseFn = const Eigen::MatrixXd& (*)(const Model&, Data&,
+                                              const Eigen::Ref<const Eigen::VectorXd>&);
+const MinverseFn kAlgorithms[] = {&compute_minverse, &compute_minverse_articulated};
+
 TEST(Minverse, TimesMassMatrixIsIdentity) {
   std::mt19937_64 rng(401);
   double worst = 0.0;
@@ -101,67 +106,42 @@ TEST(MinverseArticulated, EqualsLtdlInverseAndInvertsTheMassMatrix) {
   RecordProperty("worst_rel_err", sci(worst));
 }
 
-TEST(MinverseArticulated, DoesNotAllocateAndRejectsBadInput) {
-  std::mt19937_64 rng(407);
-  for (const auto& nm : test::test_models()) {
-    const Model& m = nm.model;
-    Data d(m);
-    const Eigen::VectorXd q = test::random_state(m, rng).q;
-    compute_minverse_articulated(m, d, q);
-    const Eigen::MatrixXd first = d.Minv;
-    {
-      const test::NoAllocGuard guard;
-      compute_minverse_articulated(m, d, q);
-    }
-    EXPECT_EQ(d.Minv, first) << nm.name;
-  }
-  const Model& m = test::test_models()[1].model;
-  Data d(m);
-  EXPECT_THROW(compute_minverse_articulated(m, d, Eigen::VectorXd::Zero(m.nq + 1)), SizeError);
-  Eigen::VectorXd q = neutral(m);
-  q[1] = std::nan("");
-  EXPECT_THROW(compute_minverse_articulated(m, d, q), DomainError);
-  ModelBuilder b("massless_leaf");
-  const int b1 = b.add_joint(0, JointType::Revolute, "j1", Transform(), Vector3::UnitZ(), "l1",
-                             SpatialInertia::from_com(1.0, Vector3(0.5, 0, 0), Matrix3::Identity()));
-  b.add_joint(b1, JointType::Prismatic, "j2", Transform(), Vector3::UnitX(), "l2",
-              SpatialInertia::Zero());
-  const Model ml = b.build();
-  Data dl(ml);
-  EXPECT_THROW(compute_minverse_articulated(ml, dl, Eigen::VectorXd::Zero(2)), DomainError);
-}
-
-TEST(Minverse, DoesNotAllocateAndIsRepeatable) {
+TEST(Minverse, BothAlgorithmsDoNotAllocateAndAreRepeatable) {
   std::mt19937_64 rng(403);
-  for (const auto& nm : test::test_models()) {
-    const Model& m = nm.model;
-    Data d(m);
-    const Eigen::VectorXd q = test::random_state(m, rng).q;
-    compute_minverse(m, d, q);
-    const Eigen::MatrixXd first = d.Minv;
-    {
-      const test::NoAllocGuard guard;
-      compute_minverse(m, d, q);
+  for (const MinverseFn minverse : kAlgorithms) {
+    for (const auto& nm : test::test_models()) {
+      const Model& m = nm.model;
+      Data d(m);
+      const Eigen::VectorXd q = test::random_state(m, rng).q;
+      minverse(m, d, q);
+      const Eigen::MatrixXd first = d.Minv;
+      {
+        const test::NoAllocGuard guard;
+        minverse(m, d, q);
+      }
+      EXPECT_EQ(d.Minv, first) << nm.name;
     }
-    EXPECT_EQ(d.Minv, first) << nm.name;
   }
 }
 
 TEST(Minverse, RejectsBadInputAndSingularArticulatedInertia) {
-  const Model& m = test::test_models()[1].model;
-  Data d(m);
-  EXPECT_THROW(compute_minverse(m, d, Eigen::VectorXd::Zero(m.nq + 1)), SizeError);
-  Eigen::VectorXd q = neutral(m);
-  q[1] = std::nan("");
-  EXPECT_THROW(compute_minverse(m, d, q), DomainError);
+  // both algorithms: the LᵀDL and the direct articulated-body recursion
   ModelBuilder b("massless_leaf");
   const int b1 = b.add_joint(0, JointType::Revolute, "j1", Transform(), Vector3::UnitZ(), "l1",
                              SpatialInertia::from_com(1.0, Vector3(0.5, 0, 0), Matrix3::Identity()));
   b.add_joint(b1, JointType::Prismatic, "j2", Transform(), Vector3::UnitX(), "l2",
               SpatialInertia::Zero());
   const Model ml = b.build();
-  Data dl(ml);
-  EXPECT_THROW(compute_minverse(ml, dl, Eigen::VectorXd::Zero(2)), DomainError);
+  for (const MinverseFn minverse : kAlgorithms) {
+    const Model& m = test::test_models()[1].model;
+    Data d(m);
+    EXPECT_THROW(minverse(m, d, Eigen::VectorXd::Zero(m.nq + 1)), SizeError);
+    Eigen::VectorXd q = neutral(m);
+    q[1] = std::nan("");
+    EXPECT_THROW(minverse(m, d, q), DomainError);
+    Data dl(ml);
+    EXPECT_THROW(minverse(ml, dl, Eigen::VectorXd::Zero(2)), DomainError);
+  }
 }
 
 }  // namespace

@@ -101,6 +101,17 @@ inline void check_articulated_scalar(const Model& model, int i, double D, const 
                       "; a massless body on a movable joint with no massive descendants?)");
 }
 
+/// U_i = IA_i S_i and D_i⁻¹ = (S_iᵀ U_i)⁻¹ of the 1-dof joint i, written into data.U and
+/// data.D_inv at idx_v[i]; throws as check_articulated_scalar. Returns D_i⁻¹.
+inline double articulated_pivot(const Model& model, Data& data, int i, const char* caller) {
+  const int iv = model.idx_v[i];
+  const Matrix6& IA = data.IA[i];
+  data.U.col(iv).noalias() = IA * data.S.col(iv);
+  const double D = data.S.col(iv).dot(data.U.col(iv));
+  check_articulated_scalar(model, i, D, IA, caller);
+  return data.D_inv[iv] = 1.0 / D;
+}
+
 /// 6×6 D⁻¹ by Cholesky; throws the same DomainError when D is not positive definite.
 inline void invert_articulated_6(const Model& model, int i, const Matrix6& D, Matrix6& D_inv,
                                  const char* caller) {

@@ -26,6 +26,19 @@ inline Matrix3 axis_rotation(const Vector3& a, double s, double c) {
   return R;
 }
 
+/// C_J(ξ) of a free-flyer from its quaternion [w, x, y, z] at q[3…6], normalized locally (the
+/// caller has checked it is within tolerance of unit norm). `q` points at the joint's first
+/// coordinate.
+inline Matrix3 free_flyer_rotation(const double* q) {
+  const double n = std::sqrt(q[3] * q[3] + q[4] * q[4] + q[5] * q[5] + q[6] * q[6]);
+  const double w = q[3] / n, x = q[4] / n, y = q[5] / n, z = q[6] / n;
+  Matrix3 C;
+  C << 1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y),  //
+      2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x),   //
+      2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y);
+  return C;
+}
+
 /// T_λi(q) and, for the free-flyer, the q-dependent linear block of S (columns of `S`).
 /// `q` points at the joint's first coordinate. The quaternion is normalized locally (the
 /// caller has checked it is within tolerance).
@@ -39,15 +52,8 @@ inline Transform joint_placement(const Model& m, int i, const double* q) {
     }
     case JointType::Prismatic:
       return {T0.C, T0.r + T0.C * (q[0] * m.joint_axis[i])};
-    case JointType::FreeFlyer: {
-      const double n = std::sqrt(q[3] * q[3] + q[4] * q[4] + q[5] * q[5] + q[6] * q[6]);
-      const double w = q[3] / n, x = q[4] / n, y = q[5] / n, z = q[6] / n;
-      Matrix3 C;
-      C << 1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y),  //
-          2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x),   //
-          2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y);
-      return {T0.C * C, T0.r + T0.C * Vector3(q[0], q[1], q[2])};
-    }
+    case JointType::FreeFlyer:
+      return {T0.C * free_flyer_rotation(q), T0.r + T0.C * Vector3(q[0], q[1], q[2])};
   }
   return T0;
 }
