@@ -210,9 +210,14 @@ TEST(Variational, EnergyErrorOnPandaWithGravityStaysBoundedOver10s) {
   RecordProperty("semi_implicit_drift_5_10", sci(s_late));
   RecordProperty("rk4_drift_0_5", sci(r_early));
   RecordProperty("rk4_drift_5_10", sci(r_late));
+  // The flail is chaotic: which violent configurations fall in [5,10] s depends on rounding
+  // (generic and -march=native builds give 2.1 and 3.1 J there), so the bound is against E₀
+  // and against the velocity-form Euler in both windows; the absence of secular growth is the
+  // 100 s double pendulum's test above.
   EXPECT_LT(v_early / Ev[0], 0.05);
-  EXPECT_LT(v_late, 1.5 * v_early) << "[0,5] s " << v_early << " J, [5,10] s " << v_late;
+  EXPECT_LT(v_late / Ev[0], 0.05) << "[0,5] s " << v_early << " J, [5,10] s " << v_late;
   EXPECT_LT(v_early, 0.2 * s_early);  // semi-implicit Euler: ~10× larger, and growing
+  EXPECT_LT(v_late, 0.2 * s_late);
 }
 
 // q, u after T of a passive run from (q0, u0).
