@@ -104,10 +104,19 @@ void check_fixed_wing(const FixedWing& a) {
   const double AR = a.b * a.b / a.S;
   if (!(std::abs(a.AR - AR) <= 1e-12 * AR))
     bad(a, "AR", a.AR, "not b²/S (call finalize_fixed_wing)");
+  // Relative, not exact: with FMA contraction (-march=native) the same expression may round
+  // differently where it is inlined.
   const FixedWingGamma g = gamma_constants(a);
-  if (!(std::abs(a.Gamma.G - g.G) <= 1e-12 * g.G) || !(a.Gamma.G3 == g.G3) ||
-      !(a.Gamma.G1 == g.G1) || !(a.Gamma.G8 == g.G8))
-    bad(a, "Gamma.G", a.Gamma.G, "Γ constants stale (call finalize_fixed_wing)");
+  const auto near = [](double x, double y) {
+    return std::abs(x - y) <= 1e-12 * std::max(std::abs(x), std::abs(y));
+  };
+  const double stored[] = {a.Gamma.G,  a.Gamma.G1, a.Gamma.G2, a.Gamma.G3, a.Gamma.G4,
+                           a.Gamma.G5, a.Gamma.G6, a.Gamma.G7, a.Gamma.G8};
+  const double fresh[] = {g.G, g.G1, g.G2, g.G3, g.G4, g.G5, g.G6, g.G7, g.G8};
+  for (int i = 0; i < 9; ++i)
+    if (!near(stored[i], fresh[i]))
+      bad(a, i == 0 ? "Gamma.G" : ("Gamma.G" + std::to_string(i)).c_str(), stored[i],
+          "Γ constants stale (call finalize_fixed_wing)");
 }
 
 void finalize_fixed_wing(FixedWing& a) {

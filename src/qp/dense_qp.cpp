@@ -70,6 +70,10 @@ void check_bounds(const char* lname, const char* uname, const Eigen::Ref<const E
 
 double scale(double v) { return std::max(1.0, std::abs(v)); }
 
+/// Internal ActiveBound value during a solve: an inactive row whose value the active rows fix
+/// and that they satisfy to within QpSettings::redundant_tolerance (reported as kInactive).
+constexpr int kRedundant = 2;
+
 }  // namespace
 
 const char* to_string(QpStatus status) {
@@ -371,6 +375,9 @@ void DenseQpSolver::drop_constraint(int position) {
   const int n = w.n, q = w.q;
   const int id = w.active(position);
   if (id >= w.m_e) w.state((id - w.m_e) / 2) = kInactive;
+  // a constraint marked redundant was fixed by the active set, which now shrinks: check it again
+  for (int i = 0; i < w.state.size(); ++i)
+    if (w.state(i) == kRedundant) w.state(i) = kInactive;
   // delete column `position` of R (R becomes upper Hessenberg from there on)
   for (int j = position; j < q - 1; ++j) {
     for (int i = 0; i <= j + 1; ++i) w.R(i, j) = w.R(i, j + 1);
@@ -515,6 +522,16 @@ const QpResult& DenseQpSolver::run(bool warm) {
       const bool dependent = d2 <= tol_dep * w.d.norm();
       const double t2 = dependent ? kInf : -s / (d2 * d2);
       if (drop < 0 && dependent) {
+        // p's value is fixed by the active constraints. A violation within the redundancy
+        // tolerance is their rounding, not infeasibility: p counts as satisfied for the rest of
+        // this solve (unless a drop frees its value again). Only before any dual step for p,
+        // so that the multipliers are untouched.
+        const int row = (p - m_e) / 2;
+        const double bound = ((p - m_e) % 2) == 1 ? w.hi(row) : w.lo(row);
+        if (mult_p == 0.0 && -s <= settings_.redundant_tolerance * scale(bound)) {
+          w.state(row) = kRedundant;
+          break;
+        }
         finish(QpStatus::Infeasible, "constraints are infeasible (dual step unbounded)");
         return result_;
       }
@@ -568,6 +585,8 @@ void DenseQpSolver::finish(QpStatus status, const char* message) {
       res.z_box(row - m_i) = zk;
   }
   res.active_set = w.state;
+  for (int i = 0; i < res.active_set.size(); ++i)
+    if (res.active_set(i) == kRedundant) res.active_set(i) = kInactive;
   // objective and residuals
   w.tmp.noalias() = w.H * w.x;
   res.objective = 0.5 * w.x.dot(w.tmp) + w.g.dot(w.x);

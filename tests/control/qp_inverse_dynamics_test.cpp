@@ -65,6 +65,8 @@ double run_and_check_limits(C& c, const Eigen::VectorXd& tau_max, double T, int&
     const Eigen::VectorXd tau = c.compute(state(t, q, u));
     worst = std::max(worst, (tau.cwiseAbs().array() / tau_max.array()).maxCoeff());
     if ((tau.cwiseAbs().array() >= tau_max.array() * (1 - 1e-9)).any()) ++saturated;
+    if (all_optimal && c.status() != QpStatus::Optimal)
+      ADD_FAILURE() << "t = " << t << ": QP status " << to_string(c.status());
     all_optimal = all_optimal && c.status() == QpStatus::Optimal;
     u += h * aba(m, d, q, u, tau);
     q += h * u;

@@ -390,6 +390,34 @@ TEST(DenseQp, DuplicatedActiveRowsAreHandled) {
   EXPECT_LE(std::max({k.stationarity, k.primal, k.dual, k.complementarity}), 1e-14);
 }
 
+TEST(DenseQp, ImpliedRowOffByRoundingIsRedundantOffByMoreIsInfeasible) {
+  // rows 0 and 1 fix x0 + x1 = 1 from both sides; row 2, 2 (x0 + x1) ≥ 2 + δ, depends on them.
+  // The cost pulls x0 + x1 below 1, so all three end up violated in the same direction; with δ
+  // at rounding size (3e-10 > primal_tolerance) the last one the active rows fix is redundant,
+  // with δ = 1e-3 the problem is infeasible.
+  QpProblem p = small_problem(3);
+  p.g = Eigen::Vector3d(1.0, 1.0, -1.0);
+  p.C.resize(3, 3);
+  p.C << 1, 1, 0,  //
+      -1, -1, 0,   //
+      2, 2, 0;
+  for (const double delta : {3e-10, 1e-3}) {
+    p.l = Eigen::Vector3d(1.0, -1.0, 2.0 + delta);
+    p.u = Eigen::Vector3d::Constant(kInf);
+    const QpResult r = solve_qp(p);
+    if (delta < 1e-6) {
+      ASSERT_EQ(r.status, QpStatus::Optimal) << r.message;
+      EXPECT_NEAR(r.x(0) + r.x(1), 1.0, 1e-9);
+      EXPECT_NE(r.active_set.cwiseAbs().sum(), 3);  // one of the three rows stays inactive
+      const Kkt k = kkt(p, r);
+      EXPECT_LE(std::max({k.stationarity, k.dual, k.complementarity}), 1e-12);
+      EXPECT_LE(k.primal, 1e-9);  // the rounding-sized δ is the only violation
+    } else {
+      EXPECT_EQ(r.status, QpStatus::Infeasible);
+    }
+  }
+}
+
 TEST(DenseQp, BadDimensionsThrowSizeErrorNamingTheField) {
   const auto expect_size_error = [](const QpProblem& p, const std::string& text) {
     try {

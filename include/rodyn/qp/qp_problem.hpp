@@ -42,8 +42,14 @@ struct QpSettings {
   /// QpStatus::MaxIterations; ≤ 0 means 10·(n + m_e + m_i + box rows) + 10.
   int max_iterations = 0;
   /// A bound is violated when l_i − C_i x > primal_tolerance · max(1, |l_i|) (same for u_i,
-  /// box and equalities); the reported solution satisfies every bound to this tolerance.
+  /// box and equalities); the reported solution satisfies every bound to this tolerance, except
+  /// as redundant_tolerance says.
   double primal_tolerance = 1e-10;
+  /// A violated bound whose normal depends on the active constraints (so they fix its value)
+  /// and that no active inequality can be released for is rounding, not infeasibility, when
+  /// its violation is at most redundant_tolerance · max(1, |l_i|): it is then left inactive
+  /// (degenerate duplicated or implied rows). Larger violations give QpStatus::Infeasible.
+  double redundant_tolerance = 1e-7;
   /// A constraint normal n is linearly dependent on the active ones when the part of L⁻¹n
   /// orthogonal to them is below dependency_tolerance · ‖L⁻¹n‖ (H = L Lᵀ).
   double dependency_tolerance = 1e-11;
