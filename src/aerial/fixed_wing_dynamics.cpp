@@ -178,13 +178,20 @@ FixedWingEulerStateDot fixed_wing_dynamics(const FixedWing& ac, const FixedWingE
   return d;
 }
 
-void fixed_wing_rk4_step(const FixedWing& ac, FixedWingState& x,
-                         const FixedWingControls& controls, double dt,
-                         const FixedWingWind& wind) {
+namespace {
+/// The inputs both fixed_wing_rk4_step forms check: dt > 0 and finite, valid controls.
+void check_step(double dt, const FixedWingControls& controls) {
   if (!std::isfinite(dt) || dt <= 0.0)
     throw DomainError("fixed_wing_rk4_step: dt = " + std::to_string(dt) +
                       " must be positive and finite");
   check_controls(controls);
+}
+}  // namespace
+
+void fixed_wing_rk4_step(const FixedWing& ac, FixedWingState& x,
+                         const FixedWingControls& controls, double dt,
+                         const FixedWingWind& wind) {
+  check_step(dt, controls);
   FixedWingState x0 = x;
   x0.xi_NB = normalize_checked(x.xi_NB, 1e-6, "fixed_wing_rk4_step: xi_NB");
   auto add = [&](const FixedWingStateDot& k, double h) {
@@ -211,10 +218,7 @@ void fixed_wing_rk4_step(const FixedWing& ac, FixedWingState& x,
 void fixed_wing_rk4_step(const FixedWing& ac, FixedWingEulerState& x,
                          const FixedWingControls& controls, double dt,
                          const FixedWingWind& wind) {
-  if (!std::isfinite(dt) || dt <= 0.0)
-    throw DomainError("fixed_wing_rk4_step: dt = " + std::to_string(dt) +
-                      " must be positive and finite");
-  check_controls(controls);
+  check_step(dt, controls);
   const Vector4 u = controls.vector();
   const Vector12 x0 = x.vector();
   Vector12 k1, k2, k3, k4;

@@ -1,6 +1,5 @@
 #include "rodyn/aerial/fixed_wing_flight.hpp"
 
-#include <chrono>
 #include <cmath>
 #include <string>
 
@@ -169,16 +168,10 @@ void FixedWingFlight::fill_row(double* row) const {
 }
 
 FlightResult FixedWingFlight::run(Logger& log, const std::function<void(double, double)>& progress) {
-  const auto t0 = std::chrono::steady_clock::now();
   flight::run_logged(
       log, columns(), options_.duration, options_.dt, options_.log_every, [this] { return step(); },
       [this] { return steps_; }, [this] { return t_; }, [this](double* row) { fill_row(row); },
-      progress);
-  if (result_.status == SimulationStatus::Running) result_.status = SimulationStatus::Completed;
-  result_.t_end = t_;
-  result_.steps = steps_;
-  result_.wall_time_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      progress, result_);
   result_.tracking = {e_h_.statistic(), e_V_.statistic(), e_chi_.statistic()};
   result_.figures = {{"trim_alpha_deg", trim_.alpha * 180.0 / kPi},
                      {"trim_delta_e_deg", trim_.controls.delta_e * 180.0 / kPi},

@@ -1,6 +1,5 @@
 #include "rodyn/aerial/multirotor_flight.hpp"
 
-#include <chrono>
 #include <cmath>
 #include <string>
 
@@ -160,16 +159,10 @@ void MultirotorFlight::fill_row(double* row) const {
 }
 
 FlightResult MultirotorFlight::run(Logger& log, const std::function<void(double, double)>& progress) {
-  const auto t0 = std::chrono::steady_clock::now();
   flight::run_logged(
       log, columns(), options_.duration, options_.dt, options_.log_every, [this] { return step(); },
       [this] { return steps_; }, [this] { return t_; }, [this](double* row) { fill_row(row); },
-      progress);
-  if (result_.status == SimulationStatus::Running) result_.status = SimulationStatus::Completed;
-  result_.t_end = t_;
-  result_.steps = steps_;
-  result_.wall_time_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      progress, result_);
   result_.tracking = {e_pos_.statistic(), e_yaw_.statistic()};
   result_.figures = {{"min_yaw_scale", min_yaw_scale_},
                      {"min_roll_pitch_scale", min_rp_scale_},

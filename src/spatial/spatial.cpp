@@ -46,19 +46,9 @@ Matrix3 SpatialInertia::inertia_com() const {
 }
 
 SpatialInertia SpatialInertia::transformed(const Transform& T_AB) const {
-  // Θ'_O = C Θ_O Cᵀ + m S(r)ᵀS(r) + S(r)ᵀ S(Ch) + S(Ch)ᵀ S(r)  (parallel-axis theorem for the
-  // shift of origin by r, with the rotated first moment Ch).
+  // the parallel-axis formula of add_transformed, added to zero
   SpatialInertia s;
-  s.m_ = m_;
-  const Vector3 Ch = T_AB.C * h_;
-  s.h_ = Ch + m_ * T_AB.r;
-  // with S(a)S(b) = b aᵀ − (aᵀb) 1:
-  //   −S(r)S(Ch) − S(Ch)S(r) = 2 (rᵀCh) 1 − Ch rᵀ − r Chᵀ,   −m S(r)² = m (rᵀr 1 − r rᵀ)
-  const Vector3& r = T_AB.r;
-  const Matrix3 CI = T_AB.C * I_;
-  s.I_.noalias() = CI * T_AB.C.transpose();
-  s.I_.diagonal().array() += 2.0 * r.dot(Ch) + m_ * r.squaredNorm();
-  s.I_.noalias() -= Ch * r.transpose() + r * Ch.transpose() + m_ * r * r.transpose();
+  s.add_transformed(*this, T_AB);
   return s;
 }
 

@@ -18,14 +18,7 @@ using test::sci;
 
 using test::rel_err;
 
-// d/dt M(q(t)) at t = 0 along q(t) = integrate(q, u, t), by the 4-point central stencil
-// (error O(h⁴)): [8(M(h) − M(−h)) − (M(2h) − M(−2h))] / (12 h).
-Eigen::MatrixXd mass_matrix_rate(const Model& m, const Eigen::VectorXd& q,
-                                 const Eigen::VectorXd& u, double h) {
-  Data d(m);
-  auto M_at = [&](double t) { return Eigen::MatrixXd(crba(m, d, integrate(m, q, u, t))); };
-  return (8.0 * (M_at(h) - M_at(-h)) - (M_at(2 * h) - M_at(-2 * h))) / (12.0 * h);
-}
+using test::mass_matrix_rate;
 
 TEST(CoriolisMatrix, TimesVelocityEqualsCoriolisCentrifugalForces) {
   std::mt19937_64 rng(501);

@@ -91,14 +91,9 @@ TEST(Variational, HalfVelocityQuadraticOfDMDqEqualsCoriolisTransposeTimesU) {
       const test::State x = test::random_state(m, rng);
       const Eigen::VectorXd Ctu = coriolis_matrix(m, d, x.q, x.u).transpose() * x.u;
       Eigen::VectorXd fd(m.nv);
-      const double eps = 1e-6;
       for (int k = 0; k < m.nv; ++k) {
-        Eigen::VectorXd qp = x.q, qm = x.q;
-        qp[k] += eps;
-        qm[k] -= eps;
-        const Eigen::MatrixXd M_plus = crba(m, d, qp);  // copies: crba returns data.M
-        const Eigen::MatrixXd M_minus = crba(m, d, qm);
-        const Eigen::MatrixXd dM = (M_plus - M_minus) / (2 * eps);
+        const Eigen::MatrixXd dM =
+            test::mass_matrix_rate(m, x.q, Eigen::VectorXd::Unit(m.nv, k), 1e-3);
         fd[k] = 0.5 * x.u.dot(dM * x.u);
       }
       const double e = test::rel_err(Ctu, fd);

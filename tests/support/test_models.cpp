@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <stdexcept>
 
+#include "rodyn/dynamics/crba.hpp"
 #include "rodyn/math/quaternion.hpp"
 #include "rodyn/model/builder.hpp"
 #include "rodyn/model/configuration.hpp"
@@ -137,6 +138,13 @@ double rel_err(const Eigen::Ref<const Eigen::MatrixXd>& a, const Eigen::Ref<cons
   if (a.rows() != b.rows() || a.cols() != b.cols()) return std::numeric_limits<double>::infinity();
   if (a.size() == 0) return 0.0;
   return (a - b).cwiseAbs().maxCoeff() / std::max(1.0, b.cwiseAbs().maxCoeff());
+}
+
+Eigen::MatrixXd mass_matrix_rate(const Model& m, const Eigen::VectorXd& q,
+                                 const Eigen::VectorXd& u, double h) {
+  Data d(m);
+  auto M_at = [&](double t) { return Eigen::MatrixXd(crba(m, d, integrate(m, q, u, t))); };
+  return (8.0 * (M_at(h) - M_at(-h)) - (M_at(2 * h) - M_at(-2 * h))) / (12.0 * h);
 }
 
 }  // namespace test

@@ -1,14 +1,17 @@
 #pragma once
 // The logged run loop shared by MultirotorFlight and FixedWingFlight: a row for the initial
 // state, every log_every steps and the final (or offending) state; progress every 64 steps;
-// log.end() also when an exception escapes.
+// log.end() also when an exception escapes. It also fills the run's status (Completed unless
+// a step stopped it), end time, step count and wall time.
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <functional>
 #include <string>
 #include <vector>
 
+#include "rodyn/aerial/flight_result.hpp"
 #include "rodyn/sim/logger.hpp"
 #include "rodyn/sim/simulator.hpp"
 
@@ -26,7 +29,8 @@ inline std::string format_number(double x) {
 template <class Step, class Steps, class Time, class Fill>
 void run_logged(Logger& log, const std::vector<std::string>& columns, double duration, double dt,
                 int log_every, Step step, Steps steps, Time t, Fill fill,
-                const std::function<void(double, double)>& progress) {
+                const std::function<void(double, double)>& progress, FlightResult& result) {
+  const auto t0 = std::chrono::steady_clock::now();
   std::vector<double> row(columns.size());
   log.begin(columns);
   struct EndLog {
@@ -53,6 +57,11 @@ void run_logged(Logger& log, const std::vector<std::string>& columns, double dur
     log.row(row.data());
   }
   if (progress) progress(t(), duration);
+  if (result.status == SimulationStatus::Running) result.status = SimulationStatus::Completed;
+  result.t_end = t();
+  result.steps = steps();
+  result.wall_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 }  // namespace flight
