@@ -30,7 +30,7 @@ void run_steps(benchmark::State& state, Simulator& sim, const Eigen::VectorXd& q
   long n = 0;
   for (auto _ : state) {
     // back to the start every 2 s (as the MuJoCo side), or when a step stops
-    if (sim.step() != SimulationStatus::Running || (n + 1) % 2000 == 0) {
+    if (sim.step() != RunStatus::Running || (n + 1) % 2000 == 0) {
       state.PauseTiming();
       sim.reset(q0, u0);
       state.ResumeTiming();

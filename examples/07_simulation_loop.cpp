@@ -54,14 +54,14 @@ int main() {
     const long n_steps = 2000, print_every = 250;  // 2 s at 1 ms, a line every 0.25 s
     double error = report();
     for (long k = 1; k <= n_steps; ++k) {
-      if (sim.step() != SimulationStatus::Running) break;  // Diverged/Failed: the result says why
+      if (sim.step() != RunStatus::Running) break;  // Diverged/Failed: the result says why
       if (k % print_every == 0) error = report();
     }
 
     // run() marks a finished run Completed; a hand-written loop ends with the status still
     // Running when no step failed, so completion is "Running after all n_steps steps".
     const SimulationResult& r = sim.result();
-    const bool completed = r.status == SimulationStatus::Running && sim.steps() == n_steps;
+    const bool completed = r.status == RunStatus::Running && sim.steps() == n_steps;
     std::printf("result: %s after %ld of %ld steps, t = %.3f s%s%s\n", to_string(r.status),
                 sim.steps(), n_steps, sim.t(), r.message.empty() ? "" : ": ", r.message.c_str());
     // Threshold 1e-3 rad: the linearized closed loop M(q*) ë + (K_d + d) ė + K_p e = 0 decays

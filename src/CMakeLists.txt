@@ -23,7 +23,8 @@ add_library(rodyn_io STATIC ${RODYN_IO_SOURCES})
 add_library(rodyn::io ALIAS rodyn_io)
 set_target_properties(rodyn_io PROPERTIES EXPORT_NAME io)
 target_include_directories(rodyn_io PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(rodyn_io PUBLIC rodyn PRIVATE yaml-cpp)
+# nlohmann_json (header-only) writes summary.json; BUILD_INTERFACE keeps it out of the export
+target_link_libraries(rodyn_io PUBLIC rodyn PRIVATE yaml-cpp $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 rodyn_warnings(rodyn_io)
 
 # The command-line front end lives in its own library so that tests can drive it.

@@ -10,3 +10,4 @@
 #include "rodyn/io/flight_scenario.hpp"
 #include "rodyn/io/propeller_description.hpp"
 #include "rodyn/io/scenario.hpp"
+#include "rodyn/io/summary.hpp"

@@ -74,6 +74,7 @@
 #include "rodyn/sim/integrator.hpp"
 #include "rodyn/sim/logger.hpp"
 #include "rodyn/sim/plant.hpp"
+#include "rodyn/sim/run.hpp"
 #include "rodyn/sim/simulator.hpp"
 #include "rodyn/aerial/allocation.hpp"
 #include "rodyn/aerial/bemt.hpp"

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <string>
 
-#include "aerial/internal/flight_loop.hpp"
 #include "rodyn/core/error.hpp"
+#include "rodyn/core/format.hpp"
 #include "rodyn/math/angle.hpp"
 
 namespace rodyn {
@@ -31,11 +31,7 @@ FixedWingFlight::FixedWingFlight(const FixedWing& aircraft, const FixedWingTrim&
       autopilot_(aircraft, trim, gains) {
   check_fixed_wing(ac_);
   if (!trim_.converged) throw DomainError("fixed-wing flight: the trim did not converge: " + trim_.message);
-  if (!(std::isfinite(options_.dt) && options_.dt > 0.0))
-    throw DomainError("fixed-wing flight: dt must be positive, got " + flight::format_number(options_.dt));
-  if (!(std::isfinite(options_.duration) && options_.duration >= 0.0))
-    throw DomainError("fixed-wing flight: duration must be >= 0");
-  if (options_.log_every < 1) throw DomainError("fixed-wing flight: log_every must be >= 1");
+  check_run_options(options_, "FixedWingFlightOptions");
   if (!std::isfinite(h0) || !std::isfinite(psi0))
     throw DomainError("fixed-wing flight: initial altitude and heading must be finite");
   double t_prev = 0.0;
@@ -43,22 +39,24 @@ FixedWingFlight::FixedWingFlight(const FixedWing& aircraft, const FixedWingTrim&
     const AutopilotStep& s = steps_in_[k];
     const std::string who = "fixed-wing flight: commands[" + std::to_string(k) + "]: ";
     if (!(std::isfinite(s.t) && s.t >= t_prev))
-      throw DomainError(who + "time " + flight::format_number(s.t) + " must be >= " + flight::format_number(t_prev) + " s");
+      throw DomainError(who + "time " + format_number(s.t) + " must be >= " + format_number(t_prev) + " s");
     if (std::isinf(s.V_a) || std::isinf(s.h) || std::isinf(s.chi))
       throw DomainError(who + "values must be finite");
     if (!std::isnan(s.V_a) && !(s.V_a > 0.0)) throw DomainError(who + "airspeed must be positive");
     t_prev = s.t;
   }
-  e_h_.name = "error_altitude";
-  e_V_.name = "error_airspeed";
-  e_chi_.name = "error_course";
   x_ = start_state(trim_, h0, psi0);
   cmd_.V_a = trim_.V_a;
   cmd_.h = h0;
   cmd_.chi = psi0;
   result_.settle_time = options_.settle_time;
+  // the command at the initial state (controls()); an autopilot error here is the caller's
   update_command();
-  control();
+  if (mode_ == FixedWingControlMode::OpenLoop) u_ = trim_.controls;
+  else u_ = autopilot_.compute(t_, x_, cmd_, options_.wind);
+  max_dev_ = trim_deviation();
+  result_.max_actuator = u_.delta_t;
+  prepared_ = true;
 }
 
 void FixedWingFlight::update_command() {
@@ -70,11 +68,6 @@ void FixedWingFlight::update_command() {
   }
 }
 
-void FixedWingFlight::control() {
-  if (mode_ == FixedWingControlMode::OpenLoop) u_ = trim_.controls;
-  else u_ = autopilot_.compute(t_, x_, cmd_, options_.wind);
-}
-
 double FixedWingFlight::trim_deviation() const {
   const FixedWingEulerState e = to_euler_state(x_);
   const Vector12 d = fixed_wing_dynamics(ac_, e, u_, options_.wind).vector();
@@ -84,51 +77,67 @@ double FixedWingFlight::trim_deviation() const {
   return m;
 }
 
-SimulationStatus FixedWingFlight::fail(SimulationStatus s, const std::string& msg) {
-  result_.status = s;
-  result_.message = "t = " + flight::format_number(t_) + " s (step " + std::to_string(steps_) + "): " + msg;
-  return s;
+RunStatus FixedWingFlight::fail(RunStatus s, const std::string& msg) {
+  return result_.stop(s, t_, steps_, msg);
 }
 
-SimulationStatus FixedWingFlight::step() {
-  if (result_.status != SimulationStatus::Running) return result_.status;
-  const double dt = options_.dt;
-  const bool sat = std::abs(u_.delta_e) >= ac_.delta_e_max - 1e-12 ||
-                   std::abs(u_.delta_a) >= ac_.delta_a_max - 1e-12 ||
-                   std::abs(u_.delta_r) >= ac_.delta_r_max - 1e-12 ||
-                   u_.delta_t <= ac_.delta_t_min + 1e-12 || u_.delta_t >= ac_.delta_t_max - 1e-12;
-  if (sat) result_.saturation_time += dt;
-  result_.max_actuator = std::max(result_.max_actuator, u_.delta_t);
-  try {
-    fixed_wing_rk4_step(ac_, x_, u_, dt, options_.wind);
-  } catch (const DomainError& e) {
-    return fail(SimulationStatus::Failed, e.what());
-  }
-  ++steps_;
-  t_ += dt;
-  if (!x_.N_p.allFinite() || !x_.B_v.allFinite() || !x_.B_omega.allFinite() ||
-      !x_.xi_NB.wxyz().allFinite())
-    return fail(SimulationStatus::Diverged, "the flight state is not finite");
-  if (altitude(x_) < options_.min_altitude)
-    return fail(SimulationStatus::Diverged, "altitude " + flight::format_number(altitude(x_)) + " m below " +
-                                                flight::format_number(options_.min_altitude) + " m (ground)");
+RunStatus FixedWingFlight::prepare() {
+  if (result_.status != RunStatus::Running) return result_.status;
+  if (prepared_) return RunStatus::Running;
   update_command();
   try {
-    control();
+    if (mode_ == FixedWingControlMode::OpenLoop) u_ = trim_.controls;
+    else u_ = autopilot_.compute(t_, x_, cmd_, options_.wind);
   } catch (const DomainError& e) {
-    return fail(SimulationStatus::ControllerError, e.what());
+    return fail(RunStatus::ControllerError, e.what());
   }
   max_dev_ = std::max(max_dev_, trim_deviation());
-  if (t_ >= options_.settle_time - 1e-12) {
-    const AirData a = air_data(x_.B_v, x_.xi_NB.rotation_matrix(), options_.wind);
-    e_h_.add(cmd_.h - altitude(x_));
-    e_V_.add(cmd_.V_a - a.V_a);
-    e_chi_.add(wrap_angle(cmd_.chi - course_angle(x_)));
-  }
-  return SimulationStatus::Running;
+  result_.max_actuator = std::max(result_.max_actuator, u_.delta_t);
+  prepared_ = true;
+  return RunStatus::Running;
 }
 
-std::vector<std::string> FixedWingFlight::columns() const {
+bool FixedWingFlight::saturated() const {
+  return std::abs(u_.delta_e) >= ac_.delta_e_max - 1e-12 ||
+         std::abs(u_.delta_a) >= ac_.delta_a_max - 1e-12 ||
+         std::abs(u_.delta_r) >= ac_.delta_r_max - 1e-12 ||
+         u_.delta_t <= ac_.delta_t_min + 1e-12 || u_.delta_t >= ac_.delta_t_max - 1e-12;
+}
+
+RunStatus FixedWingFlight::advance() {
+  if (result_.status != RunStatus::Running) return result_.status;
+  if (!prepared_) return fail(RunStatus::Failed, "advance() without prepare(): no command at this state");
+  prepared_ = false;
+  try {
+    fixed_wing_rk4_step(ac_, x_, u_, options_.dt, options_.wind);
+  } catch (const DomainError& e) {
+    return fail(RunStatus::Failed, e.what());
+  }
+  ++steps_;
+  t_ += options_.dt;
+  if (!x_.N_p.allFinite() || !x_.B_v.allFinite() || !x_.B_omega.allFinite() ||
+      !x_.xi_NB.wxyz().allFinite())
+    return fail(RunStatus::Diverged, "the flight state is not finite");
+  if (altitude(x_) < options_.min_altitude)
+    return fail(RunStatus::Diverged, "altitude " + format_number(altitude(x_)) + " m below " +
+                                         format_number(options_.min_altitude) + " m (ground)");
+  return RunStatus::Running;
+}
+
+std::vector<DiagnosticSpec> FixedWingFlight::diagnostic_specs() {
+  return {{"altitude_error", DiagnosticKind::TrackingError, "m"},
+          {"airspeed_error", DiagnosticKind::TrackingError, "m/s"},
+          {"course_error", DiagnosticKind::TrackingError, "rad"}};
+}
+
+void FixedWingFlight::diagnostic_values(Eigen::VectorXd& values) {
+  const AirData a = air_data(x_.B_v, x_.xi_NB.rotation_matrix(), options_.wind);
+  values[0] = cmd_.h - altitude(x_);
+  values[1] = cmd_.V_a - a.V_a;
+  values[2] = wrap_angle(cmd_.chi - course_angle(x_));
+}
+
+std::vector<std::string> FixedWingFlight::columns() {
   return {"t",         "r:x",          "r:y",          "r:z",           "h",
           "V_a",       "alpha",        "beta",         "rpy:roll",      "rpy:pitch",
           "rpy:yaw",   "chi",          "w:p",          "w:q",           "w:r",
@@ -137,7 +146,7 @@ std::vector<std::string> FixedWingFlight::columns() const {
           "prop:Omega", "prop:thrust", "xdot_dev"};
 }
 
-void FixedWingFlight::fill_row(double* row) const {
+void FixedWingFlight::fill_row(double* row) {
   const Matrix3 C = x_.xi_NB.rotation_matrix();
   const FixedWingForces f = fixed_wing_forces(ac_, x_.B_v, x_.B_omega, C, u_, options_.wind);
   const FixedWingEulerState e = to_euler_state(x_);
@@ -168,17 +177,13 @@ void FixedWingFlight::fill_row(double* row) const {
 }
 
 FlightResult FixedWingFlight::run(Logger& log, const std::function<void(double, double)>& progress) {
-  flight::run_logged(
-      log, columns(), options_.duration, options_.dt, options_.log_every, [this] { return step(); },
-      [this] { return steps_; }, [this] { return t_; }, [this](double* row) { fill_row(row); },
-      progress, result_);
-  result_.tracking = {e_h_.statistic(), e_V_.statistic(), e_chi_.statistic()};
-  result_.figures = {{"trim_alpha_deg", trim_.alpha * 180.0 / kPi},
-                     {"trim_delta_e_deg", trim_.controls.delta_e * 180.0 / kPi},
-                     {"trim_delta_t", trim_.controls.delta_t},
-                     {"final_altitude_m", altitude(x_)}};
+  run_logged(*this, log, progress);
+  result_.figures = {{"trim_alpha_deg", trim_.alpha * 180.0 / kPi, "deg"},
+                     {"trim_delta_e_deg", trim_.controls.delta_e * 180.0 / kPi, "deg"},
+                     {"trim_delta_t", trim_.controls.delta_t, ""},
+                     {"final_altitude_m", altitude(x_), "m"}};
   if (mode_ == FixedWingControlMode::OpenLoop)  // the trim check; meaningless under commands
-    result_.figures.emplace_back("max_trim_derivative_deviation", max_dev_);
+    result_.figures.push_back({"max_trim_derivative_deviation", max_dev_, ""});
   return result_;
 }
 

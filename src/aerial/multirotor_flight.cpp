@@ -3,8 +3,8 @@
 #include <cmath>
 #include <string>
 
-#include "aerial/internal/flight_loop.hpp"
 #include "rodyn/core/error.hpp"
+#include "rodyn/core/format.hpp"
 #include "rodyn/math/angle.hpp"
 #include "rodyn/math/euler.hpp"
 
@@ -21,11 +21,7 @@ MultirotorFlight::MultirotorFlight(const Multirotor& vehicle, FlightReference re
       faults_(std::move(faults)),
       options_(options) {
   check_multirotor(vehicle_);
-  if (!(std::isfinite(options_.dt) && options_.dt > 0.0))
-    throw DomainError("multirotor flight: dt must be positive, got " + flight::format_number(options_.dt));
-  if (!(std::isfinite(options_.duration) && options_.duration >= 0.0))
-    throw DomainError("multirotor flight: duration must be >= 0, got " + flight::format_number(options_.duration));
-  if (options_.log_every < 1) throw DomainError("multirotor flight: log_every must be >= 1");
+  check_run_options(options_, "MultirotorFlightOptions");
   for (std::size_t k = 0; k < faults_.size(); ++k) {
     const RotorFault& f = faults_[k];
     const std::string who = "multirotor flight: faults[" + std::to_string(k) + "]: ";
@@ -33,13 +29,11 @@ MultirotorFlight::MultirotorFlight(const Multirotor& vehicle, FlightReference re
       throw SizeError(who + "rotor " + std::to_string(f.rotor) + " outside [0, " +
                       std::to_string(vehicle_.n) + ")");
     if (!(f.efficiency >= 0.0 && f.efficiency <= 1.0))
-      throw DomainError(who + "efficiency must be in [0, 1], got " + flight::format_number(f.efficiency));
+      throw DomainError(who + "efficiency must be in [0, 1], got " + format_number(f.efficiency));
     if (!(std::isfinite(f.t) && f.t >= 0.0 && std::isfinite(f.detect_delay) &&
           f.detect_delay >= 0.0))
       throw DomainError(who + "time and detect_delay must be >= 0");
   }
-  e_pos_.name = "error_position";
-  e_yaw_.name = "error_yaw";
   const FlatOutput r0 = ref_.at(0.0);
   MultirotorState x0(vehicle_, hover_rotor_speed(vehicle_));
   x0.r = r0.r;
@@ -60,17 +54,14 @@ void MultirotorFlight::reset(const MultirotorState& x0, double t0) {
   x_.xi = x0.xi.normalized();
   t_ = t0;
   steps_ = 0;
+  prepared_ = false;
   plant_ = vehicle_;
   model_c_ = vehicle_;
-  e_pos_.sum_sq = e_pos_.max_abs = 0.0;
-  e_pos_.n = 0;
-  e_yaw_.sum_sq = e_yaw_.max_abs = 0.0;
-  e_yaw_.n = 0;
   min_yaw_scale_ = min_rp_scale_ = 1.0;
   result_ = FlightResult();
   result_.settle_time = options_.settle_time;
   apply_faults();
-  control();
+  prepare();  // the command at the initial state (last_command())
 }
 
 void MultirotorFlight::apply_faults() {
@@ -80,47 +71,52 @@ void MultirotorFlight::apply_faults() {
   }
 }
 
-SimulationStatus MultirotorFlight::control() {
+RunStatus MultirotorFlight::prepare() {
+  if (result_.status != RunStatus::Running) return result_.status;
+  if (prepared_) return RunStatus::Running;
   ref_now_ = ref_.at(t_);
   cmd_ = position_control(model_c_, x_, ref_now_, gains_);
-  return SimulationStatus::Running;
-}
-
-SimulationStatus MultirotorFlight::fail(SimulationStatus s, const std::string& msg) {
-  result_.status = s;
-  result_.message = "t = " + flight::format_number(t_) + " s (step " + std::to_string(steps_) + "): " + msg;
-  return s;
-}
-
-SimulationStatus MultirotorFlight::step() {
-  if (result_.status != SimulationStatus::Running) return result_.status;
-  const double dt = options_.dt;
   const Allocation& a = cmd_.allocation;
-  if (a.saturated) result_.saturation_time += dt;
   min_yaw_scale_ = std::min(min_yaw_scale_, a.yaw_scale);
   min_rp_scale_ = std::min(min_rp_scale_, a.roll_pitch_scale);
   result_.max_actuator = std::max(result_.max_actuator, a.omega.maxCoeff());
-  multirotor_rk4_step(plant_, x_, a.omega, dt);
-  ++steps_;
-  t_ += dt;
-  if (!x_.r.allFinite() || !x_.v.allFinite() || !x_.w.allFinite() || !x_.xi.wxyz().allFinite())
-    return fail(SimulationStatus::Diverged, "the flight state is not finite");
-  apply_faults();
-  control();
-  const double e = (x_.r - ref_now_.r).norm();
-  const double rpy_yaw = euler_from_quat(EulerSequence::ZYX, x_.xi)[0];
-  if (t_ >= options_.settle_time - 1e-12) {
-    e_pos_.add(e);
-    e_yaw_.add(wrap_angle(rpy_yaw - ref_now_.yaw));
-  }
-  if (e > options_.max_position_error)
-    return fail(SimulationStatus::Diverged, "position error " + flight::format_number(e) + " m exceeds " +
-                                                flight::format_number(options_.max_position_error) +
-                                                " m (vehicle lost)");
-  return SimulationStatus::Running;
+  prepared_ = true;
+  return RunStatus::Running;
 }
 
-std::vector<std::string> MultirotorFlight::columns() const {
+RunStatus MultirotorFlight::fail(RunStatus s, const std::string& msg) {
+  return result_.stop(s, t_, steps_, msg);
+}
+
+RunStatus MultirotorFlight::advance() {
+  if (result_.status != RunStatus::Running) return result_.status;
+  if (!prepared_) return fail(RunStatus::Failed, "advance() without prepare(): no command at this state");
+  prepared_ = false;
+  multirotor_rk4_step(plant_, x_, cmd_.allocation.omega, options_.dt);
+  ++steps_;
+  t_ += options_.dt;
+  if (!x_.r.allFinite() || !x_.v.allFinite() || !x_.w.allFinite() || !x_.xi.wxyz().allFinite())
+    return fail(RunStatus::Diverged, "the flight state is not finite");
+  apply_faults();
+  const double e = (x_.r - ref_.at(t_).r).norm();
+  if (e > options_.max_position_error)
+    return fail(RunStatus::Diverged, "position error " + format_number(e) + " m exceeds " +
+                                         format_number(options_.max_position_error) +
+                                         " m (vehicle lost)");
+  return RunStatus::Running;
+}
+
+std::vector<DiagnosticSpec> MultirotorFlight::diagnostic_specs() {
+  return {{"position_error", DiagnosticKind::TrackingError, "m"},
+          {"yaw_error", DiagnosticKind::TrackingError, "rad"}};
+}
+
+void MultirotorFlight::diagnostic_values(Eigen::VectorXd& values) {
+  values[0] = (x_.r - ref_now_.r).norm();
+  values[1] = wrap_angle(euler_from_quat(EulerSequence::ZYX, x_.xi)[0] - ref_now_.yaw);
+}
+
+std::vector<std::string> MultirotorFlight::columns() {
   std::vector<std::string> c{"t",        "r:x",       "r:y",       "r:z",      "v:x",
                              "v:y",      "v:z",       "rpy:roll",  "rpy:pitch", "rpy:yaw",
                              "w:x",      "w:y",       "w:z",       "ref:x",    "ref:y",
@@ -133,7 +129,7 @@ std::vector<std::string> MultirotorFlight::columns() const {
   return c;
 }
 
-void MultirotorFlight::fill_row(double* row) const {
+void MultirotorFlight::fill_row(double* row) {
   int k = 0;
   row[k++] = t_;
   for (int i = 0; i < 3; ++i) row[k++] = x_.r[i];
@@ -159,14 +155,10 @@ void MultirotorFlight::fill_row(double* row) const {
 }
 
 FlightResult MultirotorFlight::run(Logger& log, const std::function<void(double, double)>& progress) {
-  flight::run_logged(
-      log, columns(), options_.duration, options_.dt, options_.log_every, [this] { return step(); },
-      [this] { return steps_; }, [this] { return t_; }, [this](double* row) { fill_row(row); },
-      progress, result_);
-  result_.tracking = {e_pos_.statistic(), e_yaw_.statistic()};
-  result_.figures = {{"min_yaw_scale", min_yaw_scale_},
-                     {"min_roll_pitch_scale", min_rp_scale_},
-                     {"final_position_error_m", (x_.r - ref_now_.r).norm()}};
+  run_logged(*this, log, progress);
+  result_.figures = {{"min_yaw_scale", min_yaw_scale_, ""},
+                     {"min_roll_pitch_scale", min_rp_scale_, ""},
+                     {"final_position_error_m", (x_.r - ref_.at(t_).r).norm(), "m"}};
   return result_;
 }
 

@@ -2,11 +2,10 @@
 // Options and entry points of each subcommand.
 
 #include <limits>
-#include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <vector>
 
-#include "rodyn/io/flight_scenario.hpp"
+#include "rodyn/io/summary.hpp"
 
 namespace rodyn {
 namespace cli {
@@ -37,13 +36,12 @@ struct SimOptions {
   bool no_plots = false;  ///< skip the gnuplot plots
   bool quiet = false;     ///< no progress bar and no table
   double duration = 0.0;  ///< > 0: overrides the scenario's duration (s)
-  nlohmann::json* summary = nullptr;  ///< when set, receives the summary.json content
+  RunSummary* summary = nullptr;  ///< when set, receives the run's summary (in memory)
 };
-/// Runs a scenario: log.csv, summary.json, plots/*.svg; prints the summary table.
-/// Returns 0 when the run completed, 1 when it stopped early (the outputs are kept).
+/// Runs a robot or a flight scenario (a file with a `vehicle` key): log.csv, summary.json,
+/// plots/*.svg; prints the summary table. Returns 0 when the run completed, 1 when it
+/// stopped early (the outputs are kept).
 int sim_command(const SimOptions& opt);
-/// The aerial branch of sim_command (a scenario with a `vehicle` key; src/cli/flight.cpp).
-int flight_command(const SimOptions& opt, FlightScenario scenario);
 
 struct DemoOptions {
   std::string out = "rodyn-demo-out";  ///< output folder (one sub-folder per scenario)

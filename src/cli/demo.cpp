@@ -10,7 +10,6 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -117,10 +116,12 @@ int demo_command(const DemoOptions& opt) {
     std::printf("  running %-28s ...", stem.c_str());
     std::fflush(stdout);
     int rc = 0;
-    nlohmann::json j;  // the run's summary, kept in memory (summary.json is for the user)
-    so.summary = &j;
+    RunSummary sum;  // the run's summary, kept in memory (summary.json is for the user)
+    bool have_summary = false;
+    so.summary = &sum;
     try {
       rc = sim_command(so);
+      have_summary = !sum.name.empty();
     } catch (const std::exception& e) {
       row.status = "error";
       row.note = e.what();
@@ -130,51 +131,43 @@ int demo_command(const DemoOptions& opt) {
       continue;
     }
     if (rc != 0) all_ok = false;
-    if (j.is_null()) {
-      row.status = rc == 0 ? "Completed" : "Stopped";
-      row.note = "no summary (outputs.summary: false)";
+    if (!have_summary) {
+      row.status = rc == 0 ? "completed" : "stopped";
+      row.note = "no summary";
       rows.push_back(row);
       std::printf(" %s\n", row.status.c_str());
       continue;
     }
-    row.controller = j.value("controller", "");
-    row.status = j.value("status", "?");
-    row.steps = std::to_string(j.value("steps", 0L));
-    // tracking: the settled statistics (after the transient) when the controller has them,
-    // else the whole run; the first error named (position / joint / force...)
-    const nlohmann::json& tr = j.contains("tracking_settled") ? j["tracking_settled"] : j["tracking"];
+    const RunResult& r = sum.run;
+    row.controller = sum.controller;
+    if (sum.system != "robot") row.controller += " (" + sum.model + ")";
+    row.status = to_string(r.status);
+    row.steps = std::to_string(r.steps);
+    // tracking: the settled statistics (after the transient), the first error declared; its
+    // unit says what is tracked (m, rad, N)
     row.rms = row.max_err = "-";
-    if (tr.is_array() && !tr.empty()) {
-      const nlohmann::json& t = tr[0];
-      // the unit says what is tracked (m, rad, N); the aerial runs name theirs
-      const std::string what = t.value("unit", "").empty() ? t.value("name", "") : t.value("unit", "");
-      row.rms = num(t.value("rms", 0.0));
-      row.max_err = num(t.value("max_abs", 0.0)) + " (" + what + ")";
-      for (const auto& e : tr)
-        if (e.value("unit", "") == "N")
-          row.note = e.value("name", "") + " RMS " + num(e.value("rms", 0.0)) + " N";
+    if (!r.tracking.empty()) {
+      const TrackingStatistic& t = r.tracking.front();
+      row.rms = num(t.settled_rms);
+      row.max_err = num(t.settled_max_abs) + " (" + (t.unit.empty() ? t.name : t.unit) + ")";
+      for (const TrackingStatistic& e : r.tracking)
+        if (e.unit == "N") row.note = e.name + " RMS " + num(e.settled_rms) + " N";
     }
-    row.max_tau = j.contains("max_actuator")  // aerial: the largest rotor speed / control
-                      ? num(j.value("max_actuator", 0.0), "%.4g") + " (act)"
-                      : num(j.value("max_abs_tau", 0.0), "%.4g");
-    row.sat = num(j.value("saturation_time_s", 0.0), "%.3g");
-    if (j.contains("flags"))  // conditions inside the controller (e.g. QP torque limits)
-      for (const auto& f : j["flags"])
-        if (f.value("active_time_s", 0.0) > 0.0)
-          row.sat += " (" + f.value("name", "") + " " + num(f.value("active_time_s", 0.0), "%.3g") + ")";
-    if (j.contains("energy")) {
-      const auto& en = j["energy"];
-      row.drift = en.value("passive", false) ? num(en.value("relative_drift", 0.0)) + " rel"
-                                             : num(en.value("max_gain_J", 0.0)) + " J gain";
-    } else {
+    row.max_tau = sum.max_actuator ? num(*sum.max_actuator, "%.4g") + " (act)"  // aerial
+                                   : num(sum.max_abs_tau.value_or(0.0), "%.4g");
+    row.sat = num(r.saturation_time, "%.3g");
+    for (const FlagStatistic& f : r.flags)  // conditions inside the controller (QP limits)
+      if (f.active_time > 0.0) row.sat += " (" + f.name + " " + num(f.active_time, "%.3g") + ")";
+    if (sum.energy)
+      row.drift = sum.energy->passive ? num(sum.energy->relative_drift()) + " rel"
+                                      : num(sum.energy->max_gain) + " J gain";
+    else
       row.drift = "-";
-    }
-    if (j.contains("vehicle")) row.controller += " (" + j["vehicle"].value("name", "") + ")";
-    row.rtf = num(j.value("real_time_factor", 0.0));
-    if (rc != 0) row.note = j.value("message", "");
+    row.rtf = num(r.real_time_factor());
+    if (rc != 0) row.note = r.message;
     rows.push_back(row);
     std::printf(" %s (%s steps, %.2f s wall)\n", row.status.c_str(), row.steps.c_str(),
-                j.value("wall_time_s", 0.0));
+                r.wall_time_s);
   }
 
   // table

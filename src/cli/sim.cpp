@@ -1,24 +1,22 @@
-// `rodyn sim SCENARIO.yaml [--out DIR]`: runs a scenario, streams the CSV log, writes
-// summary.json and SVG plots (gnuplot), prints a summary table.
+// `rodyn sim SCENARIO.yaml [--out DIR]`: runs a robot or a flight scenario, streams the CSV
+// log, writes summary.json and SVG plots (gnuplot), prints the summary table. One flow for
+// every system: parse once → run (sim/run.hpp) → RunSummary (io/summary.hpp) → outputs.
 
 #include <unistd.h>
 
-#include <chrono>
-#include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <iostream>
-#include <nlohmann/json.hpp>
-#include <sstream>
+#include <memory>
 
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
 #include "cli/sim_output.hpp"
-#include "rodyn/io/flight_scenario.hpp"
 #include "rodyn/core/error.hpp"
-#include "rodyn/sim/logger.hpp"
+#include "rodyn/core/format.hpp"
+#include "rodyn/io/flight_scenario.hpp"
 #include "rodyn/io/scenario.hpp"
+#include "rodyn/io/summary.hpp"
+#include "rodyn/sim/logger.hpp"
 #include "rodyn/sim/simulator.hpp"
 
 namespace rodyn {
@@ -34,6 +32,111 @@ const std::vector<PlotSpec> kRobotPlots{{"q.svg", "q [rad or m]", {"q:"}},
                                         {"contact_force.svg", "contact force [N]", {"F:"}},
                                         {"energy.svg", "energy, work [J]", {"energy", "work"}}};
 
+const std::vector<PlotSpec> kMultirotorPlots{
+    {"position.svg", "position [m]", {"r:", "ref:x", "ref:y", "ref:z"}},
+    {"attitude.svg", "roll, pitch, yaw [rad]", {"rpy:", "ref:yaw"}},
+    {"rates.svg", "body rates [rad/s]", {"w:"}},
+    {"rotors.svg", "rotor speed [rad/s]", {"rotor:"}},
+    {"wrench.svg", "thrust [N], moments [N m]", {"wrench:"}},
+    {"error.svg", "tracking error [m, rad]", {"error:"}},
+    {"allocation.svg", "allocation: saturated, scales", {"alloc:"}}};
+
+const std::vector<PlotSpec> kFixedWingPlots{
+    {"position.svg", "position, world (z up) [m]", {"r:"}},
+    {"altitude.svg", "altitude [m]", {"h", "cmd:h"}},
+    {"airspeed.svg", "airspeed [m/s]", {"V_a", "cmd:V_a"}},
+    {"attitude.svg", "roll, pitch, yaw, course [rad]", {"rpy:", "chi", "cmd:chi"}},
+    {"air_angles.svg", "alpha, beta [rad]", {"alpha", "beta"}},
+    {"rates.svg", "body rates p, q, r [rad/s]", {"w:"}},
+    {"controls.svg", "controls [rad, throttle 0..1]", {"ctrl:"}},
+    {"error.svg", "tracking error [m, m/s, rad]", {"error:"}},
+    {"trim_deviation.svg", "max |xdot - xdot*|", {"xdot_dev"}}};
+
+// The --duration override, checked against dt.
+void override_duration(const SimOptions& opt, const std::string& source, RunOptions& o) {
+  if (opt.duration <= 0.0) return;
+  if (!(opt.duration >= o.dt))
+    throw ParseError(source + ": --duration " + format_number(opt.duration) + " is shorter than dt");
+  o.duration = opt.duration;
+}
+
+// The run's log: a CSV file, or discarded (outputs.log: false).
+std::unique_ptr<Logger> open_log(const ScenarioOutputs& outputs, const std::string& path) {
+  if (outputs.log) return std::make_unique<CsvLogger>(path);
+  return std::make_unique<MemoryLogger>();
+}
+
+struct RunFiles {
+  fs::path dir;
+  std::string log;
+};
+
+RunFiles run_files(const SimOptions& opt, const std::string& name, const ScenarioOutputs& outputs) {
+  RunFiles f;
+  f.dir = fs::absolute(opt.out.empty() ? fs::path(name + "_out") : fs::path(opt.out));
+  fs::create_directories(f.dir);
+  f.log = (f.dir / outputs.log_file).string();
+  return f;
+}
+
+// Plots, summary.json, the table and the exit code: the same for every system.
+int finish(const SimOptions& opt, const ScenarioOutputs& outputs, const RunFiles& files,
+           std::vector<PlotSpec> specs, RunSummary s) {
+  s.outputs.directory = files.dir.string();
+  s.outputs.log = outputs.log ? files.log : "";
+  if (opt.no_plots || !outputs.plots) s.outputs.plots_note = "plots disabled";
+  else if (!outputs.log) s.outputs.plots_note = "no log (outputs.log: false): no plots";
+  else s.outputs.plots = make_plots(files.log, files.dir / "plots", specs, s.outputs.plots_note);
+  if (outputs.summary) write_file_atomic((files.dir / "summary.json").string(), summary_json(s));
+  if (!opt.quiet) print_summary(s);
+  const bool ok = s.completed();
+  if (!ok) {
+    std::fprintf(stderr, "rodyn: simulation stopped: %s\n  %s\n  the log up to that point is in %s\n",
+                 s.run.message.c_str(), s.hint.c_str(), files.log.c_str());
+  }
+  if (opt.summary != nullptr) *opt.summary = std::move(s);  // in memory for the caller (demo)
+  return ok ? 0 : 1;
+}
+
+int robot_command(const SimOptions& opt, Scenario sc) {
+  override_duration(opt, sc.source, sc.options);
+  std::unique_ptr<Controller> controller = make_scenario_controller(sc);
+  Simulator sim(sc.model, *controller, sc.environment, sc.options);
+  try {
+    sim.reset(sc.q0, sc.u0);
+  } catch (const Error& e) {
+    throw ParseError(sc.source + ": initial: " + e.what());
+  }
+  const RunFiles files = run_files(opt, sc.name, sc.outputs);
+  ProgressBar bar(!opt.quiet && isatty(fileno(stdout)) != 0);
+  SimulationResult r;
+  {
+    std::unique_ptr<Logger> log = open_log(sc.outputs, files.log);
+    r = sim.run(*log, [&](double t, double T) { bar.update(t, T); });
+  }
+  bar.finish();
+  std::vector<PlotSpec> specs = kRobotPlots;
+  PlotSpec errors{"error.svg", "tracking errors (controller diagnostics)", {}};
+  for (const TrackingStatistic& t : r.tracking) errors.prefixes.push_back("ctrl:" + t.name);
+  if (!errors.prefixes.empty()) specs.insert(specs.end() - 1, errors);
+  return finish(opt, sc.outputs, files, specs, robot_summary(sc, controller->name(), r));
+}
+
+int flight_command(const SimOptions& opt, FlightScenario sc) {
+  override_duration(opt, sc.source, sc.options);
+  const RunFiles files = run_files(opt, sc.name, sc.outputs);
+  ProgressBar bar(!opt.quiet && isatty(fileno(stdout)) != 0);
+  FlightResult r;
+  {
+    std::unique_ptr<Logger> log = open_log(sc.outputs, files.log);
+    r = run_flight_scenario(sc, *log, [&](double t, double T) { bar.update(t, T); });
+  }
+  bar.finish();
+  return finish(opt, sc.outputs, files,
+                sc.kind == VehicleKind::Multirotor ? kMultirotorPlots : kFixedWingPlots,
+                flight_summary(sc, r));
+}
+
 }  // namespace
 
 int sim_command(const SimOptions& opt) {
@@ -45,161 +148,10 @@ int sim_command(const SimOptions& opt) {
     (void)load_scenario(opt.scenario);  // reports it in the scenario loader's own terms
     throw;
   }
+  const std::string base_dir = fs::path(opt.scenario).parent_path().string();
   if (is_flight_scenario(root))
-    return flight_command(opt, parse_flight_scenario(root, opt.scenario,
-                                                     fs::path(opt.scenario).parent_path().string()));
-  Scenario sc = parse_scenario(root, opt.scenario, fs::path(opt.scenario).parent_path().string());
-  if (opt.duration > 0.0) {
-    if (!(opt.duration >= sc.options.dt))
-      throw ParseError(sc.source + ": --duration " + std::to_string(opt.duration) +
-                       " is shorter than dt");
-    sc.options.duration = opt.duration;
-  }
-  std::unique_ptr<Controller> controller = make_scenario_controller(sc);
-  Simulator sim(sc.model, *controller, sc.environment, sc.options);
-  try {
-    sim.reset(sc.q0, sc.u0);
-  } catch (const Error& e) {
-    throw ParseError(sc.source + ": initial: " + e.what());
-  }
-
-  const fs::path out_dir = opt.out.empty() ? fs::path(sc.name + "_out") : fs::path(opt.out);
-  fs::create_directories(out_dir);
-  const std::string log_path = fs::absolute(out_dir / sc.outputs.log_file).string();
-
-  ProgressBar bar(!opt.quiet && isatty(fileno(stdout)) != 0);
-  SimulationResult r;
-  {
-    std::unique_ptr<Logger> log;
-    if (sc.outputs.log) log = std::make_unique<CsvLogger>(log_path);
-    else log = std::make_unique<MemoryLogger>();  // discarded
-    r = sim.run(*log, [&](double t, double T) { bar.update(t, T); });
-  }
-  bar.finish();
-
-  const bool ok = r.status == SimulationStatus::Completed;
-  std::string hint;
-  if (!ok)
-    hint = "scenario settings: dt = " + [&] { std::ostringstream d; d << sc.options.dt; return d.str(); }() +
-           ", integrator = " + to_string(sc.options.integrator) +
-           " (change 'dt' or 'integrator', or the stiffness/gains named above)";
-
-  // plots
-  std::vector<std::string> plots;
-  std::string plot_note;
-  if (opt.no_plots || !sc.outputs.plots) plot_note = "plots disabled";
-  else if (!sc.outputs.log) plot_note = "no log (outputs.log: false): no plots";
-  else {
-    std::vector<PlotSpec> specs = kRobotPlots;
-    PlotSpec errors{"error.svg", "tracking errors (controller diagnostics)", {}};
-    for (const TrackingStatistic& t : r.tracking) errors.prefixes.push_back("ctrl:" + t.name);
-    if (!errors.prefixes.empty()) specs.insert(specs.end() - 1, errors);
-    plots = make_plots(log_path, fs::absolute(out_dir / "plots"), specs, plot_note);
-  }
-
-  // summary
-  const double E0 = r.energy_initial;
-  const double rel_drift = r.energy_max_drift / std::max(1e-12, std::abs(E0));
-  nlohmann::json j;
-  j["summary_version"] = kSummaryVersion;
-  j["scenario"] = fs::absolute(sc.source).string();
-  j["name"] = sc.name;
-  j["model"] = sc.model_path;
-  j["controller"] = controller->name();
-  j["status"] = to_string(r.status);
-  j["message"] = r.message;
-  if (!hint.empty()) j["hint"] = hint;
-  j["duration_s"] = sc.options.duration;
-  j["t_end_s"] = r.t_end;
-  j["steps"] = r.steps;
-  j["dt_s"] = sc.options.dt;
-  j["integrator"] = to_string(sc.options.integrator);
-  j["wall_time_s"] = r.wall_time_s;
-  j["real_time_factor"] = r.real_time_factor();
-  j["max_abs_tau"] = r.max_abs_tau;
-  j["saturation_time_s"] = r.saturation_time;
-  j["energy"] = {{"initial_J", r.energy_initial},
-                 {"final_J", r.energy_final},
-                 {"actuation_work_J", r.work_actuation},
-                 {"max_gain_J", r.energy_max_gain},
-                 {"max_drift_J", r.energy_max_drift},
-                 {"passive", r.passive}};
-  if (r.passive) j["energy"]["relative_drift"] = rel_drift;
-  nlohmann::json tr = nlohmann::json::array(), settled = nlohmann::json::array();
-  for (const TrackingStatistic& t : r.tracking) {
-    tr.push_back({{"name", t.name}, {"unit", t.unit}, {"rms", t.rms}, {"max_abs", t.max_abs}});
-    settled.push_back({{"name", t.name}, {"unit", t.unit}, {"rms", t.settled_rms},
-                       {"max_abs", t.settled_max_abs}});
-  }
-  j["tracking"] = tr;
-  if (!settled.empty()) {
-    j["tracking_settled"] = settled;  // over t >= settle_time_s (controller.settle_time)
-    j["settle_time_s"] = sc.options.settle_time;
-  }
-  nlohmann::json flags = nlohmann::json::array();
-  for (const FlagStatistic& f : r.flags)
-    flags.push_back({{"name", f.name}, {"active_time_s", f.active_time}});
-  j["flags"] = flags;
-  j["outputs"] = {{"directory", fs::absolute(out_dir).string()},
-                  {"log", sc.outputs.log ? log_path : ""},
-                  {"plots", plots}};
-  if (!plot_note.empty()) j["outputs"]["plots_note"] = plot_note;
-  if (sc.outputs.summary) write_file_atomic((out_dir / "summary.json").string(), j.dump(2) + "\n");
-  if (opt.summary != nullptr) *opt.summary = j;  // in memory for the caller (rodyn demo)
-
-  if (!opt.quiet) {
-    auto row = [](const std::string& k, const std::string& v) {
-      std::printf("  %-22s %s\n", k.c_str(), v.c_str());
-    };
-    char buf[128];
-    std::printf("rodyn sim: %s (%s, controller %s)\n", sc.name.c_str(), sc.model_path.c_str(),
-                controller->name().c_str());
-    row("status", to_string(r.status));
-    std::snprintf(buf, sizeof buf, "%.6g s of %.6g s", r.t_end, sc.options.duration);
-    row("simulated", buf);
-    std::snprintf(buf, sizeof buf, "%ld (dt = %g s, %s)", r.steps, sc.options.dt,
-                  to_string(sc.options.integrator));
-    row("steps", buf);
-    std::snprintf(buf, sizeof buf, "%.3g s (real-time factor %.3g)", r.wall_time_s, r.real_time_factor());
-    row("wall time", buf);
-    std::snprintf(buf, sizeof buf, "%.6g", r.max_abs_tau);
-    row("max |tau|", buf);
-    std::snprintf(buf, sizeof buf, "%.6g s", r.saturation_time);
-    row("saturation time", buf);
-    if (r.passive) {
-      std::snprintf(buf, sizeof buf, "%.3g J (relative %.3g)", r.energy_max_drift, rel_drift);
-      row("energy drift (passive)", buf);
-    } else {
-      std::snprintf(buf, sizeof buf, "%.3g J (E - E0 - W_act, max)", r.energy_max_gain);
-      row("energy gain", buf);
-    }
-    for (const TrackingStatistic& t : r.tracking) {
-      std::snprintf(buf, sizeof buf, "RMS %.4g, max %.4g %s", t.rms, t.max_abs, t.unit.c_str());
-      row("tracking " + t.name, buf);
-    }
-    for (const TrackingStatistic& t : r.tracking) {
-      std::snprintf(buf, sizeof buf, "RMS %.4g, max %.4g %s (t >= %g s)", t.settled_rms,
-                    t.settled_max_abs, t.unit.c_str(), sc.options.settle_time);
-      row("settled " + t.name, buf);
-    }
-    for (const FlagStatistic& f : r.flags) {
-      std::snprintf(buf, sizeof buf, "%.6g s", f.active_time);
-      row("active " + f.name, buf);
-    }
-    row("log", sc.outputs.log ? log_path : "(none)");
-    row("plots", plots.empty() ? plot_note : std::to_string(plots.size()) + " SVG in " +
-                                                 fs::absolute(out_dir / "plots").string());
-    if (!ok) {
-      row("stopped", r.message);
-      row("hint", hint);
-    }
-  }
-  if (!ok) {
-    std::cerr << "rodyn: simulation stopped: " << r.message << "\n  " << hint
-              << "\n  the log up to that point is in " << log_path << "\n";
-    return 1;
-  }
-  return 0;
+    return flight_command(opt, parse_flight_scenario(root, opt.scenario, base_dir));
+  return robot_command(opt, parse_scenario(root, opt.scenario, base_dir));
 }
 
 }  // namespace cli

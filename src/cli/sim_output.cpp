@@ -96,5 +96,66 @@ std::vector<std::string> make_plots(const std::string& log_path, const fs::path&
   return made;
 }
 
+void print_summary(const RunSummary& s) {
+  const RunResult& r = s.run;
+  auto row = [](const std::string& k, const std::string& v) {
+    std::printf("  %-24s %s\n", k.c_str(), v.c_str());
+  };
+  char buf[192];
+  const std::string system = s.system == "robot" ? s.model : s.system + " " + s.model;
+  std::printf("rodyn sim: %s (%s, controller %s)\n", s.name.c_str(), system.c_str(),
+              s.controller.c_str());
+  row("status", to_string(r.status));
+  std::snprintf(buf, sizeof buf, "%.6g s of %.6g s", r.t_end, s.duration);
+  row("simulated", buf);
+  std::snprintf(buf, sizeof buf, "%ld (dt = %g s, %s)", r.steps, s.dt, s.integrator.c_str());
+  row("steps", buf);
+  std::snprintf(buf, sizeof buf, "%.3g s (real-time factor %.3g)", r.wall_time_s, r.real_time_factor());
+  row("wall time", buf);
+  if (s.max_abs_tau) {
+    std::snprintf(buf, sizeof buf, "%.6g", *s.max_abs_tau);
+    row("max |tau|", buf);
+  }
+  if (s.max_actuator) {
+    std::snprintf(buf, sizeof buf, "%.6g %s", *s.max_actuator, s.max_actuator_unit.c_str());
+    row("max actuator", buf);
+  }
+  std::snprintf(buf, sizeof buf, "%.6g s", r.saturation_time);
+  row("saturation time", buf);
+  if (s.energy && s.energy->passive) {
+    std::snprintf(buf, sizeof buf, "%.3g J (relative %.3g)", s.energy->max_drift,
+                  s.energy->relative_drift());
+    row("energy drift (passive)", buf);
+  } else if (s.energy) {
+    std::snprintf(buf, sizeof buf, "%.3g J (E - E0 - W_act, max)", s.energy->max_gain);
+    row("energy gain", buf);
+  }
+  for (const TrackingStatistic& t : r.tracking) {
+    std::snprintf(buf, sizeof buf, "RMS %.4g, max %.4g %s", t.rms, t.max_abs, t.unit.c_str());
+    row("tracking " + t.name, buf);
+  }
+  for (const TrackingStatistic& t : r.tracking) {
+    std::snprintf(buf, sizeof buf, "RMS %.4g, max %.4g %s (t >= %g s)", t.settled_rms,
+                  t.settled_max_abs, t.unit.c_str(), r.settle_time);
+    row("settled " + t.name, buf);
+  }
+  for (const FlagStatistic& f : r.flags) {
+    std::snprintf(buf, sizeof buf, "%.6g s", f.active_time);
+    row("active " + f.name, buf);
+  }
+  for (const RunFigure& f : r.figures) {
+    std::snprintf(buf, sizeof buf, "%.6g %s", f.value, f.unit.c_str());
+    row(f.name, buf);
+  }
+  row("log", s.outputs.log.empty() ? "(none)" : s.outputs.log);
+  row("plots", s.outputs.plots.empty()
+                   ? s.outputs.plots_note
+                   : std::to_string(s.outputs.plots.size()) + " SVG in " + s.outputs.directory + "/plots");
+  if (!s.completed()) {
+    row("stopped", r.message);
+    row("hint", s.hint);
+  }
+}
+
 }  // namespace cli
 }  // namespace rodyn

@@ -1,11 +1,13 @@
 #pragma once
 // Output helpers shared by `rodyn sim` for robots and for aerial vehicles: the terminal
-// progress bar and the gnuplot plots of a CSV log.
+// progress bar, the gnuplot plots of a CSV log and the printed summary table.
 
 #include <chrono>
 #include <filesystem>
 #include <string>
 #include <vector>
+
+#include "rodyn/io/summary.hpp"
 
 namespace rodyn {
 namespace cli {
@@ -24,10 +26,6 @@ class ProgressBar {
 };
 
 /// One plot: the log columns whose names start with one of `prefixes` (or equal one of them).
-/// Version of the summary.json layout: 2 = tracking entries named after the controller's
-/// diagnostics (with "unit"), settled statistics from the run loop, "flags" (docs/sim.md).
-constexpr int kSummaryVersion = 2;
-
 struct PlotSpec {
   std::string file;    ///< SVG name, e.g. "q.svg"
   std::string ylabel;
@@ -39,6 +37,10 @@ struct PlotSpec {
 /// `note` says why none were made (gnuplot missing or failing).
 std::vector<std::string> make_plots(const std::string& log_path, const std::filesystem::path& dir,
                                     const std::vector<PlotSpec>& specs, std::string& note);
+
+/// The summary table on stdout: status, time, steps, wall time, the system's figures,
+/// tracking (whole run and settled), flags, outputs, and after a stop its cause and hint.
+void print_summary(const RunSummary& summary);
 
 }  // namespace cli
 }  // namespace rodyn

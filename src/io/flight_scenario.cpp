@@ -304,10 +304,7 @@ FlightResult run_flight_scenario(const FlightScenario& sc, Logger& log,
                                  const std::function<void(double, double)>& progress) {
   if (sc.kind == VehicleKind::FixedWing) {
     FixedWingFlightOptions o = sc.fixed_wing_options;
-    o.dt = sc.options.dt;
-    o.duration = sc.options.duration;
-    o.log_every = sc.options.log_every;
-    o.settle_time = sc.options.settle_time;
+    static_cast<RunOptions&>(o) = sc.options;  // dt, duration, log_every, settle_time
     FixedWingFlight flight(sc.fixed_wing, sc.trim, sc.initial_altitude, sc.initial_heading,
                            sc.fixed_wing_mode, sc.commands, sc.autopilot_gains, o);
     return flight.run(log, progress);

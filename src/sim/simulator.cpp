@@ -31,7 +31,6 @@ Simulator::Simulator(const Model& model, Controller& controller, const Environme
   saturated_.assign(nv, 0);
   x_.q = Eigen::VectorXd::Zero(plant_.model().nq);
   x_.u = Eigen::VectorXd::Zero(nv);
-  total_steps_ = static_cast<long>(std::ceil(options_.duration / options_.dt - 1e-9));
   reset(neutral(plant_.model()), Eigen::VectorXd::Zero(nv), 0.0);
 }
 
@@ -45,6 +44,7 @@ void Simulator::reset(const Eigen::Ref<const Eigen::VectorXd>& q0,
   u_ = u0;
   t_ = t0;
   steps_ = 0;
+  prepared_ = false;
   W_act_ = 0.0;
   tau_.setZero();
   tau_cmd_.setZero();
@@ -81,35 +81,42 @@ std::string Simulator::coordinate_label(bool velocity, int index) const {
   return (velocity ? "u[" : "q[") + std::to_string(index) + "] (" + names[index] + ")";
 }
 
-void Simulator::prepare_controls() {
+RunStatus Simulator::prepare() {
+  if (result_.status != RunStatus::Running) return result_.status;
+  if (prepared_) return RunStatus::Running;
   // measured contact wrench about the sensor frame origin (world axes)
   I_F_contact_ = plant_.contact_wrench();
   x_.t = t_;
   x_.q = q_;
   x_.u = u_;
   x_.I_F_contact = I_F_contact_;
+  const RunStatus s = compute_controls();
+  prepared_ = s == RunStatus::Running;
+  return s;
 }
 
-SimulationStatus Simulator::fail(SimulationStatus status, const std::string& cause) {
-  result_.status = status;
-  result_.message = "t = " + format_number(t_) + " s (step " + std::to_string(steps_) + "): " + cause;
-  result_.t_end = t_;
-  result_.steps = steps_;
-  return status;
+std::vector<DiagnosticSpec> Simulator::diagnostic_specs() {
+  std::vector<DiagnosticSpec> specs;
+  controller_.diagnostic_specs(specs);
+  return specs;
 }
 
-SimulationStatus Simulator::compute_controls() {
+RunStatus Simulator::fail(RunStatus status, const std::string& cause) {
+  return result_.stop(status, t_, steps_, cause);
+}
+
+RunStatus Simulator::compute_controls() {
   const Model& m = plant_.model();
   const int nv = m.nv;
   // 1. controller at (t, q, u)
   const Eigen::VectorXd& tc = controller_.compute(x_);
   if (tc.size() != nv)
-    return fail(SimulationStatus::ControllerError,
+    return fail(RunStatus::ControllerError,
                 "controller '" + controller_.name() + "' returned tau of size " +
                     std::to_string(tc.size()) + ", expected nv = " + std::to_string(nv));
   for (int k = 0; k < nv; ++k)
     if (!std::isfinite(tc[k]))
-      return fail(SimulationStatus::ControllerError,
+      return fail(RunStatus::ControllerError,
                   "controller '" + controller_.name() + "' returned non-finite tau[" +
                       std::to_string(k) + "] (" + m.velocity_names()[k] + ")");
   tau_cmd_ = tc;
@@ -130,10 +137,13 @@ SimulationStatus Simulator::compute_controls() {
   for (int k = 0; k < nv; ++k) result_.max_abs_tau = std::max(result_.max_abs_tau, std::abs(tau_[k]));
   if (tau_.squaredNorm() > 0.0) result_.passive = false;
   plant_.set_tau(tau_);
-  return SimulationStatus::Running;
+  return RunStatus::Running;
 }
 
-SimulationStatus Simulator::integrate_and_check() {
+RunStatus Simulator::advance() {
+  if (result_.status != RunStatus::Running) return result_.status;
+  if (!prepared_) return fail(RunStatus::Failed, "advance() without prepare(): no command at this state");
+  prepared_ = false;
   const Model& m = plant_.model();
   const double h = options_.dt;
   const char* diverged_hint = " — the dynamics diverged (reduce dt, use rk4/implicit_euler, or "
@@ -144,17 +154,13 @@ SimulationStatus Simulator::integrate_and_check() {
   try {
     ok = integrator_step(options_.integrator, m, plant_, ws_, h, q_, u_);
   } catch (const Error& e) {
-    return fail(SimulationStatus::Failed, e.what());
+    return fail(RunStatus::Failed, e.what());
   }
   t_ += h;
   ++steps_;
-  if (any_saturated_) {
-    result_.saturation_time += h;
-    ++result_.saturated_steps;
-  }
   W_act_ += 0.5 * h * (u_prev_ + u_).dot(tau_);  // (1)
   if (!ok && options_.integrator == IntegratorType::Variational)
-    return fail(SimulationStatus::Diverged,
+    return fail(RunStatus::Diverged,
                 std::string("variational step failed: ") +
                     (ws_.converged ? std::string("M(q) is not positive definite")
                                    : "the momentum equation M u⁺ = M u + h f(q, u⁺) did not "
@@ -162,16 +168,16 @@ SimulationStatus Simulator::integrate_and_check() {
                                      " iterations (or M − hD is not positive definite)") +
                     " — reduce dt, or use implicit_euler for stiff damping/friction");
   if (!ok)
-    return fail(SimulationStatus::Diverged,
+    return fail(RunStatus::Diverged,
                 "implicit_euler system matrix M − hD − h²K is not positive definite");
   // 4. checks: finite state, then energy
   for (int k = 0; k < m.nq; ++k)
     if (!std::isfinite(q_[k]))
-      return fail(SimulationStatus::Diverged, coordinate_label(false, k) + " is not finite after the " +
+      return fail(RunStatus::Diverged, coordinate_label(false, k) + " is not finite after the " +
                                                   to_string(options_.integrator) + " step" + diverged_hint);
   for (int k = 0; k < m.nv; ++k)
     if (!std::isfinite(u_[k]))
-      return fail(SimulationStatus::Diverged, coordinate_label(true, k) + " is not finite after the " +
+      return fail(RunStatus::Diverged, coordinate_label(true, k) + " is not finite after the " +
                                                   to_string(options_.integrator) + " step" + diverged_hint);
   try {
     plant_.observe(q_, u_);
@@ -182,27 +188,19 @@ SimulationStatus Simulator::integrate_and_check() {
     result_.energy_max_gain = std::max(result_.energy_max_gain, gain);
     result_.energy_max_drift = std::max(result_.energy_max_drift, std::abs(gain));
     if (options_.energy_check && !(gain <= energy_limit_))
-      return fail(SimulationStatus::Diverged,
+      return fail(RunStatus::Diverged,
                   "energy E = T + U grew by " + format_number(gain) +
                       " J beyond the actuation work (limit " + format_number(energy_limit_) +
                       " J, options.energy_gain_limit) — numerical instability of the " +
                       to_string(options_.integrator) +
                       " step: reduce dt, use rk4/implicit_euler, or lower the stiffness/gains");
   } catch (const Error& e) {
-    return fail(SimulationStatus::Failed, e.what());
+    return fail(RunStatus::Failed, e.what());
   }
   result_.t_end = t_;
   result_.steps = steps_;
   result_.work_actuation = W_act_;
-  return SimulationStatus::Running;
-}
-
-SimulationStatus Simulator::step() {
-  if (result_.status != SimulationStatus::Running) return result_.status;
-  prepare_controls();
-  const SimulationStatus st = compute_controls();
-  if (st != SimulationStatus::Running) return st;
-  return integrate_and_check();
+  return RunStatus::Running;
 }
 
 SimulationResult Simulator::run() {
@@ -214,68 +212,13 @@ SimulationResult Simulator::run() {
 }
 
 SimulationResult Simulator::run(Logger& log, const std::function<void(double, double)>& progress) {
-  const auto wall0 = std::chrono::steady_clock::now();
-  const std::vector<std::string> cols = log_columns();
-  const std::size_t ndiag = diag_specs_.size();
-  const std::size_t nfixed = cols.size() - ndiag;
-  std::vector<double> row(cols.size(), 0.0);
-
-  stats_.set_up(diag_specs_, options_.settle_time);
-  const bool dissipative = (options_.joint_damping && plant_.model().damping.cwiseAbs().sum() > 0.0) ||
-                           (options_.joint_friction && plant_.model().friction.cwiseAbs().sum() > 0.0) ||
+  const Model& m = plant_.model();
+  const bool dissipative = (options_.joint_damping && m.damping.cwiseAbs().sum() > 0.0) ||
+                           (options_.joint_friction && m.friction.cwiseAbs().sum() > 0.0) ||
                            !plant_.contacts().empty();
-  log.begin(cols);  // set-up done: the loop below allocates nothing of its own
-
-  auto write_row = [&](bool with_diagnostics) {
-    fill_row(row.data());
-    if (with_diagnostics) controller_.diagnostic_values(diag_values_);
-    for (std::size_t i = 0; i < ndiag; ++i) row[nfixed + i] = diag_values_[static_cast<Eigen::Index>(i)];
-    log.row(row.data());
-  };
-
-  auto collect = [&]() {
-    controller_.diagnostic_values(diag_values_);
-    stats_.sample(t_, diag_values_);
-  };
-
-  // row k: state k, the τ the controller computes at state k, contacts at state k; after a
-  // failed step the offending state (with the last τ) so that the cause is in the log.
-  SimulationStatus st = result_.status;
-  try {
-    while (st == SimulationStatus::Running) {
-      prepare_controls();
-      st = compute_controls();
-      if (st != SimulationStatus::Running) {
-        write_row(true);
-        break;
-      }
-      const bool log_now = (steps_ % options_.log_every) == 0 || steps_ >= total_steps_;
-      if (log_now || stats_.wanted()) collect();
-      if (log_now) write_row(false);
-      if (steps_ >= total_steps_) break;
-      st = integrate_and_check();
-      if (st != SimulationStatus::Running) write_row(false);
-      if (progress && (steps_ % 64) == 0) progress(t_, options_.duration);
-    }
-  } catch (...) {
-    log.end();
-    throw;
-  }
-  // the log is complete: end it before the summary below (which builds strings)
-  log.end();
-  if (st == SimulationStatus::Running) {
-    result_.status = SimulationStatus::Completed;
-    result_.t_end = t_;
-    result_.steps = steps_;
-    result_.message = "completed " + std::to_string(steps_) + " steps to t = " + format_number(t_) + " s";
-  }
-  if (progress) progress(t_, options_.duration);
+  run_logged(*this, log, progress);
   result_.work_actuation = W_act_;
   if (dissipative) result_.passive = false;
-  result_.tracking = stats_.tracking();
-  result_.flags = stats_.flags();
-  result_.wall_time_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return result_;
 }
 

@@ -52,7 +52,8 @@ void Simulator::fill_row(double* row) {
   }
   row[j++] = std::isfinite(q_.sum() + u_.sum()) ? energy() : std::nan("");
   row[j++] = W_act_;
-  (void)j;
+  controller_.diagnostic_values(diag_values_);
+  for (Eigen::Index i = 0; i < diag_values_.size(); ++i) row[j++] = diag_values_[i];
 }
 
 }  // namespace rodyn

@@ -29,7 +29,7 @@ TEST(FixedWingFlight, OpenLoopFromTrimKeepsTheTrimDerivativeFor10s) {
     FixedWingFlight sim(a.ac, trim, 100.0, 0.3, FixedWingControlMode::OpenLoop, {}, {}, o);
     MemoryLogger log;
     const FlightResult r = sim.run(log);
-    ASSERT_EQ(r.status, SimulationStatus::Completed) << r.message;
+    ASSERT_EQ(r.status, RunStatus::Completed) << r.message;
     std::printf("[measured] open loop from trim (R = %g m), 10 s: max |xdot - xdot*| = %.3g, "
                 "altitude change %.3g m\n", R, sim.max_trim_deviation(), altitude(sim.state()) - 100.0);
     EXPECT_LT(sim.max_trim_deviation(), 1e-6);
@@ -60,7 +60,7 @@ TEST(FixedWingFlight, AutopilotFollowsAltitudeCourseAndAirspeedSteps) {
   FixedWingFlight sim(a.ac, trim, 100.0, 0.0, FixedWingControlMode::Autopilot, {s1, s2, s3}, {}, o);
   MemoryLogger log;
   const FlightResult r = sim.run(log);
-  ASSERT_EQ(r.status, SimulationStatus::Completed) << r.message;
+  ASSERT_EQ(r.status, RunStatus::Completed) << r.message;
   const int ih = log.column("h"), iV = log.column("V_a"), ic = log.column("chi");
   const std::vector<double>& at25 = log.rows[5000];  // t = 25 s
   const std::vector<double>& end = log.rows.back();
@@ -83,7 +83,7 @@ TEST(FixedWingFlight, StepIsAllocationFree) {
     test::NoAllocGuard guard;
     for (int k = 0; k < 500; ++k) sim.step();
   }
-  EXPECT_EQ(sim.result().status, SimulationStatus::Running);
+  EXPECT_EQ(sim.result().status, RunStatus::Running);
 }
 
 TEST(FixedWingFlight, BadInputAndGroundImpactAreNamed) {
@@ -108,7 +108,7 @@ TEST(FixedWingFlight, BadInputAndGroundImpactAreNamed) {
   FixedWingFlight sim(a.ac, trim, 100.0, 0.0, FixedWingControlMode::Autopilot, {dive}, {}, g);
   MemoryLogger log;
   const FlightResult r = sim.run(log);
-  EXPECT_EQ(r.status, SimulationStatus::Diverged);
+  EXPECT_EQ(r.status, RunStatus::Diverged);
   EXPECT_NE(r.message.find("ground"), std::string::npos) << r.message;
   EXPECT_LT(log.rows.back()[log.column("h")], 50.0);  // the offending state is logged last
 }

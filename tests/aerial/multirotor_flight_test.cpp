@@ -55,10 +55,10 @@ TEST(MultirotorFlight, HoverStaysPutAtTheClosedFormRotorSpeed) {
   MultirotorFlight sim(v, FlightReference::hover(Vector3(0, 0, 1)), {}, {}, o);
   MemoryLogger log;
   const FlightResult r = sim.run(log);
-  ASSERT_EQ(r.status, SimulationStatus::Completed) << r.message;
+  ASSERT_EQ(r.status, RunStatus::Completed) << r.message;
   const double w_h = std::sqrt(v.mass * 9.81 / (4 * v.k_thrust));
   for (int i = 0; i < 4; ++i) EXPECT_NEAR(sim.last_command().allocation.omega[i], w_h, 1e-9 * w_h);
-  EXPECT_LT(r.tracking[0].max_abs, 1e-12);
+  EXPECT_LT(r.tracking[0].settled_max_abs, 1e-12);
   EXPECT_EQ(r.steps, 2000);
   EXPECT_EQ(log.rows.size(), 2001u);
   EXPECT_EQ(log.columns.size(), sim.columns().size());
@@ -73,10 +73,10 @@ TEST(MultirotorFlight, FigureEightMatchesTheStandaloneLoopRms) {
   MultirotorFlight sim(v, FlightReference::figure_eight(Vector3(0, 0, 1), 1.0, 8.0), {}, {}, o);
   MemoryLogger log;
   const FlightResult r = sim.run(log);
-  ASSERT_EQ(r.status, SimulationStatus::Completed) << r.message;
+  ASSERT_EQ(r.status, RunStatus::Completed) << r.message;
   std::printf("[measured] figure-eight through MultirotorFlight: RMS %.4f m, max %.4f m\n",
-              r.tracking[0].rms, r.tracking[0].max_abs);
-  EXPECT_LT(r.tracking[0].rms, 0.005);
+              r.tracking[0].settled_rms, r.tracking[0].settled_max_abs);
+  EXPECT_LT(r.tracking[0].settled_rms, 0.005);
 }
 
 TEST(MultirotorFlight, StepIsAllocationFree) {
@@ -88,7 +88,7 @@ TEST(MultirotorFlight, StepIsAllocationFree) {
     test::NoAllocGuard guard;
     for (int k = 0; k < 1000; ++k) sim.step();
   }
-  EXPECT_EQ(sim.result().status, SimulationStatus::Running);
+  EXPECT_EQ(sim.result().status, RunStatus::Running);
 }
 
 // Hexa (Firefly, alternating spins) loses rotor 0 while hovering. A lost clockwise rotor leaves
@@ -105,10 +105,10 @@ TEST(MultirotorFlight, HexaWithOneRotorLostKeepsPositionWithFaultAwareAllocation
   std::printf("[measured] firefly, rotor 0 lost at 1 s (fault-aware): status %s, position RMS "
               "%.4f m, max %.4f m after 4 s, yaw RMS %.3f rad, saturated %.3f s, "
               "min yaw scale %.3f, min roll/pitch scale %.3f\n",
-              to_string(r.status), r.tracking[0].rms, r.tracking[0].max_abs, r.tracking[1].rms,
-              r.saturation_time, r.figures[0].second, r.figures[1].second);
-  ASSERT_EQ(r.status, SimulationStatus::Completed) << r.message;
-  EXPECT_LT(r.tracking[0].max_abs, 0.05);
+              to_string(r.status), r.tracking[0].settled_rms, r.tracking[0].settled_max_abs, r.tracking[1].settled_rms,
+              r.saturation_time, r.figures[0].value, r.figures[1].value);
+  ASSERT_EQ(r.status, RunStatus::Completed) << r.message;
+  EXPECT_LT(r.tracking[0].settled_max_abs, 0.05);
   EXPECT_EQ(aware.last_command().allocation.omega[0], 0.0);  // the lost rotor is not used
   EXPECT_EQ(aware.plant().efficiency[0], 0.0);
 
@@ -118,7 +118,7 @@ TEST(MultirotorFlight, HexaWithOneRotorLostKeepsPositionWithFaultAwareAllocation
   const FlightResult r2 = unaware.run(log2);
   std::printf("[measured] firefly, rotor 0 lost at 1 s (allocation unaware): status %s, "
               "position max error %.3f m after 4 s\n",
-              to_string(r2.status), r2.tracking[0].max_abs);
+              to_string(r2.status), r2.tracking[0].settled_max_abs);
 }
 
 TEST(MultirotorFlight, BadInputNamesTheField) {

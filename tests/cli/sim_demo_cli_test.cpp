@@ -146,7 +146,9 @@ TEST(SimCli, RunsAFlightScenarioWithLogSummaryAndTracking) {
   EXPECT_EQ(j["status"], "completed");
   EXPECT_EQ(j["vehicle"]["type"], "multirotor");
   EXPECT_EQ(j["steps"], 5000);
-  ASSERT_EQ(j["tracking_settled"][0]["name"], "error_position");
+  ASSERT_EQ(j["tracking_settled"][0]["name"], "position_error");
+  EXPECT_EQ(j["tracking_settled"][0]["unit"], "m");
+  EXPECT_EQ(j["summary_version"], 2);
   EXPECT_LT(j["tracking_settled"][0]["max_abs"].get<double>(), 1e-3);  // hover after the climb
   std::ifstream log(out / "log.csv");
   std::string header;

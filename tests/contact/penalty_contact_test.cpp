@@ -86,7 +86,9 @@ TEST(PenaltyContact, JacobiansMatchFiniteDifferencesOfTheForces) {
     tau.setZero();
     contact.evaluate(m, d, q, u, st, false, tau, &K, &D);
     ASSERT_TRUE(contact.pairs()[0].active);
-    if (f == FrictionModel::StickSlip) ASSERT_TRUE(contact.pairs()[0].sticking);
+    if (f == FrictionModel::StickSlip) {
+      ASSERT_TRUE(contact.pairs()[0].sticking);
+    }
     const double h = 1e-7;
     for (int k = 0; k < 3; ++k) {
       Eigen::VectorXd e = Eigen::VectorXd::Zero(3), tp = e, tm = e;

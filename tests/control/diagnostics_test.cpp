@@ -83,7 +83,9 @@ void expect_pair_contract(const Controller& c, const std::vector<std::string>& e
   for (const DiagnosticSpec& d : specs) {
     const bool error_norm = d.name.size() > 11 && d.name.compare(d.name.size() - 11, 11, "_error_norm") == 0;
     EXPECT_EQ(d.kind == DiagnosticKind::TrackingError, error_norm && d.name != "posture_error_norm") << d.name;
-    if (d.kind == DiagnosticKind::TrackingError) EXPECT_FALSE(d.unit.empty()) << d.name;
+    if (d.kind == DiagnosticKind::TrackingError) {
+      EXPECT_FALSE(d.unit.empty()) << d.name;
+    }
   }
   Eigen::VectorXd wrong(v.size() + 1);
   EXPECT_THROW(c.diagnostic_values(wrong), SizeError);

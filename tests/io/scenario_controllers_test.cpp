@@ -61,7 +61,7 @@ Outcome run(const Scenario& sc) {
   sim.reset(sc.q0, sc.u0);
   r.result = sim.run(r.log);
   r.diag = diagnostic_snapshot(*c);
-  EXPECT_EQ(r.result.status, SimulationStatus::Completed) << r.result.message;
+  EXPECT_EQ(r.result.status, RunStatus::Completed) << r.result.message;
   return r;
 }
 

@@ -70,7 +70,7 @@ TEST(Scenario, ExampleDoublePendulumSwingLoadsAndRuns) {
   Simulator sim(sc.model, *ctrl, sc.environment, sc.options);
   sim.reset(sc.q0, sc.u0);
   const SimulationResult r = sim.run();
-  EXPECT_EQ(r.status, SimulationStatus::Completed) << r.message;
+  EXPECT_EQ(r.status, RunStatus::Completed) << r.message;
   EXPECT_LT(r.energy_max_drift / std::abs(r.energy_initial), 1e-6);
 }
 
@@ -111,7 +111,7 @@ TEST(Scenario, GravityCompensationHoldsThePendulum) {
   auto ctrl = make_scenario_controller(sc);
   Simulator sim(sc.model, *ctrl, sc.environment, sc.options);
   sim.reset(sc.q0, sc.u0);
-  ASSERT_EQ(sim.run().status, SimulationStatus::Completed);
+  ASSERT_EQ(sim.run().status, RunStatus::Completed);
   EXPECT_LT((sim.q() - sc.q0).norm(), 1e-9);
 }
 
@@ -183,7 +183,7 @@ TEST(Scenario, VariationalIntegratorIsNamedAndRefusedForAFloatingBase) {
   Simulator sim(sc.model, *ctrl, sc.environment, sc.options);
   sim.reset(sc.q0, sc.u0);
   const SimulationResult r = sim.run();
-  ASSERT_EQ(r.status, SimulationStatus::Completed) << r.message;
+  ASSERT_EQ(r.status, RunStatus::Completed) << r.message;
   EXPECT_LT(r.energy_max_drift / std::abs(r.energy_initial), 0.1);
   EXPECT_EQ(parse_scenario(base_scenario("integrator: symplectic\n"), "test.yaml", kModelsDir)
                 .options.integrator,
@@ -213,7 +213,7 @@ TEST(Scenario, SingularMassMatrixStopsTheRunAndArmatureFixesIt) {
     Simulator sim(sc.model, *ctrl, sc.environment, sc.options);
     sim.reset(sc.q0, sc.u0);
     const SimulationResult r = sim.run();
-    EXPECT_EQ(r.status, SimulationStatus::Failed);
+    EXPECT_EQ(r.status, RunStatus::Failed);
     EXPECT_NE(r.message.find("singular articulated inertia at joint 'grip'"), std::string::npos)
         << r.message;
     EXPECT_NE(r.message.find("t = 0"), std::string::npos) << r.message;
@@ -226,7 +226,7 @@ TEST(Scenario, SingularMassMatrixStopsTheRunAndArmatureFixesIt) {
     Simulator sim(sc.model, *ctrl, sc.environment, sc.options);
     sim.reset(sc.q0, sc.u0);
     const SimulationResult r = sim.run();
-    EXPECT_EQ(r.status, SimulationStatus::Completed) << r.message;
+    EXPECT_EQ(r.status, RunStatus::Completed) << r.message;
     EXPECT_TRUE(sim.q().allFinite());
     // passive: energy (with the armature's ½ a u²) is conserved by RK4 to high accuracy
     EXPECT_LT(r.energy_max_drift, 1e-6 * std::max(1.0, std::abs(r.energy_initial))) << armature;

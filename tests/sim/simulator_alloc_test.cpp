@@ -175,7 +175,7 @@ void expect_run_does_not_allocate(const std::string& type, const Arm& arm) {
   const std::size_t expected_rows = static_cast<std::size_t>(std::lround(o.duration / o.dt)) + 1;
   PreallocatedLogger log(expected_rows + 2);
   const SimulationResult r = sim.run(log);
-  ASSERT_EQ(r.status, SimulationStatus::Completed) << r.message;
+  ASSERT_EQ(r.status, RunStatus::Completed) << r.message;
   EXPECT_TRUE(log.ended());
   EXPECT_FALSE(log.overflow());
   EXPECT_EQ(log.rows(), expected_rows);
@@ -240,7 +240,7 @@ TEST(SimulatorAlloc, DeclaredDiagnosticsAndTheirStatistics) {
     Simulator sim(*arm.model, *c, Environment(), o);
     sim.reset(arm.q0, Eigen::VectorXd::Zero(arm.model->nv));
     const SimulationResult r = sim.run();
-    ASSERT_EQ(r.status, SimulationStatus::Completed);
+    ASSERT_EQ(r.status, RunStatus::Completed);
     EXPECT_EQ(diagnostic_names(*c), e.second);
     std::vector<DiagnosticSpec> specs;
     c->diagnostic_specs(specs);
@@ -282,7 +282,7 @@ TEST(SimulatorAlloc, SettledTrackingEqualsTheLoggedRowsAfterTheSettleTime) {
   sim.reset(q0, Eigen::VectorXd::Zero(arm.model->nv));
   MemoryLogger log;
   const SimulationResult r = sim.run(log);
-  ASSERT_EQ(r.status, SimulationStatus::Completed);
+  ASSERT_EQ(r.status, RunStatus::Completed);
   ASSERT_EQ(r.tracking.size(), 1u);
   const int ct = log.column("t"), ce = log.column("ctrl:joint_error_norm");
   double sq = 0.0, mx = 0.0, sq_all = 0.0;

@@ -136,7 +136,7 @@ TEST(Simulator, Rk4EnergyDriftOfFreeDoublePendulumOver10sIsTiny) {
   sim.reset(pendulum_q0(), Eigen::Vector2d(0.0, 3.0));
   const double E0 = sim.energy();
   const SimulationResult r = sim.run();
-  ASSERT_EQ(r.status, SimulationStatus::Completed) << r.message;
+  ASSERT_EQ(r.status, RunStatus::Completed) << r.message;
   EXPECT_EQ(r.steps, 10000);
   EXPECT_TRUE(r.passive);
   const double rel = r.energy_max_drift / std::abs(E0);
@@ -146,7 +146,7 @@ TEST(Simulator, Rk4EnergyDriftOfFreeDoublePendulumOver10sIsTiny) {
   sim.reset(Eigen::Vector2d(2.9, 0.3), Eigen::Vector2d::Zero());
   const double E1 = sim.energy();
   const SimulationResult r1 = sim.run();
-  ASSERT_EQ(r1.status, SimulationStatus::Completed) << r1.message;
+  ASSERT_EQ(r1.status, RunStatus::Completed) << r1.message;
   const double rel1 = r1.energy_max_drift / std::abs(E1);
   EXPECT_LT(rel1, 1e-9) << rel1;
   RecordProperty("rk4_relative_energy_drift_swing", std::to_string(rel1));
@@ -175,7 +175,7 @@ std::pair<double, double> half_drifts(const Model& model, IntegratorType type,
   sim.reset(q0, Eigen::VectorXd::Zero(model.nv));
   E0 = sim.energy();
   MemoryLogger log;
-  EXPECT_EQ(sim.run(log).status, SimulationStatus::Completed);
+  EXPECT_EQ(sim.run(log).status, RunStatus::Completed);
   return {max_drift(log, E0, 0.0, 5.0), max_drift(log, E0, 5.0, 10.0)};
 }
 
@@ -224,7 +224,7 @@ TEST(Simulator, DampingOnlyRemovesEnergy) {
   sim.reset(pendulum_q0(), Eigen::Vector2d::Zero());
   const double E0 = sim.energy();
   const SimulationResult r = sim.run();
-  ASSERT_EQ(r.status, SimulationStatus::Completed);
+  ASSERT_EQ(r.status, RunStatus::Completed);
   EXPECT_FALSE(r.passive);
   EXPECT_LT(r.energy_final, E0 - 1e-3);
   EXPECT_LT(r.energy_max_gain, 1e-9);
@@ -246,7 +246,7 @@ TEST(Simulator, Rk4OnFreeFlyerConservesEnergyAndStaysOnManifold) {
   sim.reset(neutral(model), u0);
   const double E0 = sim.energy();
   const SimulationResult r = sim.run();
-  ASSERT_EQ(r.status, SimulationStatus::Completed) << r.message;
+  ASSERT_EQ(r.status, RunStatus::Completed) << r.message;
   EXPECT_LT(r.energy_max_drift / E0, 1e-8);
   EXPECT_NEAR(sim.q().segment<4>(3).norm(), 1.0, 1e-14);
   // linear motion: I_r = v t exactly
@@ -269,7 +269,7 @@ TEST(Simulator, MassOnPlaneSettlesToSpringEquilibrium) {
   q0[2] = 0.05;  // 5 cm above the ground
   sim.reset(q0, Eigen::VectorXd::Zero(6));
   const SimulationResult r = sim.run();
-  ASSERT_EQ(r.status, SimulationStatus::Completed) << r.message;
+  ASSERT_EQ(r.status, RunStatus::Completed) << r.message;
   const double pen = sim.contacts()[0].penetration;
   const double expected = m * 9.81 / k;
   EXPECT_NEAR(pen, expected, 1e-6 * expected + 1e-9) << "pen " << pen << " vs m g / k " << expected;
@@ -294,7 +294,7 @@ TEST(Simulator, ImplicitEulerStableOnStiffContactWhereExplicitEulerBlowsUp) {
   Simulator ee(model, ctrl, env, o);
   ee.reset(q0, Eigen::Vector2d(0.2, 0.0));
   const SimulationResult re = ee.run();
-  EXPECT_EQ(re.status, SimulationStatus::Diverged);
+  EXPECT_EQ(re.status, RunStatus::Diverged);
   EXPECT_NE(re.message.find("t = "), std::string::npos) << re.message;
   EXPECT_NE(re.message.find("explicit_euler"), std::string::npos) << re.message;
   RecordProperty("explicit_euler_stop", re.message);
@@ -303,7 +303,7 @@ TEST(Simulator, ImplicitEulerStableOnStiffContactWhereExplicitEulerBlowsUp) {
   Simulator ie(model, ctrl, env, o);
   ie.reset(q0, Eigen::Vector2d(0.2, 0.0));
   const SimulationResult ri = ie.run();
-  ASSERT_EQ(ri.status, SimulationStatus::Completed) << ri.message;
+  ASSERT_EQ(ri.status, RunStatus::Completed) << ri.message;
   EXPECT_NEAR(ie.contacts()[0].penetration, (m * 9.81 + F) / k, 1e-6 * (m * 9.81 + F) / k);
   EXPECT_LT(std::abs(ie.u()[0]), 1e-3);  // friction stopped the sliding
 }
@@ -326,9 +326,9 @@ PushResult push_block(double F, FrictionModel fm, IntegratorType integ) {
   q0 << 0.0, -m * 9.81 / k;  // at the spring equilibrium
   sim.reset(q0, Eigen::Vector2d::Zero());
   // let it settle 0.5 s, measure over the last 0.5 s
-  for (int i = 0; i < 1000; ++i) EXPECT_EQ(sim.step(), SimulationStatus::Running);
+  for (int i = 0; i < 1000; ++i) EXPECT_EQ(sim.step(), RunStatus::Running);
   const double x1 = sim.q()[0], v1 = sim.u()[0];
-  for (int i = 0; i < 1000; ++i) EXPECT_EQ(sim.step(), SimulationStatus::Running);
+  for (int i = 0; i < 1000; ++i) EXPECT_EQ(sim.step(), RunStatus::Running);
   PushResult r;
   r.friction_x = sim.contacts()[0].I_F.x();
   r.normal = sim.contacts()[0].normal_force;
@@ -394,7 +394,7 @@ TEST(Simulator, EffortSaturationRespectedAndLogged) {
   sim.reset(pendulum_q0(), Eigen::Vector2d::Zero());
   MemoryLogger log;
   const SimulationResult r = sim.run(log);
-  ASSERT_EQ(r.status, SimulationStatus::Completed) << r.message;
+  ASSERT_EQ(r.status, RunStatus::Completed) << r.message;
   EXPECT_LE(r.max_abs_tau, 0.05);
   EXPECT_GT(r.saturation_time, 0.0);
   const int isat = log.column("sat:joint1"), itau = log.column("tau:joint1");
@@ -427,7 +427,7 @@ TEST(Simulator, JointLimitSpringsKeepQWithinLimitPlusSmallOvershoot) {
   sim.reset(Eigen::Vector2d(0.45, 0.0), Eigen::Vector2d(3.0, 0.0));  // thrown into the limit
   MemoryLogger log;
   const SimulationResult r = sim.run(log);
-  ASSERT_EQ(r.status, SimulationStatus::Completed) << r.message;
+  ASSERT_EQ(r.status, RunStatus::Completed) << r.message;
   double overshoot = 0.0;
   const int i1 = log.column("q:joint1"), i2 = log.column("q:joint2");
   for (const auto& row : log.rows)
@@ -446,7 +446,7 @@ TEST(Simulator, ControllerOfWrongSizeStopsWithMessage) {
   Simulator sim(model, ctrl);
   MemoryLogger log;
   const SimulationResult r = sim.run(log);
-  EXPECT_EQ(r.status, SimulationStatus::ControllerError);
+  EXPECT_EQ(r.status, RunStatus::ControllerError);
   EXPECT_NE(r.message.find("bad_size"), std::string::npos) << r.message;
   EXPECT_NE(r.message.find("expected nv = 2"), std::string::npos) << r.message;
   EXPECT_EQ(log.rows.size(), 1u);
@@ -483,7 +483,7 @@ TEST(Simulator, CsvLogHasEveryStep) {
   {
     CsvLogger log(path);
     const SimulationResult r = sim.run(log);
-    ASSERT_EQ(r.status, SimulationStatus::Completed);
+    ASSERT_EQ(r.status, RunStatus::Completed);
   }
   const std::vector<std::string> lines = read_lines(path);
   ASSERT_EQ(lines.size(), 1u + 251u);  // header + t = 0, 1 ms, ..., 250 ms
@@ -510,7 +510,7 @@ TEST(Simulator, CsvLogAfterDivergenceKeepsRowsUpToIt) {
     r = sim.run(log);
     EXPECT_EQ(read_lines(path).size(), static_cast<std::size_t>(r.steps) + 2u);  // before closing
   }
-  ASSERT_EQ(r.status, SimulationStatus::Diverged) << r.message;
+  ASSERT_EQ(r.status, RunStatus::Diverged) << r.message;
   const std::vector<std::string> lines = read_lines(path);
   ASSERT_EQ(lines.size(), static_cast<std::size_t>(r.steps) + 2u);  // header + states 0..k
   char buf[64];
@@ -561,7 +561,7 @@ TEST(Simulator, StepDoesNotAllocate) {
         sim.reset(q0, u0);
         sim.step();
         const test::NoAllocGuard guard;
-        for (int i = 0; i < 5; ++i) EXPECT_EQ(sim.step(), SimulationStatus::Running);
+        for (int i = 0; i < 5; ++i) EXPECT_EQ(sim.step(), RunStatus::Running);
       }
     }
   }

@@ -61,8 +61,8 @@ std::vector<double> energy_trace(const Model& model, const SimulationOptions& o,
   E.reserve(n + 1);
   E.push_back(sim.energy());
   for (long k = 0; k < n; ++k) {
-    EXPECT_EQ(sim.step(), SimulationStatus::Running) << sim.result().message;
-    if (sim.result().status != SimulationStatus::Running) break;
+    EXPECT_EQ(sim.step(), RunStatus::Running) << sim.result().message;
+    if (sim.result().status != RunStatus::Running) break;
     E.push_back(sim.energy());
   }
   return E;
@@ -225,7 +225,7 @@ std::pair<Eigen::VectorXd, Eigen::VectorXd> final_state(const Model& model, Inte
   Simulator sim(model, ctrl, {}, passive_options(type, dt, T));
   sim.reset(q0, u0);
   const SimulationResult r = sim.run();
-  EXPECT_EQ(r.status, SimulationStatus::Completed) << r.message;
+  EXPECT_EQ(r.status, RunStatus::Completed) << r.message;
   return {sim.q(), sim.u()};
 }
 
@@ -271,7 +271,7 @@ TEST(Variational, ReducesToSemiImplicitEulerWhenTheMassMatrixIsConstant) {
     o.effort_limits = false;
     Simulator sim(model, ctrl, {}, o);
     sim.reset(Eigen::Vector3d(0.1, -0.2, 0.3), Eigen::Vector3d(1.0, 0.5, -2.0));
-    ASSERT_EQ(sim.run().status, SimulationStatus::Completed);
+    ASSERT_EQ(sim.run().status, RunStatus::Completed);
     q[k] = sim.q();
     u[k] = sim.u();
     ++k;
@@ -320,7 +320,7 @@ TEST(Variational, StiffDampingIsStableWhereSemiImplicitEulerDiverges) {
     sim.reset(Eigen::VectorXd::Zero(1), Eigen::VectorXd::Constant(1, 1.0));
     const SimulationResult r = sim.run();
     if (type == IntegratorType::Variational) {
-      ASSERT_EQ(r.status, SimulationStatus::Completed) << r.message;
+      ASSERT_EQ(r.status, RunStatus::Completed) << r.message;
       EXPECT_LT(std::abs(sim.u()[0]), 1e-10);
       EXPECT_LT(r.energy_max_gain, 1e-12);
     } else {
@@ -355,7 +355,7 @@ TEST(Variational, SimulatorStepDoesNotAllocate) {
       const test::NoAllocGuard guard;
       for (int k = 0; k < 5; ++k) sim.step();
     }
-    EXPECT_EQ(sim.result().status, SimulationStatus::Running) << sim.result().message;
+    EXPECT_EQ(sim.result().status, RunStatus::Running) << sim.result().message;
   }
 }
 

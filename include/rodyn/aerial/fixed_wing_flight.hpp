@@ -32,17 +32,21 @@ enum class FixedWingControlMode {
   OpenLoop    ///< the trim controls held (the trim check: ẋ stays ẋ*)
 };
 
-struct FixedWingFlightOptions {
-  double dt = 0.005;         ///< s (> 0)
-  double duration = 30.0;    ///< s (≥ 0)
-  int log_every = 1;
-  double settle_time = 0.0;  ///< tracking statistics over t ≥ settle_time
+/// dt (default 0.005 s), duration (default 30 s), log_every, settle_time: RunOptions.
+struct FixedWingFlightOptions : RunOptions {
+  FixedWingFlightOptions() {
+    dt = 0.005;
+    duration = 30.0;
+  }
   double min_altitude = 0.0; ///< m: below it the run stops (ground impact)
   FixedWingWind wind;
 };
 
-/// The flight. Construction validates and designs the autopilot; step() does no heap allocation.
-class FixedWingFlight {
+/// The flight, a SteppedSystem of the run loop (sim/run.hpp). Construction validates and
+/// designs the autopilot; step() does no heap allocation. Declared diagnostics (tracking
+/// errors): altitude_error = h_c − h (m), airspeed_error = V_a,c − V_a (m/s),
+/// course_error = wrap(χ_c − χ) (rad).
+class FixedWingFlight final : public SteppedSystem {
  public:
   /// Starts at the trim state at altitude h0 heading ψ0 (rad); the initial command is
   /// (V_a*, h0, ψ0) and `steps` change it over time (sorted by t).
@@ -53,19 +57,22 @@ class FixedWingFlight {
                   std::vector<AutopilotStep> steps = {}, AutopilotGains gains = {},
                   FixedWingFlightOptions options = {});
 
-  /// One step of dt. Returns Running or the stop status.
-  SimulationStatus step();
+  /// One step of dt (SteppedSystem::step). Returns Running or the stop status.
+  using SteppedSystem::step;
 
-  /// Runs to the duration, streaming rows (initial, every log_every steps, final/offending).
+  /// Runs to the duration through run_logged (sim/run.hpp), streaming rows (initial, every
+  /// log_every steps, final/offending). Figures: trim_alpha_deg, trim_delta_e_deg,
+  /// trim_delta_t, final_altitude_m and, open loop, max_trim_derivative_deviation.
   FlightResult run(Logger& log, const std::function<void(double, double)>& progress = {});
 
   /// t; r:x|y|z (world, z up); h; V_a; alpha; beta; rpy:roll|pitch|yaw (NED Euler angles);
   /// chi (course); w:p|q|r (body FRD); cmd:V_a|h|chi; ctrl:delta_e|delta_a|delta_r|delta_t;
   /// error:altitude|airspeed|course; prop:Omega|thrust; xdot_dev (max |ẋ − ẋ*| of the trim
   /// derivative over u, v, w, φ̇, θ̇, ψ̇, p, q, r, ḣ).
-  std::vector<std::string> columns() const;
+  std::vector<std::string> columns() override;
 
-  double t() const { return t_; }
+  double t() const override { return t_; }
+  long steps() const override { return steps_; }
   const FixedWingState& state() const { return x_; }
   const FixedWingControls& controls() const { return u_; }
   const AutopilotCommand& command() const { return cmd_; }
@@ -76,12 +83,20 @@ class FixedWingFlight {
   /// max over the run of the trim-derivative deviation (see columns()).
   double max_trim_deviation() const { return max_dev_; }
 
+  // ---- SteppedSystem ---------------------------------------------------------------------
+  const RunOptions& run_options() const override { return options_; }
+  RunStatus prepare() override;  ///< the commands due at t and the autopilot, once per state
+  RunStatus advance() override;  ///< RK4 over dt, then the checks (finite, above ground)
+  bool saturated() const override;  ///< a control surface or the throttle at its limit
+  void fill_row(double* row) override;
+  std::vector<DiagnosticSpec> diagnostic_specs() override;
+  void diagnostic_values(Eigen::VectorXd& values) override;
+  RunResult& run_result() override { return result_; }
+
  private:
   void update_command();
-  void control();
   double trim_deviation() const;
-  void fill_row(double* row) const;
-  SimulationStatus fail(SimulationStatus s, const std::string& msg);
+  RunStatus fail(RunStatus s, const std::string& msg);
 
   FixedWing ac_;
   FixedWingTrim trim_;
@@ -95,7 +110,7 @@ class FixedWingFlight {
   double t_ = 0.0;
   long steps_ = 0;
   std::size_t next_step_ = 0;
-  ErrorAccumulator e_h_, e_V_, e_chi_;
+  bool prepared_ = false;
   double max_dev_ = 0.0;
   FlightResult result_;
 };

@@ -11,17 +11,16 @@
 #include "rodyn/model/data.hpp"
 #include "rodyn/model/model.hpp"
 #include "rodyn/contact/environment.hpp"
-#include "rodyn/sim/diagnostic_statistics.hpp"
 #include "rodyn/sim/integrator.hpp"
 #include "rodyn/sim/logger.hpp"
 #include "rodyn/sim/plant.hpp"
+#include "rodyn/sim/run.hpp"
 
 namespace rodyn {
 
 /// Settings of a simulation. NaN in an "auto" field selects the documented default.
-struct SimulationOptions {
-  double dt = 1e-3;        ///< fixed step h, s (> 0)
-  double duration = 1.0;   ///< simulated time, s (≥ 0); the run takes ⌈duration/dt⌉ steps
+/// The run settings (dt, duration, log_every, settle_time) are RunOptions' (sim/run.hpp).
+struct SimulationOptions : RunOptions {
   IntegratorType integrator = IntegratorType::SemiImplicitEuler;
   bool gravity = true;     ///< false: model.gravity is replaced by 0
   /// Viscous joint damping τ_d = −d ∘ u with d = model.damping (URDF <dynamics damping>).
@@ -47,43 +46,18 @@ struct SimulationOptions {
   /// moving mass, g = ‖I_g‖ and L = 1 m + Σ‖joint offsets‖. Passive elements only remove energy.
   bool energy_check = true;
   double energy_gain_limit = std::numeric_limits<double>::quiet_NaN();
-  int log_every = 1;  ///< log a row every n steps (the first and last state always)
-  /// Start of the "settled" tracking statistics (TrackingStatistic::settled_*), s: the
-  /// tracking after the transient.
-  double settle_time = 0.0;
 };
 
-enum class SimulationStatus {
-  Running,          ///< step() succeeded; more steps may follow
-  Completed,        ///< run() reached the duration
-  Diverged,         ///< non-finite state, runaway energy or a singular implicit system
-  ControllerError,  ///< the controller returned τ of the wrong size or non-finite
-  Failed            ///< a rodyn::Error inside the dynamics (message included)
-};
-/// "running", "completed", "diverged", "controller_error", "failed".
-const char* to_string(SimulationStatus status);
-
-/// Outcome of step()/run(). A stop is never silent: `message` names the time, the variable
-/// and the cause ("t = 0.512 s (step 512): u[1] (joint2) is not finite after ...").
-struct SimulationResult {
-  SimulationStatus status = SimulationStatus::Running;
-  double t_end = 0.0;        ///< time of the last valid (or offending) state, s
-  long steps = 0;            ///< steps taken
-  std::string message;
-  double wall_time_s = 0.0;  ///< run(): wall-clock time
-  double max_abs_tau = 0.0;  ///< max_j,t |τ_j| applied
-  double saturation_time = 0.0;  ///< simulated time with at least one saturated actuator, s
-  long saturated_steps = 0;
+/// Outcome of a robot run: the run's (status, time, statistics: sim/run.hpp) and the
+/// robot's actuation and energy audit.
+struct SimulationResult : RunResult {
+  double max_abs_tau = 0.0;      ///< max_j,t |τ_j| applied
   double energy_initial = 0.0;   ///< E₀ = T + U_g + U_springs at the start, J
   double energy_final = 0.0;     ///< E at t_end, J
   double energy_max_gain = 0.0;  ///< max_t (E − E₀ − W_act), J (≤ 0 for a dissipative run)
   double energy_max_drift = 0.0; ///< max_t |E − E₀ − W_act|, J
   double work_actuation = 0.0;   ///< W_act = ∫ uᵀ τ dt (trapezoidal), J
   bool passive = true;           ///< τ ≡ 0 and no damping/friction active (energy conserved)
-  std::vector<TrackingStatistic> tracking;  ///< one per TrackingError diagnostic
-  std::vector<FlagStatistic> flags;         ///< one per Flag diagnostic
-  /// simulated time / wall time (0 when wall_time_s = 0).
-  double real_time_factor() const { return wall_time_s > 0.0 ? t_end / wall_time_s : 0.0; }
 };
 
 /// The simulator. Construction copies the model (gravity per options), resolves the contact
@@ -97,7 +71,7 @@ struct SimulationResult {
 /// The forces and energies are the plant's (plant.hpp: joint passive forces, penalty contacts
 /// of contact/); the Simulator keeps time, state, control and statistics.
 /// Ref: [RD: dynamics, control]; integrators in integrator.hpp; contacts in contact/.
-class Simulator {
+class Simulator final : public SteppedSystem {
  public:
   /// @throws DomainError (dt ≤ 0, duration < 0, negative stiffness ...), NameError (unknown
   ///         contact frame/body or sensor frame), SizeError
@@ -110,36 +84,34 @@ class Simulator {
   void reset(const Eigen::Ref<const Eigen::VectorXd>& q0, const Eigen::Ref<const Eigen::VectorXd>& u0,
              double t0 = 0.0);
 
-  /// One step of dt. No heap allocation (after construction, for an allocation-free
-  /// controller). Returns Running, or the stop status (see result()).
-  SimulationStatus step();
+  /// One step of dt (SteppedSystem::step: prepare() then advance()). No heap allocation
+  /// (after construction, for an allocation-free controller). Returns Running, or the stop
+  /// status (see result()).
+  using SteppedSystem::step;
 
-  /// Runs from the current state until the duration is reached or a step fails; streams a
-  /// row to `log` for state k = 0, every options.log_every steps and the final state: row k
-  /// holds t_k, q_k, u_k, the τ applied from t_k (the controller is evaluated at the final
-  /// state too, for its row), the contact forces at state k and the diagnostics. After a
-  /// failed step the offending state is logged last (with the previous τ), so the cause is
-  /// visible; then log.end() (also when an exception escapes).
+  /// Runs from the current state until the duration is reached or a step fails, through the
+  /// run loop (run_logged, sim/run.hpp): row k holds t_k, q_k, u_k, the τ applied from t_k
+  /// (the controller is evaluated at the final state too, for its row), the contact forces at
+  /// state k and the diagnostics; after a failed step the offending state is logged last
+  /// (with the previous τ), so the cause is visible.
   /// Allocation: the set-up before log.begin() (columns, diagnostic names) and the summary
   /// after log.end() allocate; the loop between them allocates nothing when the controller's
-  /// compute() and diagnostic_values() and the logger's row() do not (diagnostics are read as
-  /// values only, Controller::diagnostic_values; tests/sim/simulator_alloc_test.cpp).
-  /// The statistics of the result follow the diagnostics' kinds: TrackingError → tracking
-  /// (RMS, max, and both over t ≥ settle_time), Flag → flags (time active); they are taken at
-  /// every step where the controller is evaluated.
-  /// `progress(t, duration)` is called every 64 steps when set.
+  /// compute() and diagnostic_values() and the logger's row() do not
+  /// (tests/sim/simulator_alloc_test.cpp). Tracking and flag statistics follow the
+  /// controller's declared diagnostics (Controller::diagnostic_specs).
   SimulationResult run(Logger& log, const std::function<void(double, double)>& progress = {});
   SimulationResult run();  ///< without a log
 
   // ---- state and last step ----------------------------------------------------------------
-  double t() const { return t_; }
-  long steps() const { return steps_; }
+  double t() const override { return t_; }
+  long steps() const override { return steps_; }
   const Eigen::VectorXd& q() const { return q_; }
   const Eigen::VectorXd& u() const { return u_; }
   const Eigen::VectorXd& tau() const { return plant_.tau(); }     ///< applied τ (nv)
   const Eigen::VectorXd& tau_command() const { return tau_cmd_; } ///< controller's τ (nv)
   const Eigen::VectorXd& tau_passive() const { return plant_.tau_passive(); }  ///< τ_p at (q, u)
   bool saturated(int k) const { return saturated_[k] != 0; }       ///< actuator k clipped
+  bool saturated() const override { return any_saturated_; }       ///< any actuator clipped
   const std::vector<ContactForce>& contacts() const { return plant_.contacts(); }  ///< at (q, u)
   /// [Σ I_F; Σ (I_r_IP − I_r_IS) × I_F] at (q, u), world axes (see Environment::sensor_frame).
   const Vector6& contact_wrench() const { return I_F_contact_; }
@@ -159,13 +131,22 @@ class Simulator {
   /// pen:PAIR, energy, work, then ctrl:NAME for each controller diagnostic.
   std::vector<std::string> log_columns();
 
+  // ---- SteppedSystem (the run loop's view) --------------------------------------------------
+  const RunOptions& run_options() const override { return options_; }
+  /// τ_cmd = controller(t, q, u, I_F_contact), τ = clip(τ_cmd), once per state.
+  RunStatus prepare() override;
+  /// (q, u) ← Φ_h(q, u) with the prepared τ; then the finite-state and energy checks.
+  RunStatus advance() override;
+  std::vector<std::string> columns() override { return log_columns(); }
+  void fill_row(double* row) override;
+  std::vector<DiagnosticSpec> diagnostic_specs() override;
+  void diagnostic_values(Eigen::VectorXd& values) override { controller_.diagnostic_values(values); }
+  RunResult& run_result() override { return result_; }
+
  private:
-  void prepare_controls();
-  SimulationStatus compute_controls();
-  SimulationStatus integrate_and_check();
+  RunStatus compute_controls();
   /// Stops the run: status, and the message "t = T s (step N): CAUSE".
-  SimulationStatus fail(SimulationStatus status, const std::string& cause);
-  void fill_row(double* row);
+  RunStatus fail(RunStatus status, const std::string& cause);
   std::string coordinate_label(bool velocity, int index) const;
 
   SimulationOptions options_;
@@ -175,7 +156,7 @@ class Simulator {
 
   double t_ = 0.0;
   long steps_ = 0;
-  long total_steps_ = 0;
+  bool prepared_ = false;  // τ is the controller's at the current state
   Eigen::VectorXd q_, u_, tau_cmd_, tau_;
   std::vector<char> saturated_;
   bool any_saturated_ = false;
@@ -185,9 +166,8 @@ class Simulator {
   Eigen::VectorXd u_prev_;
   double E0_ = 0.0, W_act_ = 0.0, energy_limit_ = 0.0;
   SimulationResult result_;
-  std::vector<DiagnosticSpec> diag_specs_;  // controller diagnostics (log_columns, set-up)
-  Eigen::VectorXd diag_values_;             // their values at the last logged row
-  DiagnosticStatistics stats_;              // by kind, sampled at every controller evaluation
+  std::vector<DiagnosticSpec> diag_specs_;  // controller diagnostics (log_columns)
+  Eigen::VectorXd diag_values_;             // their values, for the log rows
 };
 
 }  // namespace rodyn

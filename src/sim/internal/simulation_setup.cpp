@@ -11,32 +11,13 @@
 
 namespace rodyn {
 
-const char* to_string(SimulationStatus status) {
-  switch (status) {
-    case SimulationStatus::Running: return "running";
-    case SimulationStatus::Completed: return "completed";
-    case SimulationStatus::Diverged: return "diverged";
-    case SimulationStatus::ControllerError: return "controller_error";
-    case SimulationStatus::Failed: return "failed";
-  }
-  return "?";
-}
-
 namespace internal {
 
 const SimulationOptions& validated(const SimulationOptions& o, const Model& model) {
-  if (!(o.dt > 0.0) || !std::isfinite(o.dt))
-    throw DomainError("SimulationOptions.dt: expected a finite step > 0, got " + format_number(o.dt));
-  if (!(o.duration >= 0.0) || !std::isfinite(o.duration))
-    throw DomainError("SimulationOptions.duration: expected a finite value >= 0, got " +
-                      format_number(o.duration));
+  check_run_options(o, "SimulationOptions");
   if (!(o.friction_velocity > 0.0))
     throw DomainError("SimulationOptions.friction_velocity: expected > 0, got " +
                       format_number(o.friction_velocity));
-  if (o.log_every < 1)
-    throw DomainError("SimulationOptions.log_every: expected >= 1, got " +
-                      std::to_string(o.log_every));
-  check_nonnegative("SimulationOptions.settle_time", o.settle_time);
   if (!std::isnan(o.limit_stiffness)) check_nonnegative("SimulationOptions.limit_stiffness", o.limit_stiffness);
   if (!std::isnan(o.limit_damping)) check_nonnegative("SimulationOptions.limit_damping", o.limit_damping);
   if (o.integrator == IntegratorType::Variational && model.floating_base)
