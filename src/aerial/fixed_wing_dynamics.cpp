@@ -16,6 +16,7 @@
 #include "aerial/internal/fixed_wing_aero.hpp"
 #include "aerial/internal/fixed_wing_dynamics.hpp"
 #include "rodyn/core/error.hpp"
+#include "rodyn/math/runge_kutta.hpp"
 
 namespace rodyn {
 namespace {
@@ -194,27 +195,28 @@ void fixed_wing_rk4_step(const FixedWing& ac, FixedWingState& x,
                          const FixedWingControls& controls, double dt,
                          const FixedWingWind& wind) {
   check_step(dt, controls);
-  FixedWingState x0 = x;
-  x0.xi_NB = normalize_checked(x.xi_NB, 1e-6, "fixed_wing_rk4_step: xi_NB");
-  auto add = [&](const FixedWingStateDot& k, double h) {
-    FixedWingState s;
-    s.N_p = x0.N_p + h * k.dp;
-    s.B_v = x0.B_v + h * k.dv;
-    s.xi_NB = Quaternion(Vector4(x0.xi_NB.wxyz() + h * k.dxi));
-    s.B_omega = x0.B_omega + h * k.domega;
-    return s;
-  };
+  // the extended ODE in z = (N_p, B_v, ξ, B_ω) ∈ R¹³ (ξ unnormalized in the stages)
+  using Vector13 = Eigen::Matrix<double, 13, 1>;
+  const Quaternion xi0 = normalize_checked(x.xi_NB, 1e-6, "fixed_wing_rk4_step: xi_NB");
   const Vector4 u = controls.vector();
-  const FixedWingStateDot k1 = quaternion_rhs(ac, x0, u, wind);
-  const FixedWingStateDot k2 = quaternion_rhs(ac, add(k1, 0.5 * dt), u, wind);
-  const FixedWingStateDot k3 = quaternion_rhs(ac, add(k2, 0.5 * dt), u, wind);
-  const FixedWingStateDot k4 = quaternion_rhs(ac, add(k3, dt), u, wind);
-  const double c = dt / 6.0;
-  x.N_p = x0.N_p + c * (k1.dp + 2.0 * k2.dp + 2.0 * k3.dp + k4.dp);
-  x.B_v = x0.B_v + c * (k1.dv + 2.0 * k2.dv + 2.0 * k3.dv + k4.dv);
-  x.B_omega = x0.B_omega + c * (k1.domega + 2.0 * k2.domega + 2.0 * k3.domega + k4.domega);
-  const Vector4 xi = x0.xi_NB.wxyz() + c * (k1.dxi + 2.0 * k2.dxi + 2.0 * k3.dxi + k4.dxi);
-  x.xi_NB = Quaternion(Vector4(xi / xi.norm()));
+  auto f = [&](const Vector13& z) {
+    FixedWingState s;
+    s.N_p = z.segment<3>(0);
+    s.B_v = z.segment<3>(3);
+    s.xi_NB = Quaternion(Vector4(z.segment<4>(6)));
+    s.B_omega = z.segment<3>(10);
+    const FixedWingStateDot d = quaternion_rhs(ac, s, u, wind);
+    Vector13 dz;
+    dz << d.dp, d.dv, d.dxi, d.domega;
+    return dz;
+  };
+  Vector13 z0;
+  z0 << x.N_p, x.B_v, xi0.wxyz(), x.B_omega;
+  const Vector13 z = rk4_step(f, z0, dt);
+  x.N_p = z.segment<3>(0);
+  x.B_v = z.segment<3>(3);
+  x.xi_NB = Quaternion(Vector4(z.segment<4>(6) / z.segment<4>(6).norm()));
+  x.B_omega = z.segment<3>(10);
 }
 
 void fixed_wing_rk4_step(const FixedWing& ac, FixedWingEulerState& x,
@@ -222,13 +224,12 @@ void fixed_wing_rk4_step(const FixedWing& ac, FixedWingEulerState& x,
                          const FixedWingWind& wind) {
   check_step(dt, controls);
   const Vector4 u = controls.vector();
-  const Vector12 x0 = x.vector();
-  Vector12 k1, k2, k3, k4;
-  internal::euler_rhs_t<double>(ac, x0, u, wind, k1);
-  internal::euler_rhs_t<double>(ac, Vector12(x0 + 0.5 * dt * k1), u, wind, k2);
-  internal::euler_rhs_t<double>(ac, Vector12(x0 + 0.5 * dt * k2), u, wind, k3);
-  internal::euler_rhs_t<double>(ac, Vector12(x0 + dt * k3), u, wind, k4);
-  x = FixedWingEulerState::from_vector(x0 + dt / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4));
+  auto f = [&](const Vector12& z) {
+    Vector12 dz;
+    internal::euler_rhs_t<double>(ac, z, u, wind, dz);
+    return dz;
+  };
+  x = FixedWingEulerState::from_vector(rk4_step(f, x.vector(), dt));
 }
 
 FixedWingEulerState to_euler_state(const FixedWingState& x) {

@@ -6,6 +6,7 @@
 #include "rodyn/aerial/allocation.hpp"
 #include "rodyn/core/error.hpp"
 #include "rodyn/math/rotation_rates.hpp"
+#include "rodyn/math/runge_kutta.hpp"
 
 namespace rodyn {
 namespace {
@@ -52,38 +53,38 @@ void multirotor_rk4_step(const Multirotor& veh, MultirotorState& x,
                          const MultirotorDisturbance& dist) {
   if (!std::isfinite(dt) || dt <= 0.0)
     throw DomainError("multirotor_rk4_step: dt must be positive and finite");
+  check_rotors(veh, x.omega, "state omega");
+  // RK4 in local coordinates z = (r, v, θ, ω_B, Ω) with ξ = ξ₀ ⊗ exp(θ), θ̇ = E⁻¹(θ) ω_B
+  // (body rotation vector), a vector-space ODE; θ = 0 at the start of the step.
+  using Local = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 12 + kMaxRotors, 1>;
   const MultirotorState x0 = x;
-  // Stage evaluation at local coordinates theta (ξ = ξ₀ ⊗ exp(θ)).
-  auto stage = [&](const Vector3& theta, const MultirotorStateDot* prev, double h,
-                   Vector3& dtheta) {
-    MultirotorState s = x0;
-    if (prev) {
-      s.r = x0.r + h * prev->dr;
-      s.v = x0.v + h * prev->dv;
-      s.w = x0.w + h * prev->dw;
-      s.omega = x0.omega + h * prev->domega;
-    }
+  const int n = veh.n;
+  MultirotorState s = x0;
+  auto f = [&](const Local& z) {
+    s.r = z.segment<3>(0);
+    s.v = z.segment<3>(3);
+    const Vector3 theta = z.segment<3>(6);
+    s.w = z.segment<3>(9);
+    s.omega = z.tail(n);
     s.xi = quat_integrate(x0.xi, theta, 1.0, ReferenceFrame::Body);
-    MultirotorStateDot k = multirotor_dynamics(veh, s, omega_cmd, dist);
-    dtheta = E_R_rotation_vector_inverse(theta, ReferenceFrame::Body) * k.w;
-    return k;
+    const MultirotorStateDot k = multirotor_dynamics(veh, s, omega_cmd, dist);
+    Local dz(12 + n);
+    dz << k.dr, k.dv, E_R_rotation_vector_inverse(theta, ReferenceFrame::Body) * k.w, k.dw,
+        k.domega;
+    return dz;
   };
-  Vector3 t1, t2, t3, t4;
-  const MultirotorStateDot k1 = stage(Vector3::Zero(), nullptr, 0.0, t1);
-  const MultirotorStateDot k2 = stage(0.5 * dt * t1, &k1, 0.5 * dt, t2);
-  const MultirotorStateDot k3 = stage(0.5 * dt * t2, &k2, 0.5 * dt, t3);
-  const MultirotorStateDot k4 = stage(dt * t3, &k3, dt, t4);
-  const double c = dt / 6.0;
-  x.r = x0.r + c * (k1.dr + 2.0 * k2.dr + 2.0 * k3.dr + k4.dr);
-  x.v = x0.v + c * (k1.dv + 2.0 * k2.dv + 2.0 * k3.dv + k4.dv);
-  x.w = x0.w + c * (k1.dw + 2.0 * k2.dw + 2.0 * k3.dw + k4.dw);
-  x.omega = x0.omega + c * (k1.domega + 2.0 * k2.domega + 2.0 * k3.domega + k4.domega);
+  Local z0(12 + n);
+  z0 << x0.r, x0.v, Vector3::Zero(), x0.w, x0.omega;
+  const Local z = rk4_step(f, z0, dt);
+  x.r = z.segment<3>(0);
+  x.v = z.segment<3>(3);
+  x.w = z.segment<3>(9);
+  x.omega = z.tail(n);
   if (veh.motor_time_constant > 0.0)
     x.omega = x.omega.cwiseMax(veh.omega_min).cwiseMin(veh.omega_max);
   else
     x.omega = omega_cmd.cwiseMax(veh.omega_min).cwiseMin(veh.omega_max);
-  const Vector3 theta = c * (t1 + 2.0 * t2 + 2.0 * t3 + t4);
-  x.xi = quat_integrate(x0.xi, theta, 1.0, ReferenceFrame::Body).normalized();
+  x.xi = quat_integrate(x0.xi, Vector3(z.segment<3>(6)), 1.0, ReferenceFrame::Body).normalized();
 }
 
 }  // namespace rodyn
