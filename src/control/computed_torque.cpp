@@ -23,9 +23,10 @@ ComputedTorqueGains ComputedTorqueGains::from_frequency(int nv, double omega_n, 
   return g;
 }
 
-ComputedTorqueController::ComputedTorqueController(const Model& control_model,
+ComputedTorqueController::ComputedTorqueController(SharedModel control_model,
                                                    const ComputedTorqueGains& gains)
-    : model_(control_model), data_(model_), gains_(gains) {
+    : shared_model_(std::move(control_model)),
+      model_(checked_model(shared_model_, "ComputedTorqueController")), data_(model_), gains_(gains) {
   internal::require_fixed_base(model_, "ComputedTorqueController");
   internal::check_gain("K_p", gains_.K_p, model_.nv);
   internal::check_gain("K_d", gains_.K_d, model_.nv);

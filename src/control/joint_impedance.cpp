@@ -33,9 +33,10 @@ void validate(const Model& model, JointImpedanceGains& g, const char* who) {
 }
 }  // namespace
 
-JointImpedanceController::JointImpedanceController(const Model& model,
+JointImpedanceController::JointImpedanceController(SharedModel model,
                                                    const JointImpedanceGains& gains)
-    : model_(model), gains_(gains) {
+    : shared_model_(std::move(model)),
+      model_(checked_model(shared_model_, "JointImpedanceController")), gains_(gains) {
   validate(model_, gains_, "JointImpedanceController");
   integral_ = (gains_.K_i.array() > 0.0).any();
   reference_.set_point(neutral(model_));
@@ -89,9 +90,10 @@ void JointImpedanceController::diagnostic_values(Eigen::Ref<Eigen::VectorXd> out
   out[1] = int_e_.norm();
 }
 
-PdGravityController::PdGravityController(const Model& gravity_model,
+PdGravityController::PdGravityController(SharedModel gravity_model,
                                          const JointImpedanceGains& gains)
-    : model_(gravity_model), data_(model_), gains_(gains) {
+    : shared_model_(std::move(gravity_model)),
+      model_(checked_model(shared_model_, "PdGravityController")), data_(model_), gains_(gains) {
   validate(model_, gains_, "PdGravityController");
   reference_.set_point(neutral(model_));
   ref_ = JointSample(model_.nv);

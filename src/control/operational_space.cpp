@@ -88,12 +88,13 @@ void posture_torque(const Model& model, Data& data, const PostureTask& p, const 
 
 }  // namespace
 
-OperationalSpaceController::OperationalSpaceController(const Model& control_model,
+OperationalSpaceController::OperationalSpaceController(SharedModel control_model,
                                                        const std::string& frame,
                                                        const TaskGains& gains,
                                                        const PostureTask& posture,
                                                        const OperationalSpaceSettings& settings)
-    : model_(control_model),
+    : shared_model_(std::move(control_model)),
+      model_(checked_model(shared_model_, "OperationalSpaceController")),
       data_(model_),
       frame_(model_.frame_id(frame)),
       gains_(gains),
@@ -151,11 +152,11 @@ void OperationalSpaceController::diagnostic_values(Eigen::Ref<Eigen::VectorXd> o
   out[3] = posture_error_;
 }
 
-HybridForceMotionController::HybridForceMotionController(
-    const Model& control_model, const std::string& frame, const Matrix3& C_IC,
+HybridForceMotionController::HybridForceMotionController(SharedModel control_model, const std::string& frame, const Matrix3& C_IC,
     const Vector3& sigma_p, const Vector3& sigma_r, const Vector6& C_F_d, const HybridGains& gains,
     const PostureTask& posture, const OperationalSpaceSettings& settings)
-    : model_(control_model),
+    : shared_model_(std::move(control_model)),
+      model_(checked_model(shared_model_, "HybridForceMotionController")),
       data_(model_),
       frame_(model_.frame_id(frame)),
       C_IC_(C_IC),

@@ -75,12 +75,13 @@ int count_active(const Eigen::VectorXd& tau, const Eigen::VectorXd& tau_max) {
 
 }  // namespace
 
-QpInverseDynamicsController::QpInverseDynamicsController(const Model& control_model,
+QpInverseDynamicsController::QpInverseDynamicsController(SharedModel control_model,
                                                          const std::string& frame,
                                                          const TaskGains& gains,
                                                          const PostureTask& posture,
                                                          const QpInverseDynamicsSettings& settings)
-    : model_(control_model),
+    : shared_model_(std::move(control_model)),
+      model_(checked_model(shared_model_, "QpInverseDynamicsController")),
       data_(model_),
       frame_(model_.frame_id(frame)),
       gains_(gains),
@@ -196,10 +197,10 @@ void QpInverseDynamicsController::diagnostic_values(Eigen::Ref<Eigen::VectorXd> 
   out[5] = error_.tail<3>().norm();
 }
 
-HierarchicalInverseDynamicsController::HierarchicalInverseDynamicsController(
-    const Model& control_model, const std::string& frame, const TaskGains& gains,
+HierarchicalInverseDynamicsController::HierarchicalInverseDynamicsController(SharedModel control_model, const std::string& frame, const TaskGains& gains,
     const PostureTask& posture, const QpInverseDynamicsSettings& settings)
-    : model_(control_model),
+    : shared_model_(std::move(control_model)),
+      model_(checked_model(shared_model_, "HierarchicalInverseDynamicsController")),
       data_(model_),
       frame_(model_.frame_id(frame)),
       gains_(gains),

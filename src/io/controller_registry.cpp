@@ -59,7 +59,7 @@ std::vector<std::pair<std::string, std::string>> controller_types() {
   return out;
 }
 
-std::unique_ptr<Controller> make_controller(const std::string& name, const Model& model,
+std::unique_ptr<Controller> make_controller(const std::string& name, const SharedModel& model,
                                             const ConfigNode& controller,
                                             const ConfigNode& reference) {
   ensure_builtins();

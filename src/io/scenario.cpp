@@ -112,6 +112,7 @@ Scenario parse_scenario(const std::string& text, const std::string& source,
 Scenario parse_scenario(const ConfigNode& root, const std::string& source,
                         const std::string& base_dir) {
   Scenario sc;
+  Model model;  // shared (sc.model) once the file has set gravity and armature
   sc.source = source;
   sc.root = root;
   const ConfigNode& r = sc.root;
@@ -128,7 +129,7 @@ Scenario parse_scenario(const ConfigNode& root, const std::string& source,
   else if (base == "floating") sc.base = RootJoint::FreeFlyer;
   else r.at("base").fail("expected 'fixed' or 'floating', got '" + base + "'");
   try {
-    sc.model = load_urdf(sc.model_path, sc.base);
+    model = load_urdf(sc.model_path, sc.base);
   } catch (const Error& e) {
     m.fail("cannot load '" + m.as_string() + "' (resolved to '" + sc.model_path + "'): " + e.what());
   }
@@ -146,7 +147,7 @@ Scenario parse_scenario(const ConfigNode& root, const std::string& source,
     } catch (const NameError& e) {
       r.at("integrator").fail(e.what());
     }
-    if (o.integrator == IntegratorType::Variational && sc.model.floating_base)
+    if (o.integrator == IntegratorType::Variational && model.floating_base)
       r.at("integrator").fail("'variational' is implemented for fixed-base models only (base: "
                               "floating) — use rk4, semi_implicit_euler or implicit_euler");
   }
@@ -156,10 +157,9 @@ Scenario parse_scenario(const ConfigNode& root, const std::string& source,
                   "energy_check", "energy_gain_limit", "log_every", "armature"});
   if (opt.has("gravity")) {
     const ConfigNode& g = opt.at("gravity");
-    if (g.is_sequence()) sc.model.gravity = g.as_vector3();
-    else o.gravity = g.as_bool();
+    if (g.is_sequence()) model.gravity = g.as_vector3();
+    else if (!g.as_bool()) model.gravity.setZero();  // the model's gravity is the run's
   }
-  if (!o.gravity) sc.model.gravity.setZero();
   o.joint_damping = opt.get("joint_damping", o.joint_damping);
   o.joint_friction = opt.get("joint_friction", o.joint_friction);
   o.friction_velocity = positive(opt["friction_velocity"], o.friction_velocity);
@@ -176,12 +176,12 @@ Scenario parse_scenario(const ConfigNode& root, const std::string& source,
     const ConfigNode& a = opt.at("armature");
     try {
       if (a.is_map()) {
-        for (const std::string& joint : a.keys()) set_armature(sc.model, joint, a.at(joint).as_double());
+        for (const std::string& joint : a.keys()) set_armature(model, joint, a.at(joint).as_double());
       } else {
         const double value = a.as_double();
-        for (int i = 1; i < sc.model.nbodies; ++i)
-          if (sc.model.joint_type[i] != JointType::FreeFlyer)
-            set_armature(sc.model, sc.model.joint_name[i], value);
+        for (int i = 1; i < model.nbodies; ++i)
+          if (model.joint_type[i] != JointType::FreeFlyer)
+            set_armature(model, model.joint_name[i], value);
       }
     } catch (const Error& e) {
       a.fail(e.what());
@@ -191,11 +191,11 @@ Scenario parse_scenario(const ConfigNode& root, const std::string& source,
   // initial state
   const ConfigNode init = r["initial"];
   init.check_keys({"q", "u"});
-  sc.q0 = state_vector(init["q"], neutral(sc.model), sc.model.configuration_names(), "nq");
-  sc.u0 = state_vector(init["u"], Eigen::VectorXd::Zero(sc.model.nv), sc.model.velocity_names(),
+  sc.q0 = state_vector(init["q"], neutral(model), model.configuration_names(), "nq");
+  sc.u0 = state_vector(init["u"], Eigen::VectorXd::Zero(model.nv), model.velocity_names(),
                        "nv");
   try {
-    check_configuration(sc.model, sc.q0, "q");
+    check_configuration(model, sc.q0, "q");
   } catch (const Error& e) {
     init["q"].fail(e.what());
   }
@@ -236,8 +236,8 @@ Scenario parse_scenario(const ConfigNode& root, const std::string& source,
     c.body = p.get("body", "");
     if (c.frame.empty() == c.body.empty()) p.fail("give exactly one of 'frame' or 'body'");
     try {
-      if (!c.frame.empty()) (void)sc.model.frame_id(c.frame);
-      else (void)sc.model.body_id(c.body);
+      if (!c.frame.empty()) (void)model.frame_id(c.frame);
+      else (void)model.body_id(c.body);
     } catch (const NameError& e) {
       (c.frame.empty() ? p.at("body") : p.at("frame")).fail(e.what());
     }
@@ -247,7 +247,7 @@ Scenario parse_scenario(const ConfigNode& root, const std::string& source,
   if (env.has("sensor_frame")) {
     sc.environment.sensor_frame = env.at("sensor_frame").as_string();
     try {
-      (void)sc.model.frame_id(sc.environment.sensor_frame);
+      (void)model.frame_id(sc.environment.sensor_frame);
     } catch (const NameError& e) {
       env.at("sensor_frame").fail(e.what());
     }
@@ -260,6 +260,7 @@ Scenario parse_scenario(const ConfigNode& root, const std::string& source,
   sc.outputs.log_file = out.get("log_file", sc.outputs.log_file);
   sc.outputs.summary = out.get("summary", sc.outputs.summary);
   sc.outputs.plots = out.get("plots", sc.outputs.plots);
+  sc.model = std::make_shared<const Model>(std::move(model));
   return sc;
 }
 

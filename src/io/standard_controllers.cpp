@@ -45,8 +45,11 @@ class ZeroTorque final : public Controller {
 // τ = g(q): holds a fixed-base robot still wherever it is; free-flyer rows zero.
 class GravityCompensation final : public Controller {
  public:
-  explicit GravityCompensation(const Model& model)
-      : model_(model), data_(model), tau_(Eigen::VectorXd::Zero(model.nv)) {}
+  explicit GravityCompensation(SharedModel model)
+      : shared_model_(std::move(model)),
+        model_(checked_model(shared_model_, "gravity_compensation")),
+        data_(model_),
+        tau_(Eigen::VectorXd::Zero(model_.nv)) {}
   const Eigen::VectorXd& compute(const RobotState& x) override {
     tau_ = generalized_gravity(model_, data_, x.q);
     if (model_.floating_base) tau_.segment<6>(model_.idx_v[1]).setZero();
@@ -55,7 +58,8 @@ class GravityCompensation final : public Controller {
   std::string name() const override { return "gravity_compensation"; }
 
  private:
-  Model model_;  // a copy: the controller may outlive the caller's model
+  SharedModel shared_model_;  // the run's model, shared
+  const Model& model_;
   Data data_;
   Eigen::VectorXd tau_;
 };
@@ -321,14 +325,15 @@ template <class QpController>
 void register_qp_controller(const char* name, const char* description) {
   register_controller_type(
       name,
-      [](const Model& model, const ConfigNode& c, const ConfigNode& r) {
+      [](const SharedModel& shared, const ConfigNode& c, const ConfigNode& r) {
+        const Model& model = *shared;
         c.check_keys(with(kTaskKeys, kQpKeys));
         const int frame = frame_of(model, c);
         const TaskGains g = task_gains(c);
         const PostureTask p = posture_task(model, c);
         const QpInverseDynamicsSettings s = qp_settings(model, c);
         auto ctrl = at_field(c, [&] {
-          return std::make_unique<QpController>(model, model.frames[frame].name, g, p, s);
+          return std::make_unique<QpController>(shared, model.frames[frame].name, g, p, s);
         });
         task_reference(model, frame, r, false, ctrl->reference());
         return std::unique_ptr<Controller>(std::move(ctrl));
@@ -341,16 +346,18 @@ void register_qp_controller(const char* name, const char* description) {
 void register_standard_controllers() {
   register_controller_type(
       "none",
-      [](const Model& model, const ConfigNode& c, const ConfigNode&) {
+      [](const SharedModel& shared, const ConfigNode& c, const ConfigNode&) {
+        const Model& model = *shared;
         c.check_keys({"type"});
         return std::unique_ptr<Controller>(new ZeroTorque(model));
       },
       "zero torque: tau = 0");
   register_controller_type(
       "gravity_compensation",
-      [](const Model& model, const ConfigNode& c, const ConfigNode&) {
+      [](const SharedModel& shared, const ConfigNode& c, const ConfigNode&) {
+        const Model& model = *shared;
         c.check_keys({"type"});
-        return std::unique_ptr<Controller>(new GravityCompensation(model));
+        return std::unique_ptr<Controller>(new GravityCompensation(shared));
       },
       "tau = g(q) (model gravity)");
 
@@ -368,12 +375,13 @@ void register_standard_controllers() {
   for (const bool integral : {false, true}) {
     register_controller_type(
         integral ? "pid" : "pd",
-        [joint_gains, integral](const Model& model, const ConfigNode& c, const ConfigNode& r) {
+        [joint_gains, integral](const SharedModel& shared, const ConfigNode& c, const ConfigNode& r) {
+          const Model& model = *shared;
           c.check_keys(integral ? std::vector<std::string>{"type", "kp", "kd", "ki",
                                                            "integral_limit", "settle_time"}
                                 : std::vector<std::string>{"type", "kp", "kd", "settle_time"});
           const JointImpedanceGains g = joint_gains(model, c, integral);
-          auto ctrl = at_field(c, [&] { return std::make_unique<JointImpedanceController>(model, g); });
+          auto ctrl = at_field(c, [&] { return std::make_unique<JointImpedanceController>(shared, g); });
           joint_reference(model, r, ctrl->reference());
           return std::unique_ptr<Controller>(std::move(ctrl));
         },
@@ -382,17 +390,19 @@ void register_standard_controllers() {
   }
   register_controller_type(
       "pd_gravity",
-      [joint_gains](const Model& model, const ConfigNode& c, const ConfigNode& r) {
+      [joint_gains](const SharedModel& shared, const ConfigNode& c, const ConfigNode& r) {
+        const Model& model = *shared;
         c.check_keys({"type", "kp", "kd", "settle_time"});
         const JointImpedanceGains g = joint_gains(model, c, false);
-        auto ctrl = at_field(c, [&] { return std::make_unique<PdGravityController>(model, g); });
+        auto ctrl = at_field(c, [&] { return std::make_unique<PdGravityController>(shared, g); });
         joint_reference(model, r, ctrl->reference());
         return std::unique_ptr<Controller>(std::move(ctrl));
       },
       "PD + gravity compensation: tau = Kp e + Kd de + g(q) (kp, kd)");
   register_controller_type(
       "computed_torque",
-      [](const Model& model, const ConfigNode& c, const ConfigNode& r) {
+      [](const SharedModel& shared, const ConfigNode& c, const ConfigNode& r) {
+        const Model& model = *shared;
         c.check_keys({"type", "kp", "kd", "omega", "zeta", "settle_time"});
         ComputedTorqueGains g = at_field(c, [&] {
           return ComputedTorqueGains::from_frequency(model.nv, nonneg(c, "omega", 10.0, true),
@@ -400,7 +410,7 @@ void register_standard_controllers() {
         });
         if (c.has("kp")) g.K_p = joint_vector(c, "kp", model.nv, 0.0);
         if (c.has("kd")) g.K_d = joint_vector(c, "kd", model.nv, 0.0);
-        auto ctrl = at_field(c, [&] { return std::make_unique<ComputedTorqueController>(model, g); });
+        auto ctrl = at_field(c, [&] { return std::make_unique<ComputedTorqueController>(shared, g); });
         joint_reference(model, r, ctrl->reference());
         return std::unique_ptr<Controller>(std::move(ctrl));
       },
@@ -409,13 +419,14 @@ void register_standard_controllers() {
   // ---- task space ----------------------------------------------------------------------------
   register_controller_type(
       "osc",
-      [](const Model& model, const ConfigNode& c, const ConfigNode& r) {
+      [](const SharedModel& shared, const ConfigNode& c, const ConfigNode& r) {
+        const Model& model = *shared;
         c.check_keys(kTaskKeys);
         const int frame = frame_of(model, c);
         const TaskGains g = task_gains(c);
         const PostureTask p = posture_task(model, c);
         auto ctrl = at_field(c, [&] {
-          return std::make_unique<OperationalSpaceController>(model, model.frames[frame].name, g, p,
+          return std::make_unique<OperationalSpaceController>(shared, model.frames[frame].name, g, p,
                                                               osc_settings(c));
         });
         task_reference(model, frame, r, false, ctrl->reference());
@@ -424,7 +435,8 @@ void register_standard_controllers() {
       "operational space control of `frame` with null-space posture (omega/zeta or kp/kd, posture)");
   register_controller_type(
       "hybrid_force",
-      [](const Model& model, const ConfigNode& c, const ConfigNode& r) {
+      [](const SharedModel& shared, const ConfigNode& c, const ConfigNode& r) {
+        const Model& model = *shared;
         c.check_keys(with(kTaskKeys, {"kf", "kfi", "df", "integral_limit"}));
         const int frame = frame_of(model, c);
         HybridGains g;
@@ -451,7 +463,7 @@ void register_standard_controllers() {
           if (r.has("contact_rotation")) C = rotation_of(r.at("contact_rotation"));
         }
         auto ctrl = at_field(r.is_null() ? c : r, [&] {
-          return std::make_unique<HybridForceMotionController>(model, model.frames[frame].name, C, sp,
+          return std::make_unique<HybridForceMotionController>(shared, model.frames[frame].name, C, sp,
                                                                sr, F, g, p, osc_settings(c));
         });
         task_reference(model, frame, r, true, ctrl->reference());

@@ -18,9 +18,11 @@
 
 namespace rodyn {
 
-RobotPlant::RobotPlant(const Model& model, const Environment& environment,
+RobotPlant::RobotPlant(SharedModel model, const Environment& environment,
                        JointPassiveForces passive)
-    : model_(model), data_(model_), passive_(std::move(passive)), contact_(model_, environment) {
+    : shared_model_(std::move(model)),
+      model_(checked_model(shared_model_, "RobotPlant")),
+      data_(model_), passive_(std::move(passive)), contact_(model_, environment) {
   const int nv = model_.nv;
   if (passive_.limit_stiffness.size() == 0) passive_.limit_stiffness = Eigen::VectorXd::Zero(nv);
   if (passive_.limit_damping.size() == 0) passive_.limit_damping = Eigen::VectorXd::Zero(nv);

@@ -19,10 +19,10 @@
 
 namespace rodyn {
 
-Simulator::Simulator(const Model& model, Controller& controller, const Environment& environment,
+Simulator::Simulator(SharedModel model, Controller& controller, const Environment& environment,
                      SimulationOptions options)
-    : options_(internal::validated(options, model)),
-      plant_(internal::with_gravity(model, options_), environment, internal::passive_of(options_)),
+    : options_(internal::validated(options, checked_model(model, "Simulator"))),
+      plant_(std::move(model), environment, internal::passive_of(options_)),
       data_(plant_.model()), controller_(controller), ws_(plant_.model()) {
   const int nv = plant_.model().nv;
   tau_cmd_ = Eigen::VectorXd::Zero(nv);

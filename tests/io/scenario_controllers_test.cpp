@@ -174,7 +174,7 @@ TEST(ScenarioControllers, HybridTableExampleHoldsTheNormalForceWithinFivePercent
 TEST(ScenarioControllers, QpExampleRespectsBindingTorqueLimits) {
   const Scenario sc = load_scenario(kExamplesDir + "/ur5_qp_torque_limits.yaml");
   const Outcome r = run(sc);
-  const double tau_max = 0.4 * sc.model.effort_limit.maxCoeff();
+  const double tau_max = 0.4 * sc.model->effort_limit.maxCoeff();
   EXPECT_LE(r.result.max_abs_tau, tau_max * (1 + 1e-9));
   const double t_lim = r.flag_time("active_torque_limits");
   RecordProperty("limit_active_time_s", std::to_string(t_lim));

@@ -48,9 +48,9 @@ class TestPd : public Controller {
 void register_test_pd() {
   register_controller_type(
       "test_pd",
-      [](const Model& m, const ConfigNode& c, const ConfigNode&) {
+      [](const SharedModel& m, const ConfigNode& c, const ConfigNode&) {
         c.check_keys({"type", "kp"});
-        return std::unique_ptr<Controller>(new TestPd(m, c));
+        return std::unique_ptr<Controller>(new TestPd(*m, c));
       },
       "test-only PD");
 }
@@ -58,7 +58,7 @@ void register_test_pd() {
 TEST(Scenario, ExampleDoublePendulumSwingLoadsAndRuns) {
   Scenario sc = load_scenario(std::string(RODYN_SOURCE_DIR) + "/examples/sim/double_pendulum_swing.yaml");
   EXPECT_EQ(sc.name, "double_pendulum_swing");
-  EXPECT_EQ(sc.model.nv, 2);
+  EXPECT_EQ(sc.model->nv, 2);
   EXPECT_EQ(sc.options.integrator, IntegratorType::RK4);
   EXPECT_DOUBLE_EQ(sc.options.duration, 10.0);
   EXPECT_FALSE(sc.options.joint_damping);
@@ -99,7 +99,7 @@ environment:
   EXPECT_EQ(sc.controller_type, "gravity_compensation");
   EXPECT_TRUE(sc.options.position_limits);
   EXPECT_DOUBLE_EQ(sc.options.limit_stiffness, 50.0);
-  EXPECT_DOUBLE_EQ(sc.model.gravity.z(), -3.0);
+  EXPECT_DOUBLE_EQ(sc.model->gravity.z(), -3.0);
   EXPECT_EQ(sc.options.integrator, IntegratorType::ImplicitEuler);
 }
 
@@ -168,8 +168,8 @@ TEST(Scenario, FloatingBaseScenarioUsesSevenCoordinateBase) {
       "model: solo12.urdf\nbase: floating\nduration: 0.01\n"
       "initial: {q: {root_joint.z: 0.5}}\n",
       "solo.yaml", kModelsDir);
-  EXPECT_TRUE(sc.model.floating_base);
-  EXPECT_EQ(sc.q0.size(), sc.model.nv + 1);
+  EXPECT_TRUE(sc.model->floating_base);
+  EXPECT_EQ(sc.q0.size(), sc.model->nv + 1);
   EXPECT_DOUBLE_EQ(sc.q0[2], 0.5);
 }
 
@@ -208,7 +208,7 @@ TEST(Scenario, SingularMassMatrixStopsTheRunAndArmatureFixesIt) {
                            "initial: {q: [0.3, 0.2, 0.01]}\n";
   {
     Scenario sc = parse_scenario(head, "singular.yaml", dir);
-    EXPECT_EQ(sc.model.warnings.size(), 2u);
+    EXPECT_EQ(sc.model->warnings.size(), 2u);
     auto ctrl = make_scenario_controller(sc);
     Simulator sim(sc.model, *ctrl, sc.environment, sc.options);
     sim.reset(sc.q0, sc.u0);
@@ -221,7 +221,7 @@ TEST(Scenario, SingularMassMatrixStopsTheRunAndArmatureFixesIt) {
   for (const char* armature : {"options: {armature: 0.001}\n",
                                "options: {armature: {wrist: 0.001, grip: 0.001}}\n"}) {
     Scenario sc = parse_scenario(head + armature, "armature.yaml", dir);
-    EXPECT_DOUBLE_EQ(sc.model.armature[sc.model.idx_v[sc.model.joint_id("grip")]], 0.001);
+    EXPECT_DOUBLE_EQ(sc.model->armature[sc.model->idx_v[sc.model->joint_id("grip")]], 0.001);
     auto ctrl = make_scenario_controller(sc);
     Simulator sim(sc.model, *ctrl, sc.environment, sc.options);
     sim.reset(sc.q0, sc.u0);
@@ -237,6 +237,24 @@ TEST(Scenario, SingularMassMatrixStopsTheRunAndArmatureFixesIt) {
   EXPECT_NE(error_of("model: " + dir + "/massless_gripper.urdf\nduration: 1\n"
                      "options: {armature: -1}\n").find("armature"),
             std::string::npos);
+}
+
+}  // namespace
+}  // namespace rodyn
+
+namespace rodyn {
+namespace {
+
+// One Model per run: the simulator and the scenario's controller read the scenario's model
+// (same object, one gravity), and a null model is a typed error.
+TEST(Scenario, SimulatorAndControllerShareOneModel) {
+  Scenario sc = load_scenario(std::string(RODYN_SOURCE_DIR) + "/examples/sim/panda_pd_gravity.yaml");
+  const long before = sc.model.use_count();
+  std::unique_ptr<Controller> ctrl = make_scenario_controller(sc);
+  Simulator sim(sc.model, *ctrl, sc.environment, sc.options);
+  EXPECT_EQ(&sim.model(), sc.model.get());
+  EXPECT_EQ(sc.model.use_count(), before + 2);  // the plant and the controller hold it
+  EXPECT_THROW(Simulator(SharedModel(), *ctrl), StateError);
 }
 
 }  // namespace

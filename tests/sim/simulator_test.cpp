@@ -233,13 +233,13 @@ TEST(Simulator, DampingOnlyRemovesEnergy) {
 TEST(Simulator, Rk4OnFreeFlyerConservesEnergyAndStaysOnManifold) {
   // torque-free asymmetric body spinning near its intermediate axis (tumbling): exercises the
   // RKMK4 quaternion update; momentum in world axes must be conserved too
-  const Model model = free_body(2.0, Vector3(0.1, 0.2, 0.3));
+  Model model = free_body(2.0, Vector3(0.1, 0.2, 0.3));
+  model.gravity.setZero();  // the model's gravity is the run's
   ZeroController ctrl(model.nv);
   SimulationOptions o;
   o.dt = 1e-3;
   o.duration = 5.0;
   o.integrator = IntegratorType::RK4;
-  o.gravity = false;
   Simulator sim(model, ctrl, {}, o);
   Eigen::VectorXd u0(6);
   u0 << 0.3, -0.2, 0.1, 0.05, 4.0, 0.05;

@@ -10,6 +10,7 @@
 #include "rodyn/control/reference.hpp"
 #include "rodyn/model/data.hpp"
 #include "rodyn/model/model.hpp"
+#include "rodyn/model/shared_model.hpp"
 
 namespace rodyn {
 
@@ -36,7 +37,10 @@ class ComputedTorqueController final : public Controller {
  public:
   /// Reference = neutral configuration (set another with reference()).
   /// @throws ModelError (floating base), SizeError/DomainError (gains)
-  ComputedTorqueController(const Model& control_model, const ComputedTorqueGains& gains);
+  ComputedTorqueController(SharedModel control_model, const ComputedTorqueGains& gains);
+  /// Same, on a private copy of the model.
+  ComputedTorqueController(const Model& control_model, const ComputedTorqueGains& gains)
+      : ComputedTorqueController(share(control_model), gains) {}
 
   const Eigen::VectorXd& compute(const RobotState& x) override;
   std::string name() const override { return "computed_torque"; }
@@ -47,7 +51,8 @@ class ComputedTorqueController final : public Controller {
   const ComputedTorqueGains& gains() const { return gains_; }
 
  private:
-  Model model_;  // own copy: the controller outlives any caller model
+  SharedModel shared_model_;  // shared with the simulator and the other controllers
+  const Model& model_;        // *shared_model_
   Data data_;
   ComputedTorqueGains gains_;
   JointReference reference_;

@@ -11,6 +11,7 @@
 #include "rodyn/control/reference.hpp"
 #include "rodyn/model/data.hpp"
 #include "rodyn/model/model.hpp"
+#include "rodyn/model/shared_model.hpp"
 
 namespace rodyn {
 
@@ -37,7 +38,10 @@ class JointImpedanceController final : public Controller {
  public:
   /// Reference = q* = neutral configuration (set another with reference().set_point(...)).
   /// @throws ModelError (floating base), SizeError/DomainError (gains)
-  JointImpedanceController(const Model& model, const JointImpedanceGains& gains);
+  JointImpedanceController(SharedModel model, const JointImpedanceGains& gains);
+  /// Same, on a private copy of the model.
+  JointImpedanceController(const Model& model, const JointImpedanceGains& gains)
+      : JointImpedanceController(share(model), gains) {}
 
   const Eigen::VectorXd& compute(const RobotState& x) override;
   std::string name() const override { return integral_ ? "pid" : "pd"; }
@@ -50,7 +54,8 @@ class JointImpedanceController final : public Controller {
   void reset();
 
  private:
-  Model model_;  // own copy: the controller outlives any caller model
+  SharedModel shared_model_;  // shared with the simulator and the other controllers
+  const Model& model_;        // *shared_model_
   JointImpedanceGains gains_;
   bool integral_ = false;
   JointReference reference_;
@@ -72,7 +77,10 @@ class JointImpedanceController final : public Controller {
 class PdGravityController final : public Controller {
  public:
   /// @throws ModelError (floating base), SizeError/DomainError (gains). K_i is ignored.
-  PdGravityController(const Model& gravity_model, const JointImpedanceGains& gains);
+  PdGravityController(SharedModel gravity_model, const JointImpedanceGains& gains);
+  /// Same, on a private copy of the model.
+  PdGravityController(const Model& gravity_model, const JointImpedanceGains& gains)
+      : PdGravityController(share(gravity_model), gains) {}
 
   const Eigen::VectorXd& compute(const RobotState& x) override;
   std::string name() const override { return "pd_gravity"; }
@@ -84,7 +92,8 @@ class PdGravityController final : public Controller {
   double lyapunov() const { return V_; }
 
  private:
-  Model model_;  // own copy: the controller outlives any caller model
+  SharedModel shared_model_;  // shared with the simulator and the other controllers
+  const Model& model_;        // *shared_model_
   Data data_;
   JointImpedanceGains gains_;
   JointReference reference_;

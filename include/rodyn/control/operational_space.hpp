@@ -12,6 +12,7 @@
 #include "rodyn/control/task_space_dynamics.hpp"
 #include "rodyn/model/data.hpp"
 #include "rodyn/model/model.hpp"
+#include "rodyn/model/shared_model.hpp"
 
 namespace rodyn {
 
@@ -60,9 +61,14 @@ class OperationalSpaceController final : public Controller {
  public:
   /// Reference = the frame's pose at the neutral configuration (set another with reference()).
   /// @throws ModelError (floating base), NameError (unknown frame), SizeError/DomainError
-  OperationalSpaceController(const Model& control_model, const std::string& frame,
+  OperationalSpaceController(SharedModel control_model, const std::string& frame,
                              const TaskGains& gains, const PostureTask& posture = PostureTask(),
                              const OperationalSpaceSettings& settings = OperationalSpaceSettings());
+  /// Same, on a private copy of the model.
+  OperationalSpaceController(const Model& control_model, const std::string& frame,
+                             const TaskGains& gains, const PostureTask& posture = PostureTask(),
+                             const OperationalSpaceSettings& settings = OperationalSpaceSettings())
+      : OperationalSpaceController(share(control_model), frame, gains, posture, settings) {}
 
   const Eigen::VectorXd& compute(const RobotState& x) override;
   std::string name() const override { return "osc"; }
@@ -78,7 +84,8 @@ class OperationalSpaceController final : public Controller {
   int frame() const { return frame_; }
 
  private:
-  Model model_;  // own copy: the controller outlives any caller model
+  SharedModel shared_model_;  // shared with the simulator and the other controllers
+  const Model& model_;        // *shared_model_
   Data data_;
   int frame_;
   TaskGains gains_;
@@ -121,11 +128,18 @@ class HybridForceMotionController final : public Controller {
   /// @param C_F_d      desired wrench in contact axes
   /// @throws ModelError, NameError (frame), DomainError (Σ outside [0,1], C not a rotation,
   ///         non-finite), SizeError
-  HybridForceMotionController(const Model& control_model, const std::string& frame,
+  HybridForceMotionController(SharedModel control_model, const std::string& frame,
                               const Matrix3& C_IC, const Vector3& sigma_p, const Vector3& sigma_r,
                               const Vector6& C_F_d, const HybridGains& gains,
                               const PostureTask& posture = PostureTask(),
                               const OperationalSpaceSettings& settings = OperationalSpaceSettings());
+  /// Same, on a private copy of the model.
+  HybridForceMotionController(const Model& control_model, const std::string& frame,
+                              const Matrix3& C_IC, const Vector3& sigma_p, const Vector3& sigma_r,
+                              const Vector6& C_F_d, const HybridGains& gains,
+                              const PostureTask& posture = PostureTask(),
+                              const OperationalSpaceSettings& settings = OperationalSpaceSettings())
+      : HybridForceMotionController(share(control_model), frame, C_IC, sigma_p, sigma_r, C_F_d, gains, posture, settings) {}
 
   const Eigen::VectorXd& compute(const RobotState& x) override;
   std::string name() const override { return "hybrid_force_motion"; }
@@ -144,7 +158,8 @@ class HybridForceMotionController final : public Controller {
   void reset();
 
  private:
-  Model model_;  // own copy: the controller outlives any caller model
+  SharedModel shared_model_;  // shared with the simulator and the other controllers
+  const Model& model_;        // *shared_model_
   Data data_;
   int frame_;
   Matrix3 C_IC_;

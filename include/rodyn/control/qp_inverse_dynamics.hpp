@@ -14,6 +14,7 @@
 #include "rodyn/control/task_space_dynamics.hpp"
 #include "rodyn/model/data.hpp"
 #include "rodyn/model/model.hpp"
+#include "rodyn/model/shared_model.hpp"
 #include "rodyn/qp/dense_qp.hpp"
 #include "rodyn/qp/hierarchical_qp.hpp"
 
@@ -50,10 +51,16 @@ struct QpInverseDynamicsSettings {
 class QpInverseDynamicsController final : public Controller {
  public:
   /// @throws ModelError (floating base), NameError (frame), SizeError/DomainError (settings)
-  QpInverseDynamicsController(const Model& control_model, const std::string& frame,
+  QpInverseDynamicsController(SharedModel control_model, const std::string& frame,
                               const TaskGains& gains, const PostureTask& posture = PostureTask(),
                               const QpInverseDynamicsSettings& settings =
                                   QpInverseDynamicsSettings());
+  /// Same, on a private copy of the model.
+  QpInverseDynamicsController(const Model& control_model, const std::string& frame,
+                              const TaskGains& gains, const PostureTask& posture = PostureTask(),
+                              const QpInverseDynamicsSettings& settings =
+                                  QpInverseDynamicsSettings())
+      : QpInverseDynamicsController(share(control_model), frame, gains, posture, settings) {}
 
   const Eigen::VectorXd& compute(const RobotState& x) override;
   std::string name() const override { return "qp_inverse_dynamics"; }
@@ -72,7 +79,8 @@ class QpInverseDynamicsController final : public Controller {
   const Eigen::VectorXd& posture_acceleration() const { return du0_; }
 
  private:
-  Model model_;  // own copy: the controller outlives any caller model
+  SharedModel shared_model_;  // shared with the simulator and the other controllers
+  const Model& model_;        // *shared_model_
   Data data_;
   int frame_;
   TaskGains gains_;
@@ -112,11 +120,18 @@ class QpInverseDynamicsController final : public Controller {
 class HierarchicalInverseDynamicsController final : public Controller {
  public:
   /// @throws ModelError (floating base), NameError (frame), SizeError/DomainError
-  HierarchicalInverseDynamicsController(const Model& control_model, const std::string& frame,
+  HierarchicalInverseDynamicsController(SharedModel control_model, const std::string& frame,
                                         const TaskGains& gains,
                                         const PostureTask& posture = PostureTask(),
                                         const QpInverseDynamicsSettings& settings =
                                             QpInverseDynamicsSettings());
+  /// Same, on a private copy of the model.
+  HierarchicalInverseDynamicsController(const Model& control_model, const std::string& frame,
+                                        const TaskGains& gains,
+                                        const PostureTask& posture = PostureTask(),
+                                        const QpInverseDynamicsSettings& settings =
+                                            QpInverseDynamicsSettings())
+      : HierarchicalInverseDynamicsController(share(control_model), frame, gains, posture, settings) {}
 
   const Eigen::VectorXd& compute(const RobotState& x) override;
   std::string name() const override { return "hierarchical_inverse_dynamics"; }
@@ -133,7 +148,8 @@ class HierarchicalInverseDynamicsController final : public Controller {
   const Eigen::VectorXd& posture_acceleration() const { return du0_; }
 
  private:
-  Model model_;  // own copy: the controller outlives any caller model
+  SharedModel shared_model_;  // shared with the simulator and the other controllers
+  const Model& model_;        // *shared_model_
   Data data_;
   int frame_;
   TaskGains gains_;

@@ -9,6 +9,7 @@
 #include "rodyn/model/model.hpp"
 #include "rodyn/model/urdf.hpp"
 #include "rodyn/io/config_node.hpp"
+#include "rodyn/model/shared_model.hpp"
 #include "rodyn/contact/environment.hpp"
 #include "rodyn/sim/simulator.hpp"
 
@@ -28,7 +29,8 @@ struct Scenario {
   std::string source;      ///< the scenario file (or the text's source name)
   std::string model_path;  ///< the URDF, resolved against the scenario's directory
   RootJoint base = RootJoint::Fixed;
-  Model model;             ///< loaded, gravity as the scenario sets it
+  SharedModel model;       ///< loaded, gravity and armature as the scenario sets them; shared
+                           ///< by the simulator and the controller of the run
   Eigen::VectorXd q0, u0;  ///< initial state (nq, nv)
   std::string controller_type = "none";
   ConfigNode controller;   ///< the `controller` map (type and parameters)

@@ -7,6 +7,7 @@
 #include "rodyn/contact/penalty_contact.hpp"
 #include "rodyn/dynamics/passive_forces.hpp"
 #include "rodyn/model/data.hpp"
+#include "rodyn/model/shared_model.hpp"
 #include "rodyn/sim/integrator.hpp"
 
 namespace rodyn {
@@ -18,7 +19,11 @@ namespace rodyn {
 class RobotPlant final : public SecondOrderSystem {
  public:
   /// @throws as PenaltyContact (environment), SizeError (limit spring vectors not nv or empty)
-  RobotPlant(const Model& model, const Environment& environment, JointPassiveForces passive);
+  /// The model is shared (read-only) with the simulator's controllers: its gravity is the run's.
+  RobotPlant(SharedModel model, const Environment& environment, JointPassiveForces passive);
+  /// Same, on a private copy of the model.
+  RobotPlant(const Model& model, const Environment& environment, JointPassiveForces passive)
+      : RobotPlant(share(model), environment, std::move(passive)) {}
 
   const Model& model() const { return model_; }
   const JointPassiveForces& passive() const { return passive_; }
@@ -65,7 +70,8 @@ class RobotPlant final : public SecondOrderSystem {
   void passive_forces(const Eigen::VectorXd& q, const Eigen::VectorXd& u, bool jacobians,
                       bool advance);
 
-  Model model_;
+  SharedModel shared_model_;
+  const Model& model_;  // *shared_model_
   Data data_;
   JointPassiveForces passive_;
   PenaltyContact contact_;

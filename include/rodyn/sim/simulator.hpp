@@ -22,7 +22,6 @@ namespace rodyn {
 /// The run settings (dt, duration, log_every, settle_time) are RunOptions' (sim/run.hpp).
 struct SimulationOptions : RunOptions {
   IntegratorType integrator = IntegratorType::SemiImplicitEuler;
-  bool gravity = true;     ///< false: model.gravity is replaced by 0
   /// Viscous joint damping τ_d = −d ∘ u with d = model.damping (URDF <dynamics damping>).
   bool joint_damping = true;
   /// Coulomb joint friction, regularized: τ_f = −f ∘ tanh(u / u_ε), f = model.friction.
@@ -60,7 +59,7 @@ struct SimulationResult : RunResult {
   bool passive = true;           ///< τ ≡ 0 and no damping/friction active (energy conserved)
 };
 
-/// The simulator. Construction copies the model (gravity per options), resolves the contact
+/// The simulator. Construction shares the model, resolves the contact
 /// points and sensor frame against it, and allocates every workspace; step() then allocates
 /// nothing (beyond what the controller's compute() does). Each step:
 ///   1. τ_cmd = controller(t, q, u, I_F_contact)   (held constant over the step: zero-order hold)
@@ -73,10 +72,16 @@ struct SimulationResult : RunResult {
 /// Ref: [RD: dynamics, control]; integrators in integrator.hpp; contacts in contact/.
 class Simulator final : public SteppedSystem {
  public:
+  /// Simulates `model` (shared, read-only, with the controllers built on the same SharedModel:
+  /// one Model, one gravity — model.gravity; set it to 0 for a run without gravity).
   /// @throws DomainError (dt ≤ 0, duration < 0, negative stiffness ...), NameError (unknown
-  ///         contact frame/body or sensor frame), SizeError
-  Simulator(const Model& model, Controller& controller, const Environment& environment = {},
+  ///         contact frame/body or sensor frame), SizeError, StateError (null model)
+  Simulator(SharedModel model, Controller& controller, const Environment& environment = {},
             SimulationOptions options = {});
+  /// Same, on a private copy of the model.
+  Simulator(const Model& model, Controller& controller, const Environment& environment = {},
+            SimulationOptions options = {})
+      : Simulator(share(model), controller, environment, std::move(options)) {}
 
   /// Sets the state (q normalized when within kQuaternionNormTolerance), time and clears
   /// the statistics. The constructor starts from neutral(model), u = 0, t = 0.

@@ -27,12 +27,6 @@ const SimulationOptions& validated(const SimulationOptions& o, const Model& mode
   return o;
 }
 
-Model with_gravity(const Model& model, const SimulationOptions& o) {
-  Model m = model;
-  if (!o.gravity) m.gravity.setZero();
-  return m;
-}
-
 JointPassiveForces passive_of(const SimulationOptions& o) {
   JointPassiveForces p;
   p.damping = o.joint_damping;

@@ -9,9 +9,6 @@ namespace internal {
 /// `o` after checking every field (DomainError naming it) and the integrator against the model.
 const SimulationOptions& validated(const SimulationOptions& o, const Model& model);
 
-/// The model the plant integrates: gravity 0 when !o.gravity.
-Model with_gravity(const Model& model, const SimulationOptions& o);
-
 /// The joint passive forces the options switch on (limit springs set at reset).
 JointPassiveForces passive_of(const SimulationOptions& o);
 
