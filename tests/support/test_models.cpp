@@ -1,10 +1,6 @@
 #include "support/test_models.hpp"
 
 #include <Eigen/Geometry>
-#include <cstdio>
-#include <sstream>
-
-#include <gtest/gtest.h>
 #include <stdexcept>
 
 #include "rodyn/dynamics/crba.hpp"
@@ -105,24 +101,12 @@ const Model& shared_model(const std::string& stem) {
   throw std::runtime_error("no shared model " + stem);
 }
 
-std::string sci(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.2e", x);
-  return buf;
-}
-
 Eigen::MatrixXd gaussian(std::mt19937_64& rng, int rows, int cols) {
   std::normal_distribution<double> N(0.0, 1.0);
   Eigen::MatrixXd M(rows, cols);
   for (int j = 0; j < cols; ++j)
     for (int i = 0; i < rows; ++i) M(i, j) = N(rng);
   return M;
-}
-
-void record(const char* key, double value) {
-  std::ostringstream os;
-  os << value;
-  ::testing::Test::RecordProperty(key, os.str());
 }
 
 State random_state(const Model& model, std::mt19937_64& rng) {

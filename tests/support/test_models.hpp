@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "rodyn/model/model.hpp"
+#include "support/record.hpp"  // record() and sci(), used by most suites along with the models
 
 namespace rodyn {
 namespace test {
@@ -39,14 +40,8 @@ State random_state(const Model& model, std::mt19937_64& rng);
 /// A shared model by stem ("panda", "solo12"; floating ones are loaded with a free-flyer).
 const Model& shared_model(const std::string& stem);
 
-/// "%.2e" of x: achieved errors recorded with RecordProperty (never printed).
-std::string sci(double x);
-
 /// rows×cols matrix of independent standard normal entries (column by column from rng).
 Eigen::MatrixXd gaussian(std::mt19937_64& rng, int rows, int cols);
-
-/// Records an achieved value in the XML report (--gtest_output=xml), never on stdout.
-void record(const char* key, double value);
 
 /// Max |a − b| / max(1, max|b|): the relative error measure used throughout.
 double rel_err(const Eigen::Ref<const Eigen::MatrixXd>& a, const Eigen::Ref<const Eigen::MatrixXd>& b);
