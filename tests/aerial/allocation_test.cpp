@@ -1,12 +1,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdio>
 #include <random>
 
 #include "support/no_alloc.hpp"
 #include "rodyn/aerial/allocation.hpp"
 #include "rodyn/core/error.hpp"
+#include "support/record.hpp"
 #include "support/test_models.hpp"
 
 namespace rodyn {
@@ -157,8 +157,9 @@ TEST(Multirotor, FromUrdfGivesTotalMassAndCompositeInertia) {
       multirotor_from_urdf(test::shared_model_path("iris_simple"), base);
   // iris_simple: base 1.5 kg + imu 0.015 kg + 4 rotors × 0.005 kg.
   EXPECT_NEAR(v.mass, 1.535, 1e-12);
-  std::printf("[measured] iris_simple: m = %.4f kg, diag(Θ_C) = (%.6g, %.6g, %.6g) kg m^2\n",
-              v.mass, v.inertia(0, 0), v.inertia(1, 1), v.inertia(2, 2));
+  test::record("inertia_xx_kg_m2", v.inertia(0, 0));
+  test::record("inertia_yy_kg_m2", v.inertia(1, 1));
+  test::record("inertia_zz_kg_m2", v.inertia(2, 2));
   EXPECT_GT(v.inertia(0, 0), 0.029125);  // rotors add about the x axis
   EXPECT_GT(v.inertia(2, 2), 0.055225);
   EXPECT_NEAR(v.inertia(0, 1), v.inertia(1, 0), 1e-15);

@@ -5,11 +5,13 @@
 
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 #include "rodyn/aerial/bemt.hpp"
 #include "rodyn/aerial/bemt_forward.hpp"
 #include "rodyn/core/error.hpp"
 #include "rodyn/math/angle.hpp"
+#include "support/record.hpp"
 
 namespace rodyn {
 namespace {
@@ -47,11 +49,17 @@ TEST(BemtForward, SmallAngleCoefficientsMatchTheClosedForm) {
     const double CQ = sigma * (a * lam * (th0 * x3 / 3 - lam * x2 / 2) + cd0 * (x4 + mu * mu * x2) / 4);
     const double e[4] = {std::abs(r.C_T / CT - 1), std::abs(r.C_H / CH - 1),
                          std::abs(r.C_R / CR - 1), std::abs(r.C_Q / CQ - 1)};
-    std::printf("[measured] mu %.2f: C_T %.6g (closed %.6g), C_H %.6g (%.6g), C_R %.6g (%.6g), "
-                "C_Q %.6g (%.6g)\n", mu, r.C_T, CT, r.C_H, CH, r.C_R, CR, r.C_Q, CQ);
+    char mu_key[32];  // "_mu_0_05": the advance ratio in the key
+    std::snprintf(mu_key, sizeof mu_key, "_mu_%d_%02d", static_cast<int>(mu),
+                  static_cast<int>(std::lround(100 * mu)) % 100);
+    const std::string at = mu_key;
+    test::record("thrust_coefficient_rel_dev" + at, e[0]);
+    test::record("h_force_coefficient_rel_dev" + at, e[1]);
+    test::record("rolling_moment_coefficient_rel_dev" + at, e[2]);
+    test::record("torque_coefficient_rel_dev" + at, e[3]);
     for (double x : e) worst = std::max(worst, x);
   }
-  std::printf("[measured] worst relative deviation from the small-angle closed form: %.3g\n", worst);
+  test::record("worst_rel_dev", worst);
   EXPECT_LT(worst, 5e-3);  // higher-order angle terms (φ, λ ~ 1e-2) and the reverse-flow root
 }
 

@@ -2,11 +2,13 @@
 
 #include <cmath>
 #include <cstdio>
+#include <string>
 #include <vector>
 
 #include "rodyn/aerial/bemt.hpp"
 #include "rodyn/core/error.hpp"
 #include "rodyn/math/angle.hpp"
+#include "support/record.hpp"
 
 namespace rodyn {
 namespace {
@@ -69,8 +71,8 @@ TEST(Bemt, IdealRotorWithoutDragOrTipLossReachesMomentumTheory) {
   EXPECT_NEAR(r.P / r.P_induced, 1.0, 1e-12);  // zero drag: all power is induced
   EXPECT_NEAR(r.FM, std::sqrt(1 - xh * xh), 1e-9);
   EXPECT_GT(r.FM, 0.99);  // FM → 1 within 1 % (the remaining 0.125 % is the hub cut-out)
-  std::printf("[ measured ] optimum rotor: FM = %.9f (sqrt(1-xh^2) = %.9f), T = %.4f N\n", r.FM,
-              std::sqrt(1 - xh * xh), r.T);
+  test::record("figure_of_merit", r.FM);
+  test::record("thrust_n", r.T);
 }
 
 TEST(Bemt, HyperbolicTwistConstantChordIsNearIdealInHover) {
@@ -78,7 +80,7 @@ TEST(Bemt, HyperbolicTwistConstantChordIsNearIdealInHover) {
   const RotorGeometry g = ideal_twist_blade(0.1, 0.01, 2, 0.01, 0.08, 400);
   const BemtResult r = bemt_solve(g, af, 1000.0, 0.0, opts(200, false));
   ASSERT_TRUE(r.converged);
-  std::printf("[ measured ] theta_tip R/r, c const, no drag/tip loss: FM = %.6f\n", r.FM);
+  test::record("figure_of_merit", r.FM);
   EXPECT_GT(r.FM, 0.99);
   EXPECT_LE(r.FM, 1.0);
 }
@@ -97,9 +99,14 @@ TEST(Bemt, DragAndTipLossLowerFigureOfMerit) {
   EXPECT_LT(c.FM, b.FM);
   EXPECT_GT(c.P_profile, 0.0);
   EXPECT_LT(b.T, a.T);  // tip loss reduces thrust
-  std::printf("[ measured ] small prop hover: FM no-drag/no-F %.4f, +tip loss %.4f, +drag %.4f;"
-              " T %.4f / %.4f / %.4f N; C_T %.5f C_Q %.6f\n",
-              a.FM, b.FM, c.FM, a.T, b.T, c.T, c.C_T, c.C_Q);
+  test::record("ideal_figure_of_merit", a.FM);
+  test::record("tip_loss_figure_of_merit", b.FM);
+  test::record("tip_loss_and_drag_figure_of_merit", c.FM);
+  test::record("ideal_thrust_n", a.T);
+  test::record("tip_loss_thrust_n", b.T);
+  test::record("tip_loss_and_drag_thrust_n", c.T);
+  test::record("tip_loss_and_drag_thrust_coefficient", c.C_T);
+  test::record("tip_loss_and_drag_torque_coefficient", c.C_Q);
 }
 
 TEST(Bemt, ThrustCoefficientIncreasesWithCollectiveBelowStall) {
@@ -159,9 +166,13 @@ TEST(Bemt, ClimbReducesThrustCoefficientAtFixedPitch) {
     EXPECT_NEAR(s[k].V, mus[k] * 1000.0 * 0.1, 1e-12);
     EXPECT_LT(s[k].C_T, s[k - 1].C_T) << k;
   }
-  std::printf("[ measured ] C_T(mu): ");
-  for (const BemtResult& r : s) std::printf("%.2f:%.5f(eta %.3f) ", r.mu, r.C_T, r.efficiency);
-  std::printf("\n");
+  for (std::size_t k = 0; k < s.size(); ++k) {
+    char mu[32];  // "_mu_0_05": the advance ratio in the key
+    std::snprintf(mu, sizeof mu, "_mu_%d_%02d", static_cast<int>(mus[k]),
+                  static_cast<int>(std::lround(100 * mus[k])) % 100);
+    test::record(std::string("thrust_coefficient") + mu, s[k].C_T);
+    test::record(std::string("propulsive_efficiency") + mu, s[k].efficiency);
+  }
 }
 
 TEST(Bemt, HoverInflowMatchesMomentumTheoryAndTipLossLoadsInboard) {
@@ -173,8 +184,8 @@ TEST(Bemt, HoverInflowMatchesMomentumTheoryAndTipLossLoadsInboard) {
   EXPECT_NEAR(v_mean / vh, 1.0, 0.2);
   EXPECT_LT(r.stations.back().F, 0.7);
   EXPECT_NEAR(r.stations.front().F, 1.0, 1e-6);
-  std::printf("[ measured ] small prop: v_mean/v_h = %.4f, F_tip = %.3f\n", v_mean / vh,
-              r.stations.back().F);
+  test::record("mean_to_ideal_induced_velocity_ratio", v_mean / vh);
+  test::record("tip_loss_factor_at_tip", r.stations.back().F);
 }
 
 TEST(Bemt, SpeedSweepIsConsistentWithSingleSolves) {

@@ -1,9 +1,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdio>
 
 #include "support/no_alloc.hpp"
+#include "support/record.hpp"
 #include "rodyn/aerial/fixed_wing_autopilot.hpp"
 #include "rodyn/core/error.hpp"
 #include "rodyn/math/angle.hpp"
@@ -53,16 +53,17 @@ StepFigures fly(const AutopilotCommand& cmd, int which) {
     f.final_error = e;
     fixed_wing_rk4_step(ac, x, u, dt);
   }
-  std::printf("[measured] step %s: settling %.2f s, overshoot %.2f %%, max |beta| %.3f deg, "
-              "saturated %.2f s, max |dh| %.2f m, max |dV| %.2f m/s\n",
-              which == 0 ? "altitude" : which == 1 ? "course" : "airspeed", f.settling_time,
-              100 * f.overshoot, f.max_abs_beta * 180 / 3.14159265358979323846, f.saturated_time,
-              f.max_h_dev, f.max_V_dev);
+  test::record("settling_time_s", f.settling_time);
+  test::record("overshoot_fraction_of_step", f.overshoot);
+  test::record("max_abs_sideslip_rad", f.max_abs_beta);
+  test::record("saturated_time_s", f.saturated_time);
+  if (which != 0) test::record("max_altitude_deviation_m", f.max_h_dev);
+  if (which != 2) test::record("max_airspeed_deviation_m_per_s", f.max_V_dev);
   return f;
 }
 
 TEST(FixedWingAutopilot, AltitudeStep100To110Settles) {
-  // measured: settles (2% = 0.2 m) in 11.2 s, overshoot 14.6% (docs/fixed_wing.md)
+  // measured figures (2% band = 0.2 m): docs/fixed_wing.md's autopilot table
   const StepFigures f = fly({25.0, 110.0, 0.0}, 0);
   EXPECT_LT(f.settling_time, 8.0);
   EXPECT_LT(f.overshoot, 0.08);

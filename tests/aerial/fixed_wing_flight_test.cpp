@@ -4,12 +4,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdio>
+#include <limits>
+#include <string>
 
 #include "rodyn/aerial/fixed_wing_flight.hpp"
 #include "rodyn/core/error.hpp"
 #include "rodyn/math/angle.hpp"
 #include "support/no_alloc.hpp"
+#include "support/record.hpp"
 
 namespace rodyn {
 namespace {
@@ -30,8 +32,9 @@ TEST(FixedWingFlight, OpenLoopFromTrimKeepsTheTrimDerivativeFor10s) {
     MemoryLogger log;
     const FlightResult r = sim.run(log);
     ASSERT_EQ(r.status, RunStatus::Completed) << r.message;
-    std::printf("[measured] open loop from trim (R = %g m), 10 s: max |xdot - xdot*| = %.3g, "
-                "altitude change %.3g m\n", R, sim.max_trim_deviation(), altitude(sim.state()) - 100.0);
+    const std::string turn = std::isfinite(R) ? "turn_200m_" : "straight_";
+    test::record(turn + "max_trim_derivative_deviation", sim.max_trim_deviation());
+    test::record(turn + "altitude_change_m", altitude(sim.state()) - 100.0);
     EXPECT_LT(sim.max_trim_deviation(), 1e-6);
     EXPECT_NEAR(altitude(sim.state()), 100.0, 1e-5);
     EXPECT_EQ(log.rows.size(), 1001u);
@@ -64,9 +67,10 @@ TEST(FixedWingFlight, AutopilotFollowsAltitudeCourseAndAirspeedSteps) {
   const int ih = log.column("h"), iV = log.column("V_a"), ic = log.column("chi");
   const std::vector<double>& at25 = log.rows[5000];  // t = 25 s
   const std::vector<double>& end = log.rows.back();
-  std::printf("[measured] autopilot: h(25 s) = %.3f m (cmd 120), chi(70 s) = %.2f deg (cmd 90), "
-              "V_a(70 s) = %.3f m/s (cmd 30), saturated %.2f s\n",
-              at25[ih], end[ic] * 180 / kPi, end[iV], r.saturation_time);
+  test::record("altitude_at_25s_m", at25[ih]);
+  test::record("course_at_70s_rad", end[ic]);
+  test::record("airspeed_at_70s_m_per_s", end[iV]);
+  test::record("saturated_time_s", r.saturation_time);
   EXPECT_NEAR(at25[ih], 120.0, 0.5);
   EXPECT_NEAR(end[ih], 120.0, 0.5);
   EXPECT_NEAR(end[ic], kPi / 2, 0.5 * kPi / 180);

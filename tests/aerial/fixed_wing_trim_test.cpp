@@ -1,11 +1,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdio>
 #include <Eigen/Eigenvalues>
 #include <limits>
 
 #include "support/no_alloc.hpp"
+#include "support/record.hpp"
 #include "rodyn/aerial/fixed_wing_trim.hpp"
 #include "rodyn/core/error.hpp"
 
@@ -173,14 +173,20 @@ TEST(FixedWingModes, AerosondeHasTheFiveClassicalModes) {
   const FixedWing ac = fixed_wing_preset("aerosonde");
   const FixedWingModes m = fixed_wing_modes(fixed_wing_linearize(ac, fixed_wing_trim(ac, 25.0)));
   ASSERT_TRUE(m.all_found());
-  std::printf("[aerosonde 25 m/s] short period %.4f%+.4fi (wn %.3f, zeta %.3f), phugoid %.4f%+.4fi "
-              "(wn %.3f, zeta %.3f), roll %.4f, spiral %.4f, dutch roll %.4f%+.4fi (wn %.3f, "
-              "zeta %.3f)\n",
-              m.short_period.lambda.real(), m.short_period.lambda.imag(), m.short_period.omega_n,
-              m.short_period.zeta, m.phugoid.lambda.real(), m.phugoid.lambda.imag(),
-              m.phugoid.omega_n, m.phugoid.zeta, m.roll.lambda.real(), m.spiral.lambda.real(),
-              m.dutch_roll.lambda.real(), m.dutch_roll.lambda.imag(), m.dutch_roll.omega_n,
-              m.dutch_roll.zeta);
+  test::record("short_period_real_1_per_s", m.short_period.lambda.real());
+  test::record("short_period_imag_rad_per_s", m.short_period.lambda.imag());
+  test::record("short_period_natural_frequency_rad_per_s", m.short_period.omega_n);
+  test::record("short_period_damping_ratio", m.short_period.zeta);
+  test::record("phugoid_real_1_per_s", m.phugoid.lambda.real());
+  test::record("phugoid_imag_rad_per_s", m.phugoid.lambda.imag());
+  test::record("phugoid_natural_frequency_rad_per_s", m.phugoid.omega_n);
+  test::record("phugoid_damping_ratio", m.phugoid.zeta);
+  test::record("roll_eigenvalue_1_per_s", m.roll.lambda.real());
+  test::record("spiral_eigenvalue_1_per_s", m.spiral.lambda.real());
+  test::record("dutch_roll_real_1_per_s", m.dutch_roll.lambda.real());
+  test::record("dutch_roll_imag_rad_per_s", m.dutch_roll.lambda.imag());
+  test::record("dutch_roll_natural_frequency_rad_per_s", m.dutch_roll.omega_n);
+  test::record("dutch_roll_damping_ratio", m.dutch_roll.zeta);
   // time-scale ordering of the classical picture
   EXPECT_GT(m.short_period.omega_n, 10.0 * m.phugoid.omega_n);
   EXPECT_GT(m.short_period.zeta, m.phugoid.zeta);

@@ -1,10 +1,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdio>
 #include <random>
+#include <string>
 
 #include "support/no_alloc.hpp"
+#include "support/record.hpp"
 #include "support/test_models.hpp"
 #include "rodyn/aerial/multirotor_control.hpp"
 #include "rodyn/ik/trajectory.hpp"
@@ -47,8 +48,8 @@ TEST(MultirotorDynamics, TorqueFreeRotationConservesAngularMomentumUnderRK4) {
     max_dL = std::max(max_dL, (x.xi.rotate(v.inertia * x.w) - L0).norm() / L0.norm());
     max_dE = std::max(max_dE, std::abs(0.5 * x.w.dot(v.inertia * x.w) - E0) / E0);
   }
-  std::printf("[measured] torque-free 10 s, dt 1 ms: max |dL|/|L| = %.3e, max |dE|/E = %.3e\n",
-              max_dL, max_dE);
+  test::record("max_relative_angular_momentum_drift", max_dL);
+  test::record("max_relative_energy_drift", max_dE);
   EXPECT_LT(max_dL, 1e-8);
   EXPECT_LT(max_dE, 1e-8);
   EXPECT_NEAR(x.xi.norm(), 1.0, 1e-14);
@@ -110,7 +111,7 @@ TEST(TaitBryan, JrMatchesFiniteDifferencesAndFixesTheNotesTypo) {
     EXPECT_NEAR(tait_bryan_J_r(rpy)(2, 2), cf * ct, 1e-15);
     EXPECT_NEAR(tait_bryan_J_r(rpy)(1, 2), sf * ct, 1e-15);
   }
-  std::printf("[measured] J_r vs central differences: worst rel err %.2e\n", worst);
+  test::record("worst_rel_err", worst);
   EXPECT_LT(worst, 1e-8);
 }
 
@@ -164,8 +165,10 @@ TEST(AttitudeControl, RecoversFrom60DegreesTaitBryanAndSO3And170DegreesSO3) {
   const Quaternion q170 = quat_exp(Vector3(1, 1, 0).normalized() * (170.0 * kPi / 180.0));
   const double t1 = recover(v, q60, tb, 4.0), t2 = recover(v, q60, so3, 4.0);
   const double t3 = recover(v, q60b, tb, 4.0), t4 = recover(v, q170, so3, 6.0);
-  std::printf("[measured] time to < 1 deg: TB 60 roll %.3f s, SO3 60 roll %.3f s, TB mixed "
-              "%.3f s, SO3 170 deg %.3f s\n", t1, t2, t3, t4);
+  test::record("tait_bryan_60_deg_roll_recovery_time_s", t1);
+  test::record("so3_60_deg_roll_recovery_time_s", t2);
+  test::record("tait_bryan_mixed_60_deg_recovery_time_s", t3);
+  test::record("so3_170_deg_recovery_time_s", t4);
   EXPECT_GT(t1, 0.0);
   EXPECT_LT(t1, 3.0);
   EXPECT_GT(t2, 0.0);
@@ -204,8 +207,8 @@ TEST(PositionControl, OneMeterStepSettlesWithStatedOvershootAndSettlingTime) {
       overshoot = std::max(overshoot, along - 1.0);
       if ((x.r - ref.r).norm() > 0.02) t_settle = (k + 1) * dt;
     }
-    std::printf("[measured] %s 1 m step: overshoot %.2f %%, 2%% settling %.3f s\n", name,
-                100.0 * overshoot, t_settle);
+    test::record(std::string(name) + "_overshoot_m", overshoot);
+    test::record(std::string(name) + "_settling_time_2cm_s", t_settle);
     EXPECT_LT(overshoot, 0.10) << name;
     EXPECT_LT(t_settle, 3.0) << name;
     EXPECT_LT((x.r - ref.r).norm(), 1e-4) << name;
@@ -242,8 +245,8 @@ TEST(PositionControl, FigureEightIsTrackedWithStatedRmsError) {
     }
   }
   const double rms = std::sqrt(se / n);
-  std::printf("[measured] figure-eight (A 1 m, 8 s period): RMS %.4f m, max %.4f m\n", rms,
-              emax);
+  test::record("position_rms_error_m", rms);
+  test::record("max_position_error_m", emax);
   EXPECT_LT(rms, 0.005);
 }
 
@@ -266,8 +269,8 @@ TEST(PositionControl, TracksAJointTrajectoryQuinticOnXYZYaw) {
     emax = std::max(emax, (x.r - s.q.head<3>()).norm());
   }
   const Vector3 ypr = euler_from_quat(EulerSequence::ZYX, x.xi);
-  std::printf("[measured] JointTrajectory quintic 2.7 m in 4 s: max position error %.4f m, "
-              "final yaw error %.2e rad\n", emax, std::abs(ypr[0] - 1.0));
+  test::record("max_position_error_m", emax);
+  test::record("final_yaw_error_rad", std::abs(ypr[0] - 1.0));
   EXPECT_LT(emax, 0.01);
   EXPECT_NEAR(ypr[0], 1.0, 1e-3);
   // The built-in quintic gives the same reference.

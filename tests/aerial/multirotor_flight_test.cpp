@@ -3,13 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdio>
 
 #include "rodyn/aerial/flight_reference.hpp"
 #include "rodyn/aerial/multirotor_flight.hpp"
 #include "rodyn/core/error.hpp"
 #include "rodyn/math/angle.hpp"
 #include "support/no_alloc.hpp"
+#include "support/record.hpp"
 
 namespace rodyn {
 namespace {
@@ -74,8 +74,8 @@ TEST(MultirotorFlight, FigureEightMatchesTheStandaloneLoopRms) {
   MemoryLogger log;
   const FlightResult r = sim.run(log);
   ASSERT_EQ(r.status, RunStatus::Completed) << r.message;
-  std::printf("[measured] figure-eight through MultirotorFlight: RMS %.4f m, max %.4f m\n",
-              r.tracking[0].settled_rms, r.tracking[0].settled_max_abs);
+  test::record("position_rms_error_m", r.tracking[0].settled_rms);
+  test::record("max_position_error_m", r.tracking[0].settled_max_abs);
   EXPECT_LT(r.tracking[0].settled_rms, 0.005);
 }
 
@@ -102,12 +102,12 @@ TEST(MultirotorFlight, HexaWithOneRotorLostKeepsPositionWithFaultAwareAllocation
   MultirotorFlight aware(v, FlightReference::hover(Vector3(0, 0, 2)), {}, {{1.0, 0, 0.0, true, 0.0}}, o);
   MemoryLogger log;
   const FlightResult r = aware.run(log);
-  std::printf("[measured] firefly, rotor 0 lost at 1 s (fault-aware): status %s, position RMS "
-              "%.4f m, max %.4f m after 4 s, yaw RMS %.3f rad, saturated %.3f s, "
-              "min yaw scale %.3f, min roll/pitch scale %.3f\n",
-              to_string(r.status), r.tracking[0].settled_rms, r.tracking[0].settled_max_abs, r.tracking[1].settled_rms,
-              r.saturation_time, r.figures[0].value, r.figures[1].value);
   ASSERT_EQ(r.status, RunStatus::Completed) << r.message;
+  test::record("aware_position_rms_error_m", r.tracking[0].settled_rms);
+  test::record("aware_max_position_error_m", r.tracking[0].settled_max_abs);
+  test::record("aware_yaw_rms_error_rad", r.tracking[1].settled_rms);
+  test::record("aware_saturated_time_s", r.saturation_time);
+  for (const auto& f : r.figures) test::record("aware_" + f.first, f.second);
   EXPECT_LT(r.tracking[0].settled_max_abs, 0.05);
   EXPECT_EQ(aware.last_command().allocation.omega[0], 0.0);  // the lost rotor is not used
   EXPECT_EQ(aware.plant().efficiency[0], 0.0);
@@ -116,9 +116,10 @@ TEST(MultirotorFlight, HexaWithOneRotorLostKeepsPositionWithFaultAwareAllocation
                            {{1.0, 0, 0.0, false, 0.0}}, o);
   MemoryLogger log2;
   const FlightResult r2 = unaware.run(log2);
-  std::printf("[measured] firefly, rotor 0 lost at 1 s (allocation unaware): status %s, "
-              "position max error %.3f m after 4 s\n",
-              to_string(r2.status), r2.tracking[0].settled_max_abs);
+  // The same fault unknown to the allocation loses the position (measured 16.7 m off after 4 s,
+  // against 1.6 mm fault-aware): the fault awareness is what holds it.
+  test::record("unaware_max_position_error_m", r2.tracking[0].settled_max_abs);
+  EXPECT_GT(r2.tracking[0].settled_max_abs, 1.0) << to_string(r2.status) << " " << r2.message;
 }
 
 TEST(MultirotorFlight, BadInputNamesTheField) {
@@ -131,6 +132,7 @@ TEST(MultirotorFlight, BadInputNamesTheField) {
   EXPECT_THROW(MultirotorFlight(v, ref, {}, {}, o), DomainError);
   try {
     MultirotorFlight(v, ref, {}, {{0.0, 7, 0.0, true, 0.0}});
+    FAIL() << "no SizeError for rotor index 7 of 4";
   } catch (const SizeError& e) {
     EXPECT_NE(std::string(e.what()).find("faults[0]"), std::string::npos) << e.what();
   }

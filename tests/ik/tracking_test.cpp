@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdio>
 #include <random>
 
 #include "rodyn/core/error.hpp"
@@ -11,6 +10,7 @@
 #include "rodyn/kinematics/frames.hpp"
 #include "rodyn/model/configuration.hpp"
 #include "rodyn/model/urdf.hpp"
+#include "support/record.hpp"
 #include "support/test_models.hpp"
 
 namespace rodyn {
@@ -55,8 +55,8 @@ TEST(Tracking, FeedbackTracksPandaCircleBelowOneMicrometre) {
   EXPECT_NEAR(log.t.back(), 4.0, 1e-12);
   EXPECT_LT(log.max_position_error(0.0), 1e-6);
   EXPECT_LT(log.max_orientation_error(0.0), 1e-6);
-  std::printf("RK4 dt = 2 ms, k = 20: max |e_r| = %.2e m, max |e_phi| = %.2e rad\n",
-              log.max_position_error(0.0), log.max_orientation_error(0.0));
+  test::record("max_position_error_m", log.max_position_error(0.0));
+  test::record("max_orientation_error_rad", log.max_orientation_error(0.0));
   // The end configuration closes the circle.
   forward_kinematics(p.model, d, log.q_final);
   EXPECT_LT((frame_placement(p.model, d, p.frame).r - p.T_start.r).norm(), 1e-6);
@@ -76,9 +76,9 @@ TEST(Tracking, PerturbedStartConvergesExponentiallyAtTheFeedbackRate) {
   EXPECT_LE(log.max_position_error(0.0), e0 * (1 + 1e-9));
   EXPECT_LT(log.max_position_error(1.0), 1e-6);
   EXPECT_LT(log.max_orientation_error(1.0), 1e-6);
-  std::printf("perturbed start: |e_r(0)| = %.2e m, max |e_r| (t >= 1 s) = %.2e m, "
-              "max |e_phi| (t >= 1 s) = %.2e rad\n",
-              e0, log.max_position_error(1.0), log.max_orientation_error(1.0));
+  test::record("initial_position_error_m", e0);
+  test::record("max_position_error_after_1s_m", log.max_position_error(1.0));
+  test::record("max_orientation_error_after_1s_rad", log.max_orientation_error(1.0));
   // J J⁺ = I (full row rank): ė_r = −k_p e_r, so ‖e_r(t)‖ = ‖e_r(0)‖ exp(−k_p t).
   for (std::size_t k : {25, 50, 100}) {  // t = 0.05, 0.1, 0.2 s
     EXPECT_NEAR(log.position_error[k] / e0, std::exp(-20.0 * log.t[k]), 1e-6) << log.t[k];
@@ -108,10 +108,11 @@ TEST(Tracking, WithoutFeedbackTheErrorDriftsAndAnInitialErrorStays) {
   const TrackingLog ff_pert =
       track_trajectory(p.model, d, p.frame, path, p.perturbed(12, 0.05), o);
   EXPECT_GT(ff_pert.position_error.back(), 0.5 * ff_pert.position_error.front());
-  std::printf("Euler dt = 10 ms, two turns: max |e_r| with feedback %.2e m (after 1 turn %.2e),"
-              " feed-forward only final %.2e m; perturbed start %.2e -> %.2e m\n",
-              fb_first, fb_late, ff.position_error.back(), ff_pert.position_error.front(),
-              ff_pert.position_error.back());
+  test::record("feedback_max_position_error_m", fb_first);
+  test::record("feedback_max_position_error_second_turn_m", fb_late);
+  test::record("feedforward_final_position_error_m", ff.position_error.back());
+  test::record("feedforward_perturbed_initial_position_error_m", ff_pert.position_error.front());
+  test::record("feedforward_perturbed_final_position_error_m", ff_pert.position_error.back());
 }
 
 TEST(Tracking, SecondaryPostureTaskActsOnlyInTheNullSpace) {

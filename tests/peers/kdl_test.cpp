@@ -7,7 +7,6 @@
 // chain then contains every remaining link); the full panda (fingers included) is compared
 // with KDL's TreeIdSolver_RNE, which sees the whole tree.
 
-#include <cstdio>
 #include <random>
 #include <string>
 #include <vector>
@@ -26,6 +25,7 @@
 #include "rodyn/kinematics/frames.hpp"
 #include "rodyn/kinematics/jacobian.hpp"
 #include "rodyn/model/urdf.hpp"
+#include "support/record.hpp"
 #include "support/test_models.hpp"
 
 #if __has_include("rodyn/dynamics/rnea.hpp") && __has_include("rodyn/dynamics/crba.hpp") && \
@@ -42,14 +42,6 @@ namespace {
 using test::rel_err;
 
 constexpr int kSamples = 60;
-
-// Formats a worst error for RecordProperty and prints it.
-std::string sci(double x, const char* what = "") {
-  char buf[32];
-  std::snprintf(buf, sizeof(buf), "%.2e", x);
-  std::printf("    %-4s worst relative error %s\n", what, buf);
-  return buf;
-}
 
 struct ChainCase {
   std::string stem, root, tip;
@@ -105,7 +97,7 @@ TEST(KdlOracle, TipPoseMatchesChainFkSolverPosToRoundoff) {
       EXPECT_LT(e, 1e-12) << c.stem << " " << c.tip;
     }
   }
-  RecordProperty("worst_rel_err", sci(worst));
+  test::record("worst_rel_err", worst);
 }
 
 TEST(KdlOracle, TipJacobianMatchesChainJntToJacSolverInWorldAxesAtTheTip) {
@@ -134,7 +126,7 @@ TEST(KdlOracle, TipJacobianMatchesChainJntToJacSolverInWorldAxesAtTheTip) {
       EXPECT_LT(e, 1e-12) << c.stem << " " << c.tip;
     }
   }
-  RecordProperty("worst_rel_err", sci(worst));
+  test::record("worst_rel_err", worst);
 }
 
 #ifdef RODYN_PEERS_HAVE_DYNAMICS
@@ -180,7 +172,7 @@ TEST(KdlOracle, ChainIdSolverRneMatchesRneaWithGravity) {
       EXPECT_LT(e, kDynTol) << c.name;
     }
   }
-  RecordProperty("worst_rel_err", sci(worst));
+  test::record("worst_rel_err", worst);
 }
 
 TEST(KdlOracle, ChainDynParamMatchesCrbaCoriolisAndGravity) {
@@ -219,9 +211,9 @@ TEST(KdlOracle, ChainDynParamMatchesCrbaCoriolisAndGravity) {
       EXPECT_LT(eg, kDynTol) << c.name;
     }
   }
-  RecordProperty("worst_rel_err_M", sci(worst_M, "M"));
-  RecordProperty("worst_rel_err_b", sci(worst_b, "b"));
-  RecordProperty("worst_rel_err_g", sci(worst_g, "g"));
+  test::record("worst_rel_err_mass_matrix", worst_M);
+  test::record("worst_rel_err_coriolis", worst_b);
+  test::record("worst_rel_err_gravity", worst_g);
 }
 
 TEST(KdlOracle, TreeIdSolverRneMatchesRneaOnTheWholePandaWithFingers) {
@@ -247,7 +239,7 @@ TEST(KdlOracle, TreeIdSolverRneMatchesRneaOnTheWholePandaWithFingers) {
     worst = std::max(worst, e);
     EXPECT_LT(e, kDynTol);
   }
-  RecordProperty("worst_rel_err", sci(worst));
+  test::record("worst_rel_err", worst);
 }
 
 #endif  // RODYN_PEERS_HAVE_DYNAMICS

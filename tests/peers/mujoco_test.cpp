@@ -2,7 +2,6 @@
 // base. MuJoCo compiles the same URDF; rodyn's exact body inertias are written into it (see
 // mujoco_harness.hpp for every adjustment) and coordinates are mapped by joint name.
 
-#include <cstdio>
 #include <random>
 #include <string>
 #include <vector>
@@ -14,6 +13,7 @@
 #include "rodyn/kinematics/frames.hpp"
 #include "rodyn/kinematics/jacobian.hpp"
 #include "rodyn/model/urdf.hpp"
+#include "support/record.hpp"
 #include "support/test_models.hpp"
 
 #if __has_include("rodyn/dynamics/rnea.hpp") && __has_include("rodyn/dynamics/crba.hpp") && \
@@ -31,12 +31,6 @@ namespace {
 using test::rel_err;
 
 constexpr int kSamples = 20;
-
-std::string sci(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof(buf), "%.2e", x);
-  return buf;
-}
 
 struct Case {
   std::string stem;
@@ -71,7 +65,8 @@ std::vector<Peer>& peers_list() {
   return list;
 }
 
-// Keeps the worst error per model and reports it as a test property and on stdout.
+// Keeps the worst error per quantity ("panda", "solo12_mass_matrix") and records each as the
+// test property <quantity>_worst_rel_err.
 struct Worst {
   std::vector<std::pair<std::string, double>> rows;
   void add(const std::string& what, double e) {
@@ -83,10 +78,7 @@ struct Worst {
     rows.push_back({what, e});
   }
   void report() const {
-    for (const auto& r : rows) {
-      std::printf("    %-28s worst relative error %s\n", r.first.c_str(), sci(r.second).c_str());
-      ::testing::Test::RecordProperty(r.first, sci(r.second));
-    }
+    for (const auto& r : rows) test::record(r.first + "_worst_rel_err", r.second);
   }
 };
 
@@ -188,10 +180,10 @@ TEST(MujocoOracle, DynamicsMatchMjForwardAndMjRne) {
       const Eigen::VectorXd tau_r = rnea(m, d, x.q, x.u, x.du);
       const double e_id = rel_err(tau_r, peers::from_dofs(p.mj, res.data()));
 
-      worst.add(p.name + " b+g", e_b);
-      worst.add(p.name + " M", e_M);
-      worst.add(p.name + " FD", e_fd);
-      worst.add(p.name + " ID", e_id);
+      worst.add(p.name + "_nonlinear_effects", e_b);
+      worst.add(p.name + "_mass_matrix", e_M);
+      worst.add(p.name + "_forward_dynamics", e_fd);
+      worst.add(p.name + "_inverse_dynamics", e_id);
       EXPECT_LT(e_b, kDynTol) << p.name;
       EXPECT_LT(e_M, kDynTol) << p.name;
       EXPECT_LT(e_fd, kDynTol) << p.name;
