@@ -6,25 +6,20 @@
 
 #include "rodyn/core/error.hpp"
 #include "rodyn/math/euler.hpp"
+#include "io/internal/scenario_fields.hpp"
 
 namespace rodyn {
+
+using internal::parse_duration_and_dt;
+using internal::parse_log_every;
+using internal::parse_outputs;
+using internal::positive;
+using internal::resolve_path;
+
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string resolve(const std::string& base_dir, const std::string& p) {
-  const fs::path path(p);
-  if (path.is_absolute() || base_dir.empty()) return p;
-  return (fs::path(base_dir) / path).lexically_normal().string();
-}
-
-double positive(const ConfigNode& n, bool allow_zero) {
-  const double x = n.as_double();
-  if (!(allow_zero ? x >= 0.0 : x > 0.0))
-    n.fail(std::string("expected a ") + (allow_zero ? "non-negative" : "positive") +
-           " number, got " + n.as_string());
-  return x;
-}
 
 Vector3 vec3(const ConfigNode& n, const Vector3& fallback) {
   return n.is_null() ? fallback : n.as_vector3();
@@ -42,7 +37,7 @@ void parse_multirotor_vehicle(const ConfigNode& v, const std::string& base_dir, 
   sc.vehicle_name = p.as_string();
   if (v.has("urdf")) {
     const ConfigNode& u = v.at("urdf");
-    const std::string path = resolve(base_dir, u.as_string());
+    const std::string path = resolve_path(base_dir, u.as_string());
     try {
       sc.multirotor = multirotor_from_urdf(path, sc.multirotor);
     } catch (const Error& e) {
@@ -159,7 +154,7 @@ void parse_fixed_wing(const ConfigNode& r, const std::string& base_dir, FlightSc
   v.check_keys({"type", "preset", "file"});
   if (v.has("file")) {
     const ConfigNode& f = v.at("file");
-    const std::string path = resolve(base_dir, f.as_string());
+    const std::string path = resolve_path(base_dir, f.as_string());
     sc.fixed_wing = load_fixed_wing(path);  // ParseError naming the aircraft file's field
     sc.vehicle_name = f.as_string();
   } else {
@@ -283,20 +278,9 @@ FlightScenario parse_flight_scenario(const ConfigNode& r, const std::string& sou
   if (sc.kind == VehicleKind::Multirotor)
     for (const char* k : {"trim", "commands", "wind", "min_altitude"})
       if (r.has(k)) r.at(k).fail("not used by a multirotor scenario");
-  sc.options.duration = positive(r.at("duration"), true);
-  if (r.has("dt")) sc.options.dt = positive(r.at("dt"), false);
-  if (sc.options.duration > 0.0 && sc.options.dt > sc.options.duration)
-    r.at("dt").fail("dt is longer than the duration");
-  if (r.has("log_every")) {
-    sc.options.log_every = r.at("log_every").as_int();
-    if (sc.options.log_every < 1) r.at("log_every").fail("expected an integer >= 1");
-  }
-  const ConfigNode out = r["outputs"];
-  out.check_keys({"log", "log_file", "summary", "plots"});
-  sc.outputs.log = out.get("log", sc.outputs.log);
-  sc.outputs.log_file = out.get("log_file", sc.outputs.log_file);
-  sc.outputs.summary = out.get("summary", sc.outputs.summary);
-  sc.outputs.plots = out.get("plots", sc.outputs.plots);
+  parse_duration_and_dt(r, sc.options);
+  parse_log_every(r, sc.options);
+  sc.outputs = parse_outputs(r["outputs"]);
   return sc;
 }
 

@@ -8,8 +8,15 @@
 #include "rodyn/model/builder.hpp"
 #include "rodyn/model/configuration.hpp"
 #include "rodyn/io/controller_registry.hpp"
+#include "io/internal/scenario_fields.hpp"
 
 namespace rodyn {
+
+using internal::parse_duration_and_dt;
+using internal::parse_log_every;
+using internal::parse_outputs;
+using internal::positive_or;
+using internal::resolve_path;
 
 namespace {
 
@@ -25,10 +32,6 @@ std::string stem_of(const std::string& path) {
   return d == std::string::npos || d == 0 ? f : f.substr(0, d);
 }
 
-std::string resolve(const std::string& base_dir, const std::string& p) {
-  if (!p.empty() && p[0] == '/') return p;
-  return base_dir + "/" + p;
-}
 
 // Initial q or u: a list of nq/nv numbers, or a map {coordinate name: value} over the defaults.
 Eigen::VectorXd state_vector(const ConfigNode& n, const Eigen::VectorXd& fallback,
@@ -52,15 +55,6 @@ Eigen::VectorXd state_vector(const ConfigNode& n, const Eigen::VectorXd& fallbac
   return n.as_vector(static_cast<Eigen::Index>(names.size()), what);
 }
 
-double positive(const ConfigNode& n, double fallback, bool allow_zero = false) {
-  if (n.is_null()) return fallback;
-  const double x = n.as_double();
-  if (!std::isfinite(x) || x < 0.0 || (!allow_zero && x == 0.0))
-    n.fail(std::string("expected a finite value ") + (allow_zero ? ">= 0" : "> 0") + ", got " +
-           n.as_string());
-  return x;
-}
-
 ContactPlane parse_plane(const ConfigNode& n, const ConfigNode& env, std::size_t i) {
   n.check_keys({"name", "point", "normal", "stiffness", "damping", "mu", "friction",
                 "slip_velocity", "tangential_stiffness", "tangential_damping"});
@@ -74,8 +68,8 @@ ContactPlane parse_plane(const ConfigNode& n, const ConfigNode& env, std::size_t
   }
   // plane values, else environment-wide defaults, else ContactPlane's
   auto value = [&](const char* key, double fallback, bool allow_zero) {
-    if (n.has(key)) return positive(n.at(key), fallback, allow_zero);
-    if (env.has(key)) return positive(env.at(key), fallback, allow_zero);
+    if (n.has(key)) return positive_or(n.at(key), fallback, allow_zero);
+    if (env.has(key)) return positive_or(env.at(key), fallback, allow_zero);
     return fallback;
   };
   p.stiffness = value("stiffness", p.stiffness, true);
@@ -123,7 +117,7 @@ Scenario parse_scenario(const ConfigNode& root, const std::string& source,
 
   // model and base
   const ConfigNode& m = r.at("model");
-  sc.model_path = resolve(base_dir, m.as_string());
+  sc.model_path = resolve_path(base_dir, m.as_string());
   const std::string base = r.get("base", "fixed");
   if (base == "fixed") sc.base = RootJoint::Fixed;
   else if (base == "floating") sc.base = RootJoint::FreeFlyer;
@@ -136,11 +130,7 @@ Scenario parse_scenario(const ConfigNode& root, const std::string& source,
 
   // simulation settings
   SimulationOptions& o = sc.options;
-  if (r.has("duration")) o.duration = positive(r.at("duration"), o.duration, true);
-  else r.at("duration");  // required: throws naming it
-  if (r.has("dt")) o.dt = positive(r.at("dt"), o.dt, false);
-  if (o.duration > 0.0 && o.dt > o.duration)
-    r.at("dt").fail("dt = " + r.at("dt").as_string() + " s is longer than the duration");
+  parse_duration_and_dt(r, o);
   if (r.has("integrator")) {
     try {
       o.integrator = parse_integrator(r.at("integrator").as_string());
@@ -162,15 +152,14 @@ Scenario parse_scenario(const ConfigNode& root, const std::string& source,
   }
   o.joint_damping = opt.get("joint_damping", o.joint_damping);
   o.joint_friction = opt.get("joint_friction", o.joint_friction);
-  o.friction_velocity = positive(opt["friction_velocity"], o.friction_velocity);
+  o.friction_velocity = positive_or(opt["friction_velocity"], o.friction_velocity);
   o.effort_limits = opt.get("effort_limits", o.effort_limits);
   o.position_limits = opt.get("position_limits", o.position_limits);
-  o.limit_stiffness = positive(opt["limit_stiffness"], o.limit_stiffness, true);
-  o.limit_damping = positive(opt["limit_damping"], o.limit_damping, true);
+  o.limit_stiffness = positive_or(opt["limit_stiffness"], o.limit_stiffness, true);
+  o.limit_damping = positive_or(opt["limit_damping"], o.limit_damping, true);
   o.energy_check = opt.get("energy_check", o.energy_check);
-  o.energy_gain_limit = positive(opt["energy_gain_limit"], o.energy_gain_limit);
-  o.log_every = opt.get("log_every", o.log_every);
-  if (o.log_every < 1) opt.at("log_every").fail("expected an integer >= 1");
+  o.energy_gain_limit = positive_or(opt["energy_gain_limit"], o.energy_gain_limit);
+  parse_log_every(opt, o);
   if (opt.has("armature")) {
     // a number: every joint but a free-flyer; a map: joint name -> armature (kg m^2 or kg)
     const ConfigNode& a = opt.at("armature");
@@ -214,7 +203,7 @@ Scenario parse_scenario(const ConfigNode& root, const std::string& source,
     }
     // the start of the settled tracking statistics, taken by the run loop
     if (sc.controller.has("settle_time"))
-      o.settle_time = positive(sc.controller.at("settle_time"), 0.0, true);
+      o.settle_time = positive_or(sc.controller.at("settle_time"), 0.0, true);
   }
 
   // environment
@@ -253,13 +242,7 @@ Scenario parse_scenario(const ConfigNode& root, const std::string& source,
     }
   }
 
-  // outputs
-  const ConfigNode out = r["outputs"];
-  out.check_keys({"log", "log_file", "summary", "plots"});
-  sc.outputs.log = out.get("log", sc.outputs.log);
-  sc.outputs.log_file = out.get("log_file", sc.outputs.log_file);
-  sc.outputs.summary = out.get("summary", sc.outputs.summary);
-  sc.outputs.plots = out.get("plots", sc.outputs.plots);
+  sc.outputs = parse_outputs(r["outputs"]);
   sc.model = std::make_shared<const Model>(std::move(model));
   return sc;
 }

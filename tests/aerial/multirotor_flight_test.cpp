@@ -107,7 +107,7 @@ TEST(MultirotorFlight, HexaWithOneRotorLostKeepsPositionWithFaultAwareAllocation
   test::record("aware_max_position_error_m", r.tracking[0].settled_max_abs);
   test::record("aware_yaw_rms_error_rad", r.tracking[1].settled_rms);
   test::record("aware_saturated_time_s", r.saturation_time);
-  for (const auto& f : r.figures) test::record("aware_" + f.first, f.second);
+  for (const RunFigure& f : r.figures) test::record("aware_" + f.name, f.value);
   EXPECT_LT(r.tracking[0].settled_max_abs, 0.05);
   EXPECT_EQ(aware.last_command().allocation.omega[0], 0.0);  // the lost rotor is not used
   EXPECT_EQ(aware.plant().efficiency[0], 0.0);
