@@ -7,9 +7,7 @@
 
 #include <string>
 
-#include "rodyn/control/operational_space.hpp"
-#include "rodyn/kinematics/forward_kinematics.hpp"
-#include "rodyn/kinematics/frames.hpp"
+#include "support/panda_osc_scene.hpp"
 #include "rodyn/model/urdf.hpp"
 #include "rodyn/io/controller_registry.hpp"
 #include "rodyn/sim/simulator.hpp"
@@ -18,11 +16,7 @@ namespace {
 
 using namespace rodyn;
 
-Eigen::VectorXd panda_q0() {
-  Eigen::VectorXd q(9);
-  q << 0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785, 0.02, 0.02;
-  return q;
-}
+using bench::panda_home;
 
 void run_steps(benchmark::State& state, Simulator& sim, const Eigen::VectorXd& q0) {
   const Eigen::VectorXd u0 = Eigen::VectorXd::Zero(q0.size());
@@ -51,17 +45,10 @@ SimulationOptions options(IntegratorType integrator) {
 
 void BM_SimPandaOsc(benchmark::State& state) {
   const Model model = load_urdf(std::string(RODYN_SHARED_MODELS_DIR) + "/panda.urdf");
-  PostureTask posture;
-  posture.q0 = panda_q0();
-  OperationalSpaceController osc(model, "panda_hand_tcp", TaskGains::from_frequency(30.0), posture);
-  Data data(model);
-  forward_kinematics(model, data, panda_q0());
-  Transform T = frame_placement(model, data, model.frame_id("panda_hand_tcp"));
-  T.r.x() += 0.02;
-  osc.reference().set_point(T);
-  Simulator sim(model, osc, Environment(),
+  const std::unique_ptr<OperationalSpaceController> osc = bench::panda_osc(model);
+  Simulator sim(model, *osc, Environment(),
                 options(state.range(0) == 0 ? IntegratorType::SemiImplicitEuler : IntegratorType::RK4));
-  run_steps(state, sim, panda_q0());
+  run_steps(state, sim, panda_home());
   state.SetLabel(state.range(0) == 0 ? "semi_implicit_euler" : "rk4");
 }
 BENCHMARK(BM_SimPandaOsc)->Arg(0)->Arg(1);
@@ -71,7 +58,7 @@ void BM_SimPandaPassive(benchmark::State& state) {
   std::unique_ptr<Controller> none = make_controller("none", model);
   Simulator sim(model, *none, Environment(),
                 options(state.range(0) == 0 ? IntegratorType::SemiImplicitEuler : IntegratorType::RK4));
-  run_steps(state, sim, panda_q0());
+  run_steps(state, sim, panda_home());
   state.SetLabel(state.range(0) == 0 ? "semi_implicit_euler" : "rk4");
 }
 BENCHMARK(BM_SimPandaPassive)->Arg(0)->Arg(1);

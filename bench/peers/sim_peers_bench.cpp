@@ -10,9 +10,7 @@
 #include <string>
 
 #include "mujoco_harness.hpp"
-#include "rodyn/control/operational_space.hpp"
-#include "rodyn/kinematics/forward_kinematics.hpp"
-#include "rodyn/kinematics/frames.hpp"
+#include "support/panda_osc_scene.hpp"
 #include "rodyn/model/urdf.hpp"
 
 namespace {
@@ -23,11 +21,7 @@ using peers::make_mujoco;
 using peers::set_state;
 using peers::to_dofs;
 
-Eigen::VectorXd sim_q0() {
-  Eigen::VectorXd q(9);
-  q << 0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785, 0.02, 0.02;
-  return q;
-}
+using bench::panda_home;
 
 void BM_MjStepPanda(benchmark::State& state) {
   const std::string path = std::string(RODYN_SHARED_MODELS_DIR) + "/panda.urdf";
@@ -35,7 +29,7 @@ void BM_MjStepPanda(benchmark::State& state) {
   MjPeer p = make_mujoco(model, path);
   p.m->opt.timestep = 1e-3;
   p.m->opt.integrator = state.range(0) == 0 ? mjINT_EULER : mjINT_RK4;
-  const Eigen::VectorXd q0 = sim_q0(), u0 = Eigen::VectorXd::Zero(model.nv);
+  const Eigen::VectorXd q0 = panda_home(), u0 = Eigen::VectorXd::Zero(model.nv);
   set_state(model, p, q0, u0);
   mju_zero(p.d->qfrc_applied, p.m->nv);
   long n = 0;
@@ -58,15 +52,8 @@ void BM_MjStepPandaOscTorque(benchmark::State& state) {
   MjPeer p = make_mujoco(model, path);
   p.m->opt.timestep = 1e-3;
   p.m->opt.integrator = mjINT_EULER;
-  PostureTask posture;
-  posture.q0 = sim_q0();
-  OperationalSpaceController osc(model, "panda_hand_tcp", TaskGains::from_frequency(30.0), posture);
-  Data data(model);
-  forward_kinematics(model, data, sim_q0());
-  Transform T = frame_placement(model, data, model.frame_id("panda_hand_tcp"));
-  T.r.x() += 0.02;
-  osc.reference().set_point(T);
-  const Eigen::VectorXd q0 = sim_q0(), u0 = Eigen::VectorXd::Zero(model.nv);
+  const std::unique_ptr<OperationalSpaceController> osc = bench::panda_osc(model);
+  const Eigen::VectorXd q0 = panda_home(), u0 = Eigen::VectorXd::Zero(model.nv);
   set_state(model, p, q0, u0);
   RobotState x;
   x.q = q0;
@@ -76,7 +63,7 @@ void BM_MjStepPandaOscTorque(benchmark::State& state) {
     for (int i = 0; i < model.nq; ++i) x.q[i] = p.d->qpos[p.qpos_of_q[static_cast<std::size_t>(i)]];
     for (int i = 0; i < model.nv; ++i) x.u[i] = p.d->qvel[p.dof_of_v[static_cast<std::size_t>(i)]];
     x.t = p.d->time;
-    const Eigen::VectorXd& tau = osc.compute(x);
+    const Eigen::VectorXd& tau = osc->compute(x);
     to_dofs(p, tau, p.d->qfrc_applied);
     mj_step(p.m, p.d);
     ++n;
