@@ -11,11 +11,9 @@
 //   F_λ += X_iλᵀ (F_i + U_i M⁻¹[R_i, subtree(i)]),  IA_λ += X_iλᵀ (IA_i − U_i D_i⁻¹ U_iᵀ) X_iλ (3)
 // Forward, root to leaves, columns k ≥ idx_v(i) only (the upper triangle):
 //   A = X_iλ F_λ,  M⁻¹[R_i, k] −= D_i⁻¹ U_iᵀ A,  F_i = A + S_i M⁻¹[R_i, k]         (4)
-// Bodies are numbered with λ(i) < i, so subtree(i) ⊂ [idx_v(i), subtree_v_end(i)).
+// Bodies are numbered with λ(i) < i, so subtree(i) ⊂ [idx_v(i), model.subtree_v_end[i]).
 //                                              Ref: [Carpentier 2018], [RBDA Table 7.1]
 #include "rodyn/dynamics/minverse.hpp"
-
-#include <algorithm>
 
 #include "dynamics/internal/recursive_kernels.hpp"
 #include "rodyn/model/configuration.hpp"
@@ -30,19 +28,14 @@ const Eigen::MatrixXd& compute_minverse_articulated(const Model& model, Data& da
   for (int i = 1; i < n; ++i) {
     internal::update_joint_placement(model, data, i, q.data());
     data.IA[i] = model.inertia[i].matrix();
-    data.subtree_v_end[i] = model.idx_v[i] + model.nv_joint[i];
     data.F_minv[i].rightCols(nv - model.idx_v[i]).setZero();
   }
   data.Minv.setZero();
-  for (int i = n - 1; i >= 1; --i) {
-    const int p = model.parent[i];
-    if (p > 0) data.subtree_v_end[p] = std::max(data.subtree_v_end[p], data.subtree_v_end[i]);
-  }
 
   // (1)-(3): backward pass
   for (int i = n - 1; i >= 1; --i) {
     const int iv = model.idx_v[i], p = model.parent[i];
-    const int end = data.subtree_v_end[i];
+    const int end = model.subtree_v_end[i];
     const Matrix6& IA = data.IA[i];
     Matrix6X& F = data.F_minv[i];
     if (model.joint_type[i] != JointType::FreeFlyer) {

@@ -278,13 +278,17 @@ Model ModelBuilder::build() const {
       prev = m.idx_v[i] + k;
     }
   }
-  // Subtree sizes (leaves to root) and whether each subtree is a consecutive index range.
+  // Subtree sizes and velocity-index ends (leaves to root), and whether each subtree is a
+  // consecutive index range.
   m.subtree_nv = m.nv_joint;
+  m.subtree_v_end.resize(m.nbodies);
+  for (int i = 0; i < m.nbodies; ++i) m.subtree_v_end[i] = m.idx_v[i] + m.nv_joint[i];
   std::vector<int> count(m.nbodies, 1), last(m.nbodies);
   for (int i = 0; i < m.nbodies; ++i) last[i] = i;
   for (int i = m.nbodies - 1; i >= 1; --i) {
     const int p = m.parent[i];
     m.subtree_nv[p] += m.subtree_nv[i];
+    m.subtree_v_end[p] = std::max(m.subtree_v_end[p], m.subtree_v_end[i]);
     count[p] += count[i];
     last[p] = std::max(last[p], last[i]);
   }

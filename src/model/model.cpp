@@ -174,7 +174,6 @@ Data::Data(const Model& model)
       D6_inv(model.nbodies, Matrix6::Zero()),
       u_aba(Eigen::VectorXd::Zero(model.nv)),
       F_minv(model.nbodies, Matrix6X::Zero(6, model.nv)),
-      subtree_v_end(model.nbodies, 0),
       I_Bc(model.nbodies, Matrix6::Zero()),
       J_com(Eigen::Matrix<double, 3, Eigen::Dynamic>::Zero(3, model.nv)),
       A_G(Matrix6X::Zero(6, model.nv)) {}

@@ -2,11 +2,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "rodyn/core/error.hpp"
 #include "rodyn/kinematics/forward_kinematics.hpp"
 #include "rodyn/kinematics/frames.hpp"
+#include "support/test_models.hpp"
 
 namespace rodyn {
 namespace {
@@ -85,6 +88,40 @@ TEST(ModelBuilder, UserFramesAtAnOffset) {
   Data d(m);
   forward_kinematics(m, d, Eigen::VectorXd::Zero(2));
   EXPECT_NEAR(frame_placement(m, d, f).r.x(), 1.6, 1e-15);
+}
+
+TEST(ModelBuilder, SubtreeVelocityEndsBoundEverySubtree) {
+  // a hand-made tree out of depth-first order: d (child of b) is added after c (child of the
+  // world), so the subtree of a = {a, b, d} is not a consecutive range of indices
+  ModelBuilder b("branches");
+  const SpatialInertia I = SpatialInertia::from_com(1.0, Vector3::Zero(), Matrix3::Identity());
+  const int ba = b.add_joint(0, JointType::Revolute, "ja", Transform(), Vector3::UnitZ(), "a", I);
+  const int bb = b.add_joint(ba, JointType::Revolute, "jb", Transform(), Vector3::UnitY(), "b", I);
+  b.add_joint(0, JointType::Prismatic, "jc", Transform(), Vector3::UnitX(), "c", I);
+  b.add_joint(bb, JointType::Revolute, "jd", Transform(), Vector3::UnitX(), "d", I);
+  const Model m = b.build();
+  EXPECT_FALSE(m.subtrees_contiguous);
+  EXPECT_EQ(m.subtree_v_end, (std::vector<int>{4, 4, 4, 3, 4}));
+
+  // every test model: one past the last coordinate of the subtree, which lies in
+  // [idx_v[i], subtree_v_end[i]) and fills it when subtrees are contiguous
+  for (const auto& nm : test::test_models()) {
+    const Model& mm = nm.model;
+    ASSERT_EQ(static_cast<int>(mm.subtree_v_end.size()), mm.nbodies) << nm.name;
+    for (int i = 0; i < mm.nbodies; ++i) {
+      int end = mm.idx_v[i] + mm.nv_joint[i];
+      for (int d = i; d < mm.nbodies; ++d)
+        if (mm.supports(i, d)) {
+          EXPECT_GE(mm.idx_v[d], mm.idx_v[i]) << nm.name << " body " << i;
+          end = std::max(end, mm.idx_v[d] + mm.nv_joint[d]);
+        }
+      EXPECT_EQ(mm.subtree_v_end[i], end) << nm.name << " body " << i;
+      if (mm.subtrees_contiguous) {
+        EXPECT_EQ(mm.subtree_v_end[i] - mm.idx_v[i], mm.subtree_nv[i]) << nm.name << " body " << i;
+      }
+    }
+    EXPECT_EQ(mm.subtree_v_end[0], mm.nv) << nm.name;
+  }
 }
 
 }  // namespace

@@ -79,8 +79,6 @@ struct Data {
   std::vector<Matrix6X> F_minv;    ///< (nbodies, 6×nv each) compute_minverse_articulated:
                                    ///< articulated bias forces of unit τ (backward), then the
                                    ///< body accelerations of unit τ (forward), body axes
-  std::vector<int> subtree_v_end;  ///< (nbodies) one past the last velocity index of the
-                                   ///< subtree of body i; compute_minverse_articulated
   std::vector<Matrix6> I_Bc;       ///< (nbodies) composite Coriolis factor B(v) (world); coriolis_matrix
 
   // ---- centroidal -----------------------------------------------------------------------------

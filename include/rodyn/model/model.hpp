@@ -52,6 +52,10 @@ struct Model {
   std::vector<std::vector<int>> children;  ///< child bodies of each body
   std::vector<SpatialInertia> inertia;     ///< body inertia in its own frame (merged links)
   std::vector<int> subtree_nv;             ///< velocity coordinates in the subtree of body i
+  /// One past the last velocity index in the subtree of body i (idx_v[i] + nv_joint[i] for a
+  /// leaf; nv for the world): with λ(i) < i, the subtree's coordinates lie in
+  /// [idx_v[i], subtree_v_end[i]), all of that range when subtrees_contiguous.
+  std::vector<int> subtree_v_end;
   /// True when every subtree occupies consecutive body (and so velocity) indices, as in the
   /// depth-first order of the URDF loader; algorithms then use contiguous blocks.
   bool subtrees_contiguous = true;
