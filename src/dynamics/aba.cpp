@@ -34,42 +34,43 @@ void aba_passes(const Model& model, Data& data, const double* q, const double* u
     data.v[i] = v;
     Motion c = cross(v, v_J);
     if (model.joint_type[i] == JointType::FreeFlyer) c += internal::joint_bias(model, i, v_J);
-    data.c_aba[i] = c;
-    data.IA[i] = I.matrix();
-    data.pA[i] = cross(v, I * v);
-    if (f_ext != nullptr) data.pA[i] -= (*f_ext)[i];
+    data.aba.c[i] = c;
+    data.aba.IA[i] = I.matrix();
+    data.aba.pA[i] = cross(v, I * v);
+    if (f_ext != nullptr) data.aba.pA[i] -= (*f_ext)[i];
   }
   // (3)-(4)
   for (int i = n - 1; i >= 1; --i) {
     const int iv = model.idx_v[i], p = model.parent[i];
-    const Matrix6& IA = data.IA[i];
+    const Matrix6& IA = data.aba.IA[i];
     if (model.joint_type[i] != JointType::FreeFlyer) {
       const double Dinv = internal::articulated_pivot(model, data, i, "aba");
       const Vector6 s = data.S.col(iv);
-      const Vector6 Ui = data.U.col(iv);
-      const double ui = tau[iv] - s.dot(data.pA[i].vector());
-      data.u_aba[iv] = ui;
+      const Vector6 Ui = data.aba.U.col(iv);
+      const double ui = tau[iv] - s.dot(data.aba.pA[i].vector());
+      data.aba.u[iv] = ui;
       if (p > 0) {
         const Matrix6 Ia = IA - (Dinv * Ui) * Ui.transpose();
         const Vector6 pa =
-            data.pA[i].vector() + Ia * data.c_aba[i].vector() + (Dinv * ui) * Ui;
-        internal::add_articulated_to_parent(data.T_pB[i], Ia, data.IA[p]);
-        data.pA[p] += act(data.T_pB[i], Force(pa));
+            data.aba.pA[i].vector() + Ia * data.aba.c[i].vector() + (Dinv * ui) * Ui;
+        internal::add_articulated_to_parent(data.T_pB[i], Ia, data.aba.IA[p]);
+        data.aba.pA[p] += act(data.T_pB[i], Force(pa));
       }
     } else {
       const Matrix6 S6 = data.S.middleCols<6>(iv);
       const Matrix6 U6 = IA * S6;
-      data.U.middleCols<6>(iv) = U6;
+      data.aba.U.middleCols<6>(iv) = U6;
       const Matrix6 D = S6.transpose() * U6;
-      internal::invert_articulated_6(model, i, D, data.D6_inv[i], "aba");
-      const Vector6 ui = Eigen::Map<const Vector6>(tau + iv) - S6.transpose() * data.pA[i].vector();
-      data.u_aba.segment<6>(iv) = ui;
+      internal::invert_articulated_6(model, i, D, data.aba.D6_inv[i], "aba");
+      const Vector6 ui =
+          Eigen::Map<const Vector6>(tau + iv) - S6.transpose() * data.aba.pA[i].vector();
+      data.aba.u.segment<6>(iv) = ui;
       if (p > 0) {
-        const Matrix6 UDinv = U6 * data.D6_inv[i];
+        const Matrix6 UDinv = U6 * data.aba.D6_inv[i];
         const Matrix6 Ia = IA - UDinv * U6.transpose();
-        const Vector6 pa = data.pA[i].vector() + Ia * data.c_aba[i].vector() + UDinv * ui;
-        internal::add_articulated_to_parent(data.T_pB[i], Ia, data.IA[p]);
-        data.pA[p] += act(data.T_pB[i], Force(pa));
+        const Vector6 pa = data.aba.pA[i].vector() + Ia * data.aba.c[i].vector() + UDinv * ui;
+        internal::add_articulated_to_parent(data.T_pB[i], Ia, data.aba.IA[p]);
+        data.aba.pA[p] += act(data.T_pB[i], Force(pa));
       }
     }
   }
@@ -77,15 +78,15 @@ void aba_passes(const Model& model, Data& data, const double* q, const double* u
   data.a_gf[0] = Motion(-model.gravity, Vector3::Zero());
   for (int i = 1; i < n; ++i) {
     const int iv = model.idx_v[i];
-    const Motion a = act_inv(data.T_pB[i], data.a_gf[model.parent[i]]) + data.c_aba[i];
+    const Motion a = act_inv(data.T_pB[i], data.a_gf[model.parent[i]]) + data.aba.c[i];
     const Vector6 a6 = a.vector();
     if (model.joint_type[i] != JointType::FreeFlyer) {
-      const double dui = data.D_inv[iv] * (data.u_aba[iv] - data.U.col(iv).dot(a6));
+      const double dui = data.aba.D_inv[iv] * (data.aba.u[iv] - data.aba.U.col(iv).dot(a6));
       data.du[iv] = dui;
       data.a_gf[i] = Motion(a6 + dui * data.S.col(iv));
     } else {
-      const Vector6 dui =
-          data.D6_inv[i] * (data.u_aba.segment<6>(iv) - data.U.middleCols<6>(iv).transpose() * a6);
+      const Vector6 dui = data.aba.D6_inv[i] * (data.aba.u.segment<6>(iv) -
+                                                data.aba.U.middleCols<6>(iv).transpose() * a6);
       data.du.segment<6>(iv) = dui;
       data.a_gf[i] = Motion(a6 + data.S.middleCols<6>(iv) * dui);
     }

@@ -50,21 +50,21 @@ const Eigen::MatrixXd& coriolis_matrix(const Model& model, Data& data,
     const Matrix6 I6 = I.matrix();
     const Matrix6 vxf_I = force_cross_matrix(v) * I6;
     const Matrix6 I_vxm = I6 * motion_cross_matrix(v);
-    data.I_Ic[i] = I;
-    data.I_Bc[i] = 0.5 * (vxf_I - I_vxm + force_bar(I * v));
+    data.coriolis.I_Ic[i] = I;
+    data.coriolis.I_Bc[i] = 0.5 * (vxf_I - I_vxm + force_bar(I * v));
   }
   // (2)
   for (int i = n - 1; i >= 1; --i) {
     const int p = model.parent[i];
     if (p > 0) {
-      data.I_Ic[p] += data.I_Ic[i];
-      data.I_Bc[p] += data.I_Bc[i];
+      data.coriolis.I_Ic[p] += data.coriolis.I_Ic[i];
+      data.coriolis.I_Bc[p] += data.coriolis.I_Bc[i];
     }
   }
   data.C.setZero();
   for (int i = 1; i < n; ++i) {
-    const SpatialInertia& Ic = data.I_Ic[i];
-    const Matrix6& Bc = data.I_Bc[i];
+    const SpatialInertia& Ic = data.coriolis.I_Ic[i];
+    const Matrix6& Bc = data.coriolis.I_Bc[i];
     const int iv = model.idx_v[i], ni = model.nv_joint[i];
     for (int c = 0; c < ni; ++c) {
       const int k = iv + c;

@@ -52,8 +52,8 @@ inline void rotate_about_axis(const Matrix3& C0, const Vector3& a, double s, dou
   C.col(j2) = c * C0.col(j2) - ss * C0.col(j1);
 }
 
-/// (1) for body i into T (data.T_crba[i]). A free-flyer attaches to the world, whose placement
-/// crba never uses: T holds its joint rotation C_J(ξ) instead, as (5) and (4) need.
+/// (1) for body i into T (data.crba.T_pB[i]). A free-flyer attaches to the world, whose
+/// placement crba never uses: T holds its joint rotation C_J(ξ) instead, as (5) and (4) need.
 inline void placement(const Model& model, int i, const double* q, Transform& T) {
   const Transform& T0 = model.T_parent_joint[i];
   const double* qi = q + model.idx_q[i];
@@ -81,7 +81,7 @@ inline void free_flyer_block(const Model& model, const Data& data, int i, Eigen:
                              bool both) {
   const int k = model.idx_v[i];
   const SpatialInertia& Ic = data.Ic[i];
-  const Matrix3& C_J = data.T_crba[i].C;
+  const Matrix3& C_J = data.crba.T_pB[i].C;
   const double m = Ic.mass();
   const Vector3& h = Ic.first_moment();
   const Matrix3& Theta = Ic.inertia_origin();
@@ -121,7 +121,7 @@ inline void column(const Model& model, const Data& data, int i, Eigen::MatrixXd&
     M(k, k) = a.dot(n);
   }
   for (int j = i; model.parent[j] > 0;) {
-    const Transform& T = data.T_crba[j];
+    const Transform& T = data.crba.T_pB[j];
     const Vector3 f_p = T.C * f;  // F ← X_λ(j)jᵀ F
     n = T.C * n + T.r.cross(f_p);
     f = f_p;
@@ -137,7 +137,7 @@ inline void column(const Model& model, const Data& data, int i, Eigen::MatrixXd&
         break;
       }
       case JointType::FreeFlyer: {
-        const Vector3 top = data.T_crba[j].C * f;  // C_J f
+        const Vector3 top = data.crba.T_pB[j].C * f;  // C_J f
         M.block<3, 1>(kj, k) = top;
         M.block<3, 1>(kj + 3, k) = n;
         if (both) {
@@ -158,7 +158,7 @@ void crba_passes(const Model& model, Data& data, const double* q, Eigen::MatrixX
   const bool both = output == CrbaOutput::Full;
   // (1), and the first term of (2)
   for (int i = 1; i < nb; ++i) {
-    placement(model, i, q, data.T_crba[i]);
+    placement(model, i, q, data.crba.T_pB[i]);
     data.Ic[i] = model.inertia[i];
   }
   // zeros between branches (one memset: cheaper than zeroing the strided row tails)
@@ -171,7 +171,7 @@ void crba_passes(const Model& model, Data& data, const double* q, Eigen::MatrixX
     }
     column(model, data, i, M, both);
     const int p = model.parent[i];
-    if (p > 0) data.Ic[p].add_transformed(data.Ic[i], data.T_crba[i]);
+    if (p > 0) data.Ic[p].add_transformed(data.Ic[i], data.crba.T_pB[i]);
   }
   M.diagonal() += model.armature;  // M + diag(a)
 }

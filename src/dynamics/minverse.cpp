@@ -70,7 +70,7 @@ const Eigen::MatrixXd& compute_minverse(const Model& model, Data& data,
   while (n0 < nv && lambda[n0] == n0 - 1) ++n0;
 
   // M_kk before (2) changes it: the scale of the pivot check
-  Eigen::VectorXd& D_inv_all = data.D_inv;
+  Eigen::VectorXd& D_inv_all = data.minverse.D_inv;
   D_inv_all = P.diagonal();
 
   // (2): LTDL, by symmetry in the upper triangle (U = Lᵀ: L_ki at P(i, k), column k), so the

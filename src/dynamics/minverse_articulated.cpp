@@ -27,8 +27,8 @@ const Eigen::MatrixXd& compute_minverse_articulated(const Model& model, Data& da
   const int n = model.nbodies, nv = model.nv;
   for (int i = 1; i < n; ++i) {
     internal::update_joint_placement(model, data, i, q.data());
-    data.IA[i] = model.inertia[i].matrix();
-    data.F_minv[i].rightCols(nv - model.idx_v[i]).setZero();
+    data.aba.IA[i] = model.inertia[i].matrix();
+    data.minverse.F[i].rightCols(nv - model.idx_v[i]).setZero();
   }
   data.Minv.setZero();
 
@@ -36,31 +36,31 @@ const Eigen::MatrixXd& compute_minverse_articulated(const Model& model, Data& da
   for (int i = n - 1; i >= 1; --i) {
     const int iv = model.idx_v[i], p = model.parent[i];
     const int end = model.subtree_v_end[i];
-    const Matrix6& IA = data.IA[i];
-    Matrix6X& F = data.F_minv[i];
+    const Matrix6& IA = data.aba.IA[i];
+    Matrix6X& F = data.minverse.F[i];
     if (model.joint_type[i] != JointType::FreeFlyer) {
       const double Dinv = internal::articulated_pivot(model, data, i, "compute_minverse_articulated");
       const Vector6 s = data.S.col(iv);
-      const Vector6 Ui = data.U.col(iv);
+      const Vector6 Ui = data.aba.U.col(iv);
       // (2)
       data.Minv(iv, iv) = Dinv;
       for (int k = iv + 1; k < end; ++k) data.Minv(iv, k) = -Dinv * s.dot(F.col(k));
       // (3)
       if (p > 0) {
-        Matrix6X& Fp = data.F_minv[p];
+        Matrix6X& Fp = data.minverse.F[p];
         for (int k = iv; k < end; ++k) {
           const Vector6 pa = F.col(k) + data.Minv(iv, k) * Ui;
           Fp.col(k) += act(data.T_pB[i], Force(pa)).vector();
         }
         const Matrix6 Ia = IA - (Dinv * Ui) * Ui.transpose();
-        internal::add_articulated_to_parent(data.T_pB[i], Ia, data.IA[p]);
+        internal::add_articulated_to_parent(data.T_pB[i], Ia, data.aba.IA[p]);
       }
     } else {
       const Matrix6 S6 = data.S.middleCols<6>(iv);
       const Matrix6 U6 = IA * S6;
-      data.U.middleCols<6>(iv) = U6;
+      data.aba.U.middleCols<6>(iv) = U6;
       const Matrix6 D = S6.transpose() * U6;
-      Matrix6& Dinv = data.D6_inv[i];
+      Matrix6& Dinv = data.aba.D6_inv[i];
       internal::invert_articulated_6(model, i, D, Dinv, "compute_minverse_articulated");
       // (2)
       data.Minv.block<6, 6>(iv, iv) = Dinv;
@@ -69,13 +69,13 @@ const Eigen::MatrixXd& compute_minverse_articulated(const Model& model, Data& da
         data.Minv.block<6, 1>(iv, k).noalias() = -DinvSt * F.col(k);
       // (3)
       if (p > 0) {
-        Matrix6X& Fp = data.F_minv[p];
+        Matrix6X& Fp = data.minverse.F[p];
         for (int k = iv; k < end; ++k) {
           const Vector6 pa = F.col(k) + U6 * data.Minv.block<6, 1>(iv, k);
           Fp.col(k) += act(data.T_pB[i], Force(pa)).vector();
         }
         const Matrix6 Ia = IA - U6 * Dinv * U6.transpose();
-        internal::add_articulated_to_parent(data.T_pB[i], Ia, data.IA[p]);
+        internal::add_articulated_to_parent(data.T_pB[i], Ia, data.aba.IA[p]);
       }
     }
   }
@@ -83,26 +83,26 @@ const Eigen::MatrixXd& compute_minverse_articulated(const Model& model, Data& da
   // (4): forward pass over the upper triangle
   for (int i = 1; i < n; ++i) {
     const int iv = model.idx_v[i], p = model.parent[i];
-    Matrix6X& F = data.F_minv[i];
+    Matrix6X& F = data.minverse.F[i];
     const Transform& T = data.T_pB[i];
     if (model.joint_type[i] != JointType::FreeFlyer) {
       const Vector6 s = data.S.col(iv);
-      const Vector6 UDinv = data.D_inv[iv] * data.U.col(iv);
+      const Vector6 UDinv = data.aba.D_inv[iv] * data.aba.U.col(iv);
       for (int k = iv; k < nv; ++k) {
         Vector6 A = Vector6::Zero();
         if (p > 0) {
-          A = act_inv(T, Motion(data.F_minv[p].col(k))).vector();
+          A = act_inv(T, Motion(data.minverse.F[p].col(k))).vector();
           data.Minv(iv, k) -= UDinv.dot(A);
         }
         F.col(k) = A + data.Minv(iv, k) * s;
       }
     } else {
       const Matrix6 S6 = data.S.middleCols<6>(iv);
-      const Matrix6 UDinvT = data.D6_inv[i] * data.U.middleCols<6>(iv).transpose();
+      const Matrix6 UDinvT = data.aba.D6_inv[i] * data.aba.U.middleCols<6>(iv).transpose();
       for (int k = iv; k < nv; ++k) {
         Vector6 A = Vector6::Zero();
         if (p > 0) {
-          A = act_inv(T, Motion(data.F_minv[p].col(k))).vector();
+          A = act_inv(T, Motion(data.minverse.F[p].col(k))).vector();
           data.Minv.block<6, 1>(iv, k).noalias() -= UDinvT * A;
         }
         F.col(k).noalias() = A + S6 * data.Minv.block<6, 1>(iv, k);

@@ -164,18 +164,28 @@ Data::Data(const Model& model)
       a_gf(model.nbodies),
       f(model.nbodies),
       Ic(model.nbodies),
-      T_crba(model.nbodies),
-      I_Ic(model.nbodies),
-      IA(model.nbodies, Matrix6::Zero()),
+      J_com(Eigen::Matrix<double, 3, Eigen::Dynamic>::Zero(3, model.nv)),
+      A_G(Matrix6X::Zero(6, model.nv)),
+      crba(model),
+      aba(model),
+      minverse(model),
+      coriolis(model) {}
+
+Data::Crba::Crba(const Model& model) : T_pB(model.nbodies) {}
+
+Data::Aba::Aba(const Model& model)
+    : IA(model.nbodies, Matrix6::Zero()),
       pA(model.nbodies),
-      c_aba(model.nbodies),
+      c(model.nbodies),
       U(Matrix6X::Zero(6, model.nv)),
       D_inv(Eigen::VectorXd::Zero(model.nv)),
       D6_inv(model.nbodies, Matrix6::Zero()),
-      u_aba(Eigen::VectorXd::Zero(model.nv)),
-      F_minv(model.nbodies, Matrix6X::Zero(6, model.nv)),
-      I_Bc(model.nbodies, Matrix6::Zero()),
-      J_com(Eigen::Matrix<double, 3, Eigen::Dynamic>::Zero(3, model.nv)),
-      A_G(Matrix6X::Zero(6, model.nv)) {}
+      u(Eigen::VectorXd::Zero(model.nv)) {}
+
+Data::Minverse::Minverse(const Model& model)
+    : D_inv(Eigen::VectorXd::Zero(model.nv)), F(model.nbodies, Matrix6X::Zero(6, model.nv)) {}
+
+Data::Coriolis::Coriolis(const Model& model)
+    : I_Ic(model.nbodies), I_Bc(model.nbodies, Matrix6::Zero()) {}
 
 }  // namespace rodyn

@@ -91,7 +91,7 @@ TEST(Crba, KineticEnergyEqualsSumOfBodyKineticEnergies) {
 }
 
 TEST(Crba, LeavesKinematicsResultsAndStageAsTheyWere) {
-  // crba works on its own placements (data.T_crba): poses and Jacobians of an earlier q stay
+  // crba works on its own placements (data.crba.T_pB): poses and Jacobians of an earlier q stay
   std::mt19937_64 rng(206);
   for (const auto& nm : test::test_models()) {
     const Model& m = nm.model;

@@ -70,13 +70,13 @@ TEST(Minverse, PivotsEqualArticulatedBodyPivotsOfAba) {
     const Model& m = nm.model;
     Data d(m);
     const test::State x = test::random_state(m, rng);
-    compute_minverse(m, d, x.q);
-    const Eigen::VectorXd D_inv_ltdl = d.D_inv;
-    aba(m, d, x.q, x.u, Eigen::VectorXd::Zero(m.nv));
+    compute_minverse(m, d, x.q);  // data.minverse.D_inv = 1/D_k of M = Lᵀ D L
+    aba(m, d, x.q, x.u, Eigen::VectorXd::Zero(m.nv));  // data.aba.D_inv = D_i⁻¹ of 1-dof joints
     for (int i = 1; i < m.nbodies; ++i) {
       if (m.joint_type[i] == JointType::FreeFlyer) continue;
       const int k = m.idx_v[i];
-      const double e = std::abs(D_inv_ltdl[k] - d.D_inv[k]) / std::abs(d.D_inv[k]);
+      const double e =
+          std::abs(d.minverse.D_inv[k] - d.aba.D_inv[k]) / std::abs(d.aba.D_inv[k]);
       worst = std::max(worst, e);
       EXPECT_LT(e, 1e-10) << nm.name << " joint " << m.joint_name[i];
     }

@@ -15,8 +15,8 @@ namespace rodyn {
 /// Ref: [RBDA 7.3, Table 7.1], [RD: forward dynamics]. O(n), no heap allocation.
 /// @param q    generalized positions (nq);  @param u  generalized velocities (nv)
 /// @param tau  generalized forces (nv)
-/// @return     data.du (nv); also data.IA, pA, U, D_inv, D6_inv, u_aba, c_aba, a_gf and the
-///             placements and velocities (stage positions|velocities)
+/// @return     data.du (nv); also data.a_gf, the placements and velocities (stage
+///             positions|velocities) and the scratch data.aba (IA, pA, c, U, D_inv, D6_inv, u)
 /// @throws     SizeError, DomainError (non-finite input, quaternion off unit norm, and
 ///             "singular articulated inertia at joint X" when D_i is not positive — e.g. a
 ///             massless leaf body on a movable joint, which URDF allows but which has no

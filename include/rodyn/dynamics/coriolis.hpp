@@ -16,7 +16,8 @@ namespace rodyn {
 /// Christoffel symbols for rigid-body systems, JCND), [Garofalo et al. 2013]. O(n·depth),
 /// no heap allocation.
 /// @param q  generalized positions (nq);  @param u  generalized velocities (nv)
-/// @return   data.C (nv×nv); also data.J, data.dJ, data.v, placements, I_Ic, I_Bc
+/// @return   data.C (nv×nv); also data.J, data.dJ, data.v, placements and the scratch
+///           data.coriolis (I_Ic, I_Bc)
 /// @throws   SizeError, DomainError (non-finite input, quaternion off unit norm)
 const Eigen::MatrixXd& coriolis_matrix(const Model& model, Data& data,
                                        const Eigen::Ref<const Eigen::VectorXd>& q,

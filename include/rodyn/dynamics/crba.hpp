@@ -17,8 +17,9 @@ namespace rodyn {
 /// Ref: [RBDA 6.2, Table 6.2], [RD: mass matrix]. O(Σ_k depth_k), no heap allocation.
 /// @param q  generalized positions (nq)
 /// @return   data.M (nv×nv, symmetric positive definite); also data.Ic (composite inertias,
-///           body axes) and data.T_crba (joint placements). No world placements or Jacobians
-///           are formed: data.stage and the kinematics results are left as they were
+///           body axes) and the scratch data.crba (its own joint placements). No world
+///           placements or Jacobians are formed: data.stage and the kinematics results are
+///           left as they were
 /// @throws   SizeError, DomainError (non-finite q, quaternion off unit norm)
 const Eigen::MatrixXd& crba(const Model& model, Data& data,
                             const Eigen::Ref<const Eigen::VectorXd>& q);

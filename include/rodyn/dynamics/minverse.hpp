@@ -15,9 +15,9 @@ namespace rodyn {
 /// Ref: [RBDA 6.5, Table 6.3] (LTDL), [RBDA 7.3]. O(Σ_k depth_k² + Σ_a a·depth_a) ≤ O(n²·depth),
 /// no heap allocation.
 /// @param q  generalized positions (nq)
-/// @return   data.Minv (nv×nv, symmetric, both triangles, exactly symmetric); also data.D_inv
-///           (1/D_k), data.Ic and data.T_crba as crba; data.stage and the kinematics results
-///           are left as they were
+/// @return   data.Minv (nv×nv, symmetric, both triangles, exactly symmetric); also
+///           data.minverse.D_inv (1/D_k), data.Ic and data.crba as crba; data.stage and the
+///           kinematics results are left as they were
 /// @throws   SizeError, DomainError (non-finite q, quaternion off unit norm, singular
 ///           articulated inertia: pivot D_k ≤ 1e-14 M_kk, as in aba)
 const Eigen::MatrixXd& compute_minverse(const Model& model, Data& data,
@@ -31,8 +31,8 @@ const Eigen::MatrixXd& compute_minverse(const Model& model, Data& data,
 /// (docs/benchmarks.md). Ref: [Carpentier 2018] (Analytical derivatives of rigid body
 /// dynamics algorithms, RSS), [RBDA 7.3]. O(n²), no heap allocation.
 /// @param q  generalized positions (nq)
-/// @return   data.Minv (nv×nv, both triangles, exactly symmetric); also data.IA, U, D_inv,
-///           D6_inv, F_minv and the placements (stage positions)
+/// @return   data.Minv (nv×nv, both triangles, exactly symmetric); also data.aba.IA, U, D_inv,
+///           D6_inv, data.minverse.F and the placements (stage positions)
 /// @throws   SizeError, DomainError (non-finite q, quaternion off unit norm, singular
 ///           articulated inertia as in aba)
 const Eigen::MatrixXd& compute_minverse_articulated(const Model& model, Data& data,

@@ -1,6 +1,8 @@
 #pragma once
 /// Workspace of the algorithms (Data of the Model/Data pair, DESIGN.md). Sized once from a
-/// Model; algorithms never resize it. Fields are grouped by the algorithm that sets them.
+/// Model; algorithms never resize it. The results sit at top level, grouped by the stage or
+/// algorithm that sets them; each algorithm's intermediate values sit in a named scratch
+/// struct (data.crba, data.aba, data.minverse, data.coriolis) after them.
 
 #include <cstdint>
 #include <vector>
@@ -53,33 +55,21 @@ struct Data {
   Eigen::VectorXd b;      ///< (nv) Coriolis and centrifugal term b(q,u); set by coriolis_centrifugal
   Eigen::VectorXd du;     ///< (nv) generalized accelerations u̇; set by aba / forward_dynamics
   Eigen::MatrixXd M;      ///< (nv×nv) mass matrix, both triangles; set by crba
-  Eigen::MatrixXd Minv;   ///< (nv×nv) M⁻¹, both triangles; set by compute_minverse
+  Eigen::MatrixXd Minv;   ///< (nv×nv) M⁻¹, both triangles; set by compute_minverse(_articulated)
   Eigen::MatrixXd C;      ///< (nv×nv) Coriolis matrix, b = C u; set by coriolis_matrix
   std::vector<Motion> a_gf;  ///< (nbodies) body accelerations with gravity as base acceleration
-                             ///< (a_0 = −I_g), body axes; rnea, aba (data.a stays kinematic)
-  std::vector<Force> f;   ///< body forces (nbodies), body axes at the body origin; rnea's
-                          ///< backward pass: wrench transmitted from λ(i) to i through joint i
-  std::vector<SpatialInertia> Ic;  ///< composite inertias I^c_i (nbodies), body axes at the
-                                   ///< body origin; crba, compute_minverse (workspace of the
-                                   ///< centroidal algorithms too)
-  std::vector<Transform> T_crba;   ///< (nbodies) crba, compute_minverse: T_λ(i)i(q) of their
-                                   ///< own pass, so that the kinematics results and stages stay
-                                   ///< as they were; a free-flyer's entry holds C_J(ξ) only
-  std::vector<SpatialInertia> I_Ic;  ///< composite inertias (nbodies) at the world origin,
-                                     ///< world axes; coriolis_matrix
-  std::vector<Matrix6> IA;         ///< articulated inertias (nbodies), body axes; aba, compute_minverse_articulated
-  std::vector<Force> pA;           ///< articulated bias forces (nbodies), body axes; aba
-  std::vector<Motion> c_aba;       ///< (nbodies) velocity-product acceleration
-                                   ///< c_i = Ṡ_i u_i + v_i ×ₘ S_i u_i, body axes; aba
-  Matrix6X U;                      ///< (6×nv) U_i = IA_i S_i per joint columns; aba
-  Eigen::VectorXd D_inv;           ///< (nv) D⁻¹ = (Sᵀ IA S)⁻¹ at idx_v of 1-dof joints; aba.
-                                   ///< compute_minverse: 1/D_k of M = Lᵀ D L, every k
-  std::vector<Matrix6> D6_inv;     ///< (nbodies) 6×6 D⁻¹ for free-flyer joints; aba
-  Eigen::VectorXd u_aba;           ///< (nv) τ − Sᵀ pA; aba
-  std::vector<Matrix6X> F_minv;    ///< (nbodies, 6×nv each) compute_minverse_articulated:
-                                   ///< articulated bias forces of unit τ (backward), then the
-                                   ///< body accelerations of unit τ (forward), body axes
-  std::vector<Matrix6> I_Bc;       ///< (nbodies) composite Coriolis factor B(v) (world); coriolis_matrix
+                             ///< (a_0 = −I_g), body axes; rnea, aba (data.a stays kinematic).
+                             ///< nonlinear_effects, generalized_gravity and coriolis_centrifugal
+                             ///< run rnea's passes and leave theirs (a_0 = 0 for the last)
+  std::vector<Force> f;   ///< (nbodies) joint wrenches, body axes at the body origin: the wrench
+                          ///< transmitted from λ(i) to i through joint i; rnea (and the rnea
+                          ///< passes of nonlinear_effects, generalized_gravity and
+                          ///< coriolis_centrifugal)
+  std::vector<SpatialInertia> Ic;  ///< (nbodies) composite inertia I^c_i of the subtree of body
+                                   ///< i, body axes at the body origin; the same quantity from
+                                   ///< crba, compute_minverse, com_jacobian and
+                                   ///< centroidal_momentum_matrix (the centroidal ones set
+                                   ///< entry 0 to zero, crba leaves it)
 
   // ---- centroidal -----------------------------------------------------------------------------
   Vector3 com = Vector3::Zero();    ///< I_r_IC, centre of mass of the moving bodies
@@ -88,6 +78,57 @@ struct Data {
   Matrix6X A_G;                     ///< (6×nv) centroidal momentum matrix [linear; angular@CoM]
   Vector6 h_G = Vector6::Zero();    ///< centroidal momentum A_G u
   Vector6 dA_G_u = Vector6::Zero(); ///< Ȧ_G u
+
+  // ---- scratch of the algorithms: intermediate values, one struct per algorithm ---------------
+  // Overwritten by every call of their algorithm; documented so that tests and curious readers
+  // can look, not as results. The centroidal algorithms have no scratch of their own (their
+  // composite inertias are Ic above).
+
+  /// crba's scratch (compute_minverse runs crba's passes and writes it too).
+  struct Crba {
+    explicit Crba(const Model& model);
+    /// (nbodies) T_λ(i)i(q) of crba's own pass, so that the kinematics results and stages stay
+    /// as they were; a free-flyer's entry holds its rotation C_J(ξ) only (r = 0: unused)
+    std::vector<Transform> T_pB;
+  };
+  Crba crba;
+
+  /// The articulated-body scratch of aba; compute_minverse_articulated writes IA, U, D_inv and
+  /// D6_inv too (the same quantities at u = 0). Body axes at the body origin throughout.
+  struct Aba {
+    explicit Aba(const Model& model);
+    std::vector<Matrix6> IA;   ///< (nbodies) articulated inertias IA_i
+    std::vector<Force> pA;     ///< (nbodies) articulated bias forces pA_i; aba only
+    std::vector<Motion> c;     ///< (nbodies) velocity-product acceleration
+                               ///< c_i = Ṡ_i u_i + v_i ×ₘ S_i u_i; aba only
+    Matrix6X U;                ///< (6×nv) U_i = IA_i S_i, the columns of joint i at idx_v[i]
+    Eigen::VectorXd D_inv;     ///< (nv) D_i⁻¹ = (S_iᵀ IA_i S_i + a_i)⁻¹ at idx_v[i] of each 1-dof
+                               ///< joint i (a_i its armature); free-flyer entries unused
+    std::vector<Matrix6> D6_inv;  ///< (nbodies) the 6×6 D_i⁻¹ = (S_iᵀ IA_i S_i + diag a_i)⁻¹ of
+                                  ///< each free-flyer joint i
+    Eigen::VectorXd u;         ///< (nv) u_i = τ_i − S_iᵀ pA_i (RBDA's u_i, a force); aba only
+  };
+  Aba aba;
+
+  /// compute_minverse's and compute_minverse_articulated's scratch.
+  struct Minverse {
+    explicit Minverse(const Model& model);
+    Eigen::VectorXd D_inv;  ///< (nv) 1/D_k of M = Lᵀ D L, every coordinate k; compute_minverse
+    /// (nbodies, 6×nv each) compute_minverse_articulated: the responses of body i to the unit
+    /// generalized forces τ = e_k (columns k ≥ idx_v[i]), body axes: articulated bias forces
+    /// in the backward pass, overwritten by the body accelerations in the forward pass
+    std::vector<Matrix6X> F;
+  };
+  Minverse minverse;
+
+  /// coriolis_matrix's scratch: composite sums (2) of src/dynamics/coriolis.cpp, world axes at
+  /// the world origin.
+  struct Coriolis {
+    explicit Coriolis(const Model& model);
+    std::vector<SpatialInertia> I_Ic;  ///< (nbodies) composite inertias Ic_i
+    std::vector<Matrix6> I_Bc;         ///< (nbodies) composite Coriolis factors Bc_i(v)
+  };
+  Coriolis coriolis;
 };
 
 }  // namespace rodyn

@@ -16,8 +16,8 @@ enum class CrbaOutput {
 };
 
 /// M(q) by the composite-rigid-body algorithm (src/dynamics/crba.cpp), written into `M`
-/// (nv×nv) as `output` says. Also sets data.T_crba and data.Ic; touches neither the kinematics
-/// results nor data.stage. `q` (nq) must have been validated. No heap allocation.
+/// (nv×nv) as `output` says. Also sets data.crba.T_pB and data.Ic; touches neither the
+/// kinematics results nor data.stage. `q` (nq) must have been validated. No heap allocation.
 void crba_passes(const Model& model, Data& data, const double* q, Eigen::MatrixXd& M,
                  CrbaOutput output);
 

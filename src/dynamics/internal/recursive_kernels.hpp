@@ -115,15 +115,15 @@ inline void check_articulated_scalar(const Model& model, int i, double D, const 
 }
 
 /// U_i = IA_i S_i and D_i⁻¹ = (S_iᵀ U_i + a_i)⁻¹ of the 1-dof joint i (a_i its armature),
-/// written into data.U and data.D_inv at idx_v[i]; throws as check_articulated_scalar.
+/// written into data.aba.U and data.aba.D_inv at idx_v[i]; throws as check_articulated_scalar.
 /// Returns D_i⁻¹.
 inline double articulated_pivot(const Model& model, Data& data, int i, const char* caller) {
   const int iv = model.idx_v[i];
-  const Matrix6& IA = data.IA[i];
-  data.U.col(iv).noalias() = IA * data.S.col(iv);
-  const double D = data.S.col(iv).dot(data.U.col(iv)) + model.armature[iv];
+  const Matrix6& IA = data.aba.IA[i];
+  data.aba.U.col(iv).noalias() = IA * data.S.col(iv);
+  const double D = data.S.col(iv).dot(data.aba.U.col(iv)) + model.armature[iv];
   check_articulated_scalar(model, i, D, IA, caller);
-  return data.D_inv[iv] = 1.0 / D;
+  return data.aba.D_inv[iv] = 1.0 / D;
 }
 
 /// 6×6 D⁻¹ of a free-flyer by Cholesky of D + diag(a); throws SingularInertiaError when it is
