@@ -5,8 +5,8 @@
 
 #include <benchmark/benchmark.h>
 
-#include "rodyn/aerial/fixed_wing_flight.hpp"
-#include "rodyn/aerial/multirotor_flight.hpp"
+#include "rodyn/aerial/fixed_wing/flight.hpp"
+#include "rodyn/aerial/multirotor/flight.hpp"
 
 namespace {
 

@@ -1,5 +1,6 @@
-# One library, one folder per module. Sources are globbed per module so that adding a
-# concept (header + source + test) needs no CMake edit.
+# One library, one folder per module. Sources are globbed per module (recursively: module
+# sub-folders such as aerial/multirotor/ are picked up) so that adding a concept (header +
+# source + test) needs no CMake edit.
 file(GLOB_RECURSE RODYN_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/*/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*/internal/*.cpp)
 list(FILTER RODYN_SOURCES EXCLUDE REGEX "/(cli|io)/")

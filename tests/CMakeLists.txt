@@ -11,9 +11,10 @@ target_compile_definitions(rodyn_test_support PUBLIC
   RODYN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   RODYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-# One test executable per module: tests/<module>/*_test.cpp -> test_<module>.
+# One test executable per module: tests/<module>/**/*_test.cpp (sub-folders included, e.g.
+# tests/aerial/multirotor/) -> test_<module>, CTest label <module>.
 function(rodyn_module_tests module)
-  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cpp)
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cpp)
   if(NOT sources)
     return()
   endif()

@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.hpp"
-#include "rodyn/aerial/bemt_forward.hpp"
+#include "rodyn/aerial/rotor/bemt_forward.hpp"
 #include "rodyn/io/propeller_description.hpp"
 #include "rodyn/core/error.hpp"
 #include "rodyn/math/angle.hpp"

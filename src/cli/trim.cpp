@@ -11,9 +11,9 @@
 
 #include "cli/commands.hpp"
 #include "rodyn/io/fixed_wing_file.hpp"
-#include "rodyn/aerial/fixed_wing.hpp"
-#include "rodyn/aerial/fixed_wing_aero.hpp"
-#include "rodyn/aerial/fixed_wing_trim.hpp"
+#include "rodyn/aerial/fixed_wing/fixed_wing.hpp"
+#include "rodyn/aerial/fixed_wing/aero.hpp"
+#include "rodyn/aerial/fixed_wing/trim.hpp"
 #include "rodyn/core/error.hpp"
 
 namespace rodyn {

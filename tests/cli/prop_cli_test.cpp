@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "cli/cli_runner.hpp"
-#include "rodyn/aerial/bemt.hpp"
+#include "rodyn/aerial/rotor/bemt.hpp"
 #include "rodyn/io/propeller_description.hpp"
 #include "rodyn/core/error.hpp"
 

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "cli/cli_runner.hpp"
-#include "rodyn/aerial/fixed_wing_trim.hpp"
+#include "rodyn/aerial/fixed_wing/trim.hpp"
 
 namespace rodyn {
 namespace {

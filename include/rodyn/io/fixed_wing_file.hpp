@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "rodyn/aerial/fixed_wing.hpp"
+#include "rodyn/aerial/fixed_wing/fixed_wing.hpp"
 #include "rodyn/io/config_node.hpp"
 
 namespace rodyn {

@@ -8,8 +8,8 @@
 #include <limits>
 #include <string>
 
-#include "rodyn/aerial/fixed_wing_flight.hpp"
-#include "rodyn/aerial/multirotor_flight.hpp"
+#include "rodyn/aerial/fixed_wing/flight.hpp"
+#include "rodyn/aerial/multirotor/flight.hpp"
 #include "rodyn/io/config_node.hpp"
 #include "rodyn/io/scenario.hpp"
 

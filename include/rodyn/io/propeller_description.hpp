@@ -17,7 +17,7 @@
 
 #include <string>
 
-#include "rodyn/aerial/bemt.hpp"
+#include "rodyn/aerial/rotor/bemt.hpp"
 #include "rodyn/io/config_node.hpp"
 
 namespace rodyn {

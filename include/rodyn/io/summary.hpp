@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "rodyn/aerial/fixed_wing_trim.hpp"
+#include "rodyn/aerial/fixed_wing/trim.hpp"
 #include "rodyn/io/flight_scenario.hpp"
 #include "rodyn/io/scenario.hpp"
 #include "rodyn/sim/run.hpp"

@@ -1,0 +1,207 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <Eigen/Eigenvalues>
+#include <limits>
+
+#include "support/no_alloc.hpp"
+#include "support/record.hpp"
+#include "rodyn/aerial/fixed_wing/trim.hpp"
+#include "rodyn/core/error.hpp"
+
+namespace rodyn {
+namespace {
+
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+TEST(FixedWingTrim, AerosondeLevelAt25IsSensibleAndTight) {
+  const FixedWing ac = fixed_wing_preset("aerosonde");
+  const FixedWingTrim t = fixed_wing_trim(ac, 25.0);
+  ASSERT_TRUE(t.converged);
+  ASSERT_TRUE(t.feasible) << t.message;
+  EXPECT_LT(t.residual, 1e-12);
+  EXPECT_LT(t.iterations, 20);
+  // measured: α = 2.871°, δ_e = −7.164°, δ_t = 0.6768 (docs/fixed_wing.md)
+  EXPECT_NEAR(t.alpha / kDeg, 2.871, 0.01);
+  EXPECT_NEAR(t.controls.delta_e / kDeg, -7.164, 0.01);
+  EXPECT_NEAR(t.controls.delta_t, 0.6768, 1e-3);
+  EXPECT_GT(t.controls.delta_t, 0.0);
+  EXPECT_LT(t.controls.delta_t, 1.0);
+  EXPECT_NEAR(t.phi, 0.0, 1e-12);                // straight and coordinated: wings level
+  EXPECT_NEAR(t.theta, t.alpha, 1e-6);           // γ = 0 and β ≈ 0
+  EXPECT_LT(std::abs(t.beta), 0.001);            // small sideslip balances the prop torque
+  EXPECT_NEAR(t.state.B_v.norm(), 25.0, 1e-12);
+}
+
+TEST(FixedWingTrim, SimulatingFromTrimKeepsEveryStateDerivativeAtTrimFor10s) {
+  const FixedWing ac = fixed_wing_preset("aerosonde");
+  const FixedWingTrim t = fixed_wing_trim(ac, 25.0);
+  FixedWingEulerState xe = t.state;
+  FixedWingState xq = trim_state(t);
+  double dev_e = 0.0, dev_q = 0.0;
+  for (int k = 0; k <= 1000; ++k) {  // 10 s at 10 ms, both attitude forms
+    const Vector12 de = fixed_wing_dynamics(ac, xe, t.controls).vector();
+    const Vector12 dq = fixed_wing_dynamics(ac, to_euler_state(xq), t.controls).vector();
+    dev_e = std::max(dev_e, (de - t.xdot_star).lpNorm<Eigen::Infinity>());
+    dev_q = std::max(dev_q, (dq - t.xdot_star).lpNorm<Eigen::Infinity>());
+    if (k == 1000) break;
+    fixed_wing_rk4_step(ac, xe, t.controls, 0.01);
+    fixed_wing_rk4_step(ac, xq, t.controls, 0.01);
+  }
+  EXPECT_LT(dev_e, 1e-6);
+  EXPECT_LT(dev_q, 1e-6);
+  EXPECT_NEAR(xe.N_p.x(), 250.0, 1e-3);  // 10 s at 25 m/s
+}
+
+TEST(FixedWingTrim, AlphaDecreasesAndElevatorRisesWithAirspeed) {
+  // Level trims 20…35 m/s: α decreases and δ_e increases (less nose-up, negative, elevator).
+  const FixedWing ac = fixed_wing_preset("aerosonde");
+  double prev_alpha = 1.0, prev_de = -1.0, prev_dt = 0.0;
+  for (double V = 20.0; V <= 35.0 + 1e-9; V += 2.5) {
+    const FixedWingTrim t = fixed_wing_trim(ac, V);
+    EXPECT_LT(t.residual, 1e-12);
+    EXPECT_LT(t.alpha, prev_alpha) << V;
+    EXPECT_GT(t.controls.delta_e, prev_de) << V;
+    EXPECT_GT(t.controls.delta_t, prev_dt) << V;  // more drag, more throttle
+    prev_alpha = t.alpha;
+    prev_de = t.controls.delta_e;
+    prev_dt = t.controls.delta_t;
+  }
+}
+
+TEST(FixedWingTrim, ClimbMeetsFlightPathAngle) {
+  const FixedWing ac = fixed_wing_preset("aerosonde");
+  const double gamma = 5.0 * kDeg;
+  const FixedWingTrim t = fixed_wing_trim(ac, 25.0, gamma);
+  EXPECT_LT(t.residual, 1e-12);
+  EXPECT_NEAR(t.xdot[2], -25.0 * std::sin(gamma), 1e-12);  // ṗ_d = −V_a sin γ
+  EXPECT_NEAR(t.theta - t.alpha, gamma, 1e-4);
+  EXPECT_GT(t.controls.delta_t, fixed_wing_trim(ac, 25.0).controls.delta_t);
+}
+
+TEST(FixedWingTrim, CoordinatedTurnMeetsTurnRateAndBankAngle) {
+  const FixedWing ac = fixed_wing_preset("aerosonde");
+  for (double R : {150.0, -150.0, 400.0}) {
+    const FixedWingTrim t = fixed_wing_trim(ac, 25.0, 0.0, R);
+    EXPECT_LT(t.residual, 1e-12) << R;
+    EXPECT_NEAR(t.xdot[8], 25.0 / R, 1e-12);  // ψ̇ = V_a cos γ / R
+    EXPECT_NEAR(t.xdot[2], 0.0, 1e-12);
+    EXPECT_NEAR(t.xdot.head<2>().norm(), 25.0, 1e-12);
+    // coordinated turn: tan φ ≈ V ψ̇ / g (exact for β = 0, θ = 0; here within 0.5°)
+    EXPECT_NEAR(t.phi, std::atan(25.0 * 25.0 / (ac.gravity * R)), 0.5 * kDeg) << R;
+    // and flying it for 10 s keeps the turn rate
+    FixedWingEulerState x = t.state;
+    for (int k = 0; k < 1000; ++k) fixed_wing_rk4_step(ac, x, t.controls, 0.01);
+    EXPECT_NEAR(x.Theta[2], 10.0 * 25.0 / R, 1e-6);
+    EXPECT_NEAR(x.N_p.z(), 0.0, 1e-6);
+  }
+}
+
+TEST(FixedWingTrim, InfeasibleTrimThrowsDomainErrorNamingTheControl) {
+  const FixedWing ac = fixed_wing_preset("aerosonde");
+  try {
+    fixed_wing_trim(ac, 25.0, 30.0 * kDeg);  // 30° climb: needs δ_t > 1
+    FAIL() << "no throw";
+  } catch (const DomainError& e) {
+    EXPECT_NE(std::string(e.what()).find("delta_t"), std::string::npos) << e.what();
+  }
+  FixedWingTrimSettings s;
+  s.throw_on_failure = false;
+  const FixedWingTrim t = fixed_wing_trim(ac, 25.0, 30.0 * kDeg, kInf, s);
+  EXPECT_TRUE(t.converged);   // the equations are solved …
+  EXPECT_FALSE(t.feasible);   // … with throttle beyond 1, reported, not clamped
+  EXPECT_GT(t.controls.delta_t, 1.0);
+  EXPECT_THROW(fixed_wing_trim(ac, -5.0), DomainError);
+  EXPECT_THROW(fixed_wing_trim(ac, 25.0, 0.0, 0.0), DomainError);
+  EXPECT_THROW(fixed_wing_trim(ac, 8.0), DomainError);  // too slow: stall or elevator limit
+}
+
+TEST(FixedWingLinearization, ExactJacobiansMatchFiniteDifferences) {
+  const FixedWing ac = fixed_wing_preset("aerosonde");
+  for (const FixedWingTrim& t : {fixed_wing_trim(ac, 25.0), fixed_wing_trim(ac, 30.0, 0.05, -200.0)}) {
+    const FixedWingLinearization L = fixed_wing_linearize(ac, t);
+    const FixedWingLinearization F = fixed_wing_linearize_fd(ac, t.state, t.controls);
+    const double eA = (L.A - F.A).cwiseAbs().maxCoeff() / std::max(1.0, L.A.cwiseAbs().maxCoeff());
+    const double eB = (L.B - F.B).cwiseAbs().maxCoeff() / std::max(1.0, L.B.cwiseAbs().maxCoeff());
+    EXPECT_LT(eA, 1e-6);
+    EXPECT_LT(eB, 1e-6);
+    // sub-models are the right blocks: ḣ = −ṗ_d row, e.g. ∂ḣ/∂θ = V_a cos(θ − α) at β ≈ 0
+    EXPECT_NEAR(L.A_lon(4, 3), -L.A(2, 7), 1e-15);
+    EXPECT_NEAR(L.A_lat(3, 1), L.A(6, 9), 1e-15);
+  }
+  // at a non-trim point too (general state, wind): relative 1e-6
+  FixedWingEulerState x;
+  x.B_v = Vector3(22.0, 2.0, 3.0);
+  x.Theta = Vector3(0.3, 0.2, -1.0);
+  x.B_omega = Vector3(0.1, 0.2, -0.1);
+  FixedWingWind w;
+  w.N_w_s = Vector3(3.0, -2.0, 0.0);
+  const FixedWingControls u{-0.1, 0.05, 0.02, 0.8};
+  const FixedWingLinearization L = fixed_wing_linearize(ac, x, u, w);
+  const FixedWingLinearization F = fixed_wing_linearize_fd(ac, x, u, 1e-6, w);
+  EXPECT_LT((L.A - F.A).cwiseAbs().maxCoeff() / L.A.cwiseAbs().maxCoeff(), 1e-6);
+  EXPECT_LT((L.B - F.B).cwiseAbs().maxCoeff() / L.B.cwiseAbs().maxCoeff(), 1e-6);
+}
+
+TEST(FixedWingLinearization, LinearizationDoesNotAllocate) {
+  const FixedWing ac = fixed_wing_preset("aerosonde");
+  const FixedWingTrim t = fixed_wing_trim(ac, 25.0);
+  FixedWingLinearization L = fixed_wing_linearize(ac, t);
+  const test::NoAllocGuard guard;
+  L = fixed_wing_linearize(ac, t.state, t.controls);
+  EXPECT_TRUE(L.A.allFinite());
+}
+
+TEST(FixedWingModes, EigenvaluesOfExactAndFiniteDifferenceModelsAgree) {
+  const FixedWing ac = fixed_wing_preset("aerosonde");
+  const FixedWingTrim t = fixed_wing_trim(ac, 25.0);
+  const FixedWingModes m = fixed_wing_modes(fixed_wing_linearize(ac, t));
+  const FixedWingModes f = fixed_wing_modes(fixed_wing_linearize_fd(ac, t.state, t.controls));
+  for (int i = 0; i < 5; ++i) {
+    EXPECT_LT(std::abs(m.lon_eigenvalues[i] - f.lon_eigenvalues[i]), 1e-6 * std::max(1.0, std::abs(m.lon_eigenvalues[i])));
+    EXPECT_LT(std::abs(m.lat_eigenvalues[i] - f.lat_eigenvalues[i]), 1e-6 * std::max(1.0, std::abs(m.lat_eigenvalues[i])));
+  }
+  // the full 12-state A has the sub-models' modes to within the (weak) lon/lat coupling
+  Eigen::EigenSolver<Eigen::Matrix<double, 12, 12>> es(fixed_wing_linearize(ac, t).A);
+  double best = 1e9;
+  for (int i = 0; i < 12; ++i) best = std::min(best, std::abs(es.eigenvalues()[i] - m.short_period.lambda));
+  EXPECT_LT(best, 1e-3 * m.short_period.omega_n);
+}
+
+TEST(FixedWingModes, AerosondeHasTheFiveClassicalModes) {
+  const FixedWing ac = fixed_wing_preset("aerosonde");
+  const FixedWingModes m = fixed_wing_modes(fixed_wing_linearize(ac, fixed_wing_trim(ac, 25.0)));
+  ASSERT_TRUE(m.all_found());
+  test::record("short_period_real_1_per_s", m.short_period.lambda.real());
+  test::record("short_period_imag_rad_per_s", m.short_period.lambda.imag());
+  test::record("short_period_natural_frequency_rad_per_s", m.short_period.omega_n);
+  test::record("short_period_damping_ratio", m.short_period.zeta);
+  test::record("phugoid_real_1_per_s", m.phugoid.lambda.real());
+  test::record("phugoid_imag_rad_per_s", m.phugoid.lambda.imag());
+  test::record("phugoid_natural_frequency_rad_per_s", m.phugoid.omega_n);
+  test::record("phugoid_damping_ratio", m.phugoid.zeta);
+  test::record("roll_eigenvalue_1_per_s", m.roll.lambda.real());
+  test::record("spiral_eigenvalue_1_per_s", m.spiral.lambda.real());
+  test::record("dutch_roll_real_1_per_s", m.dutch_roll.lambda.real());
+  test::record("dutch_roll_imag_rad_per_s", m.dutch_roll.lambda.imag());
+  test::record("dutch_roll_natural_frequency_rad_per_s", m.dutch_roll.omega_n);
+  test::record("dutch_roll_damping_ratio", m.dutch_roll.zeta);
+  // time-scale ordering of the classical picture
+  EXPECT_GT(m.short_period.omega_n, 10.0 * m.phugoid.omega_n);
+  EXPECT_GT(m.short_period.zeta, m.phugoid.zeta);
+  EXPECT_LT(m.roll.lambda.real(), -5.0);                         // fast, stable roll
+  EXPECT_LT(std::abs(m.spiral.lambda.real()), 0.2);              // slow spiral (unstable here)
+  EXPECT_GT(m.dutch_roll.lambda.imag(), 1.0);
+  EXPECT_LT(m.dutch_roll.lambda.real(), 0.0);
+  // phugoid ≈ Lanchester's √2 g / V_a
+  EXPECT_NEAR(m.phugoid.omega_n, std::sqrt(2.0) * ac.gravity / 25.0, 0.1);
+  // values of docs/fixed_wing.md
+  EXPECT_NEAR(m.short_period.lambda.real(), -4.8777, 1e-3);
+  EXPECT_NEAR(m.short_period.lambda.imag(), 9.8690, 1e-3);
+  EXPECT_NEAR(m.roll.lambda.real(), -22.441, 1e-2);
+  EXPECT_NEAR(m.spiral.lambda.real(), 0.0894, 1e-3);
+}
+
+}  // namespace
+}  // namespace rodyn
