@@ -2,8 +2,8 @@
 # thrust T_i = k_thrust * omega_i^2 ; drag torque Q_i = k_drag * omega_i^2
 # Source: /work/shared/vehicles/multirotors.yaml (values copied verbatim), plus the fields
 # marked "added" (layout, arm length, inertia, motor time constant) which that file lacks.
-# rodyn compiles the same numbers in: multirotor_preset("<name>") (src/aerial/multirotor.cpp);
-# tests/aerial/allocation_test.cpp checks that this file and the presets agree.
+# rodyn compiles the same numbers in: multirotor_preset("<name>") (src/aerial/multirotor/multirotor.cpp);
+# tests/aerial/multirotor/multirotor_test.cpp checks that this file and the presets agree.
 # Body axes: x forward, y left, z up (thrust along +z); inertia about the CoM, kg m^2.
 crazyflie:                 # RotorPy's Crazyflie 2.x parameters
   mass: 0.03

@@ -81,6 +81,8 @@
 #include "rodyn/aerial/fixed_wing/dynamics.hpp"
 #include "rodyn/aerial/fixed_wing/fixed_wing.hpp"
 #include "rodyn/aerial/fixed_wing/flight.hpp"
+#include "rodyn/aerial/fixed_wing/linearization.hpp"
+#include "rodyn/aerial/fixed_wing/propulsion.hpp"
 #include "rodyn/aerial/fixed_wing/trim.hpp"
 #include "rodyn/aerial/flight_result.hpp"
 #include "rodyn/aerial/multirotor/allocation.hpp"

@@ -12,7 +12,8 @@
 #include "cli/commands.hpp"
 #include "rodyn/io/fixed_wing_file.hpp"
 #include "rodyn/aerial/fixed_wing/fixed_wing.hpp"
-#include "rodyn/aerial/fixed_wing/aero.hpp"
+#include "rodyn/aerial/fixed_wing/linearization.hpp"
+#include "rodyn/aerial/fixed_wing/propulsion.hpp"
 #include "rodyn/aerial/fixed_wing/trim.hpp"
 #include "rodyn/core/error.hpp"
 

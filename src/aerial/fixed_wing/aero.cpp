@@ -17,6 +17,7 @@
 #include <unsupported/Eigen/AutoDiff>
 
 #include "aerial/fixed_wing/internal/aero.hpp"
+#include "aerial/fixed_wing/internal/propulsion.hpp"
 #include "rodyn/core/error.hpp"
 #include "rodyn/math/angle.hpp"
 

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <string>
 
+#include "rodyn/aerial/fixed_wing/linearization.hpp"
+#include "rodyn/aerial/fixed_wing/propulsion.hpp"
 #include "rodyn/core/error.hpp"
 #include "rodyn/math/angle.hpp"
 

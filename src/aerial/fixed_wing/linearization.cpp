@@ -6,13 +6,14 @@
 //   Longitudinal x_lon = (u, w, q, θ, h) = rows/cols (3, 5, 10, 7, 2) with h = −p_d, so the
 //   h row and column change sign; lateral x_lat = (v, p, r, φ, ψ) = (4, 9, 11, 6, 8).
 //   Modes: λ = −ζ ω_n ± i ω_n √(1 − ζ²)  [Beard & McLain 2012, ch. 5.5].
+#include "rodyn/aerial/fixed_wing/linearization.hpp"
+
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <unsupported/Eigen/AutoDiff>
 
 #include "aerial/fixed_wing/internal/dynamics.hpp"
-#include "rodyn/aerial/fixed_wing/trim.hpp"
 #include "rodyn/core/error.hpp"
 
 namespace rodyn {

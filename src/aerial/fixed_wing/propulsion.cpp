@@ -9,12 +9,13 @@
 // (4) uses the second, cancellation-free form (also valid for a = 0). A positive root exists
 // iff c < 0 (a ≥ 0, b > 0); otherwise Ω = 0. With n² C(J) expanded, T_p and Q_p are
 // polynomials in (n, V_a), finite at every Ω ≥ 0 and continuous through Ω → 0.
+#include "rodyn/aerial/fixed_wing/propulsion.hpp"
+
 #include <cmath>
 #include <Eigen/Core>
 #include <unsupported/Eigen/AutoDiff>
 
-#include "aerial/fixed_wing/internal/aero.hpp"
-#include "rodyn/aerial/fixed_wing/aero.hpp"
+#include "aerial/fixed_wing/internal/propulsion.hpp"
 #include "rodyn/core/error.hpp"
 #include "rodyn/math/angle.hpp"
 

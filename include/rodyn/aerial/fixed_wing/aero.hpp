@@ -1,7 +1,7 @@
 #pragma once
-/// Fixed-wing aerodynamics and propulsion: air data (V_a, α, β), stability and wind axes, the
-/// lift/drag model with post-stall blending, body forces and moments (aero + gravity +
-/// propeller), the electric motor / propeller model.
+/// Fixed-wing aerodynamics: air data (V_a, α, β), stability and wind axes, the lift/drag model
+/// with post-stall blending, body forces and moments (aero + gravity + propeller; the electric
+/// motor / propeller model is propulsion.hpp).
 ///
 /// Frames: N = NED inertial, B = body FRD (fixed_wing.hpp). Stability axes S (x along the
 /// projection of the relative wind on the B x–z plane) and wind axes W (x along the relative
@@ -12,6 +12,7 @@
 /// Ref: [Beard & McLain 2012, ch. 2.3–2.4, 4], propeller supplement (2019 update of ch. 4).
 
 #include "rodyn/aerial/fixed_wing/fixed_wing.hpp"
+#include "rodyn/aerial/fixed_wing/propulsion.hpp"
 
 namespace rodyn {
 
@@ -50,14 +51,6 @@ struct FixedWingForces {
   double Omega = 0.0;           ///< propeller speed Ω (rad/s)
 };
 
-/// Propeller/motor operating point.
-struct Propulsion {
-  double T_p = 0.0;    ///< thrust (N)
-  double Q_p = 0.0;    ///< shaft torque (N m)
-  double Omega = 0.0;  ///< speed (rad/s)
-  double J = 0.0;      ///< advance ratio J = 2π V_a / (Ω D)
-};
-
 /// Body-from-stability rotation: B_x = C_BS(α) S_x.
 ///   C_BS(α) = [cα 0 −sα; 0 1 0; sα 0 cα]
 /// Ref: [Beard & McLain 2012, eq. 2.4]. No heap allocation.
@@ -93,17 +86,6 @@ double stall_blending(const FixedWing& aircraft, double alpha);
 ///   C_D(α) = C_D_p + (C_L_0 + C_L_α α)² / (π e AR)
 /// Ref: [Beard & McLain 2012, eq. 4.11]. No heap allocation.
 double drag_coefficient(const FixedWing& aircraft, double alpha);
-
-/// Motor/propeller operating point at airspeed V_a and throttle δ_t. Ω solves the torque
-/// balance Q_motor = Q_p with V_in = V_max δ_t:
-///   a Ω² + b Ω + c = 0,  a = ρD⁵C_Q0/(2π)²,  b = ρD⁴C_Q1 V_a/(2π) + K_Q K_V/R,
-///   c = ρD³C_Q2 V_a² − K_Q V_in/R + K_Q i0,   Ω = (−b + √(b² − 4ac)) / (2a)
-///   J = 2π V_a/(Ω D),  T_p = ρ (Ω/2π)² D⁴ C_T(J),  Q_p = ρ (Ω/2π)² D⁵ C_Q(J)
-/// When no positive root exists (c ≥ 0), Ω = 0 and T_p, Q_p take their n → 0 limits
-/// ρ C_T2 V_a² D², ρ C_Q2 V_a² D³ (the expanded polynomials; continuous in δ_t).
-/// Ref: Beard & McLain, propeller supplement (ch. 4 update, eq. 4.4–4.6). No heap allocation.
-/// @throws DomainError for non-finite arguments or coefficients without an admissible root.
-Propulsion propulsion(const FixedWing& aircraft, double V_a, double delta_t);
 
 /// Total body force and moment (gravity + aerodynamics + propeller), body FRD, about the CoM:
 ///   q̄ = ½ ρ V_a² S

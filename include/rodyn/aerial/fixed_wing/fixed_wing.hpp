@@ -6,7 +6,7 @@
 ///   N  inertial NED frame: x north, y east, z down; gravity N_g = (0, 0, +g)
 ///   B  body FRD frame: origin at the CoM, x forward (nose), y right (wing), z down
 /// rodyn's world frame W is z-up: W = P·N with P = diag(1, −1, −1) (x north, y west, z up),
-/// and the FLU body frame is P·B (conversions in fixed_wing_dynamics.hpp).
+/// and the FLU body frame is P·B (conversions in dynamics.hpp).
 /// Inertia: Jx, Jy, Jz, Jxz of the book, J_B = [Jx 0 −Jxz; 0 Jy 0; −Jxz 0 Jz] (FRD axes).
 /// Ref: [Beard & McLain 2012, ch. 3–4, app. E], the propeller supplement (2019 update of ch. 4).
 

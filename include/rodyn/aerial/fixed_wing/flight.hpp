@@ -1,11 +1,11 @@
 #pragma once
-/// Closed-loop (or open-loop) fixed-wing flight: the 6-DoF equations of fixed_wing_dynamics.hpp
+/// Closed-loop (or open-loop) fixed-wing flight: the 6-DoF equations of dynamics.hpp
 /// (quaternion attitude, RK4) flown from a trim by the successive-loop-closure autopilot with
 /// timed command changes, or with the trim controls held (open loop), at a fixed dt:
 ///   δ = autopilot(t, x, cmd(t))  (or δ = δ*),   x ← RK4(f, x, δ, dt)   (zero-order hold)
 /// Axes: the aircraft runs in NED / FRD (fixed_wing.hpp); the log reports rodyn's world frame
 /// (z up, world = P·NED, P = diag(1, −1, −1)) next to the aircraft quantities.
-/// Ref: fixed_wing_dynamics.hpp, fixed_wing_autopilot.hpp, fixed_wing_trim.hpp.
+/// Ref: dynamics.hpp, autopilot.hpp, trim.hpp (this folder).
 
 #include <functional>
 #include <limits>

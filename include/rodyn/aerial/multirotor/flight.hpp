@@ -5,7 +5,7 @@
 ///   ω_cmd = position_control(model_c, x, ref(t)).allocation.ω,   x ← RK4(plant, x, ω_cmd, dt)
 /// where `plant` carries the true rotor efficiencies η_i (faults) and `model_c`, the
 /// controller's copy, only the faults known to it.
-/// Ref: multirotor_dynamics.hpp, multirotor_control.hpp, allocation.hpp.
+/// Ref: dynamics.hpp, control.hpp, allocation.hpp (this folder).
 
 #include <functional>
 #include <vector>

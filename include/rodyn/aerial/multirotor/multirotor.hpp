@@ -62,7 +62,7 @@ Multirotor make_multirotor(RotorLayout layout, double arm_length, double mass,
                            double omega_max, double omega_min = 0.0);
 
 /// A published parameter set, by name: "crazyflie", "hummingbird" or "firefly" (the values of
-/// data/vehicles/multirotors.yaml, sources in src/aerial/multirotor.cpp).
+/// data/vehicles/multirotors.yaml, sources in src/aerial/multirotor/multirotor.cpp).
 ///   vehicle = preset(name)
 /// Ref: RotorPy (crazyflie, hummingbird), RotorS (firefly).
 /// @throws NameError for an unknown name (the message lists the known ones).

@@ -1,8 +1,8 @@
 #pragma once
 // Scalar-generic cores of the fixed-wing force model. Not public API: defined and explicitly
-// instantiated for double and the fixed-size AutoDiff scalar of fixed_wing_linearization.cpp
-// in fixed_wing_aero.cpp (lift, drag, body wrench) and fixed_wing_propulsion.cpp (propulsion).
-// Same equations as the public functions of rodyn/aerial/fixed_wing/aero.hpp.
+// instantiated for double and the fixed-size AutoDiff scalar of linearization.cpp in aero.cpp
+// (lift, drag, body wrench). Same equations as the public functions of
+// rodyn/aerial/fixed_wing/aero.hpp.
 
 #include <Eigen/Core>
 
@@ -15,9 +15,6 @@ template <class S>
 S lift_coefficient_t(const FixedWing& ac, const S& alpha);
 template <class S>
 S drag_coefficient_t(const FixedWing& ac, const S& alpha);
-template <class S>
-void propulsion_t(const FixedWing& ac, const S& V_a, const S& delta_t, S& T_p, S& Q_p,
-                  S& Omega);
 /// F, M (body) and air = (V_a, α, β, T_p, Q_p, Ω).
 template <class S>
 void body_wrench_t(const FixedWing& ac, const Eigen::Matrix<S, 3, 1>& B_v,

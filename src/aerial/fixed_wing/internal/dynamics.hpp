@@ -1,8 +1,8 @@
 #pragma once
 // Scalar-generic right-hand side of the fixed-wing equations of motion. Not public API:
-// defined in fixed_wing_dynamics.cpp and explicitly instantiated there for double and the
-// fixed-size AutoDiff scalar of fixed_wing_linearization.cpp; used by the Euler-form dynamics
-// and RK4 step, the trim and the linearization.
+// defined in dynamics.cpp and explicitly instantiated there for double and the fixed-size
+// AutoDiff scalar of linearization.cpp; used by the Euler-form dynamics and RK4 step, the trim
+// and the linearization.
 
 #include <Eigen/Core>
 
