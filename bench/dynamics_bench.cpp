@@ -88,7 +88,8 @@ void BM_compute_minverse_articulated(benchmark::State& st) {
 void BM_centroidal_momentum_matrix(benchmark::State& st) {
   Fixture& f = fixture(static_cast<int>(st.range(0)));
   st.SetLabel(kNames[st.range(0)]);
-  for (auto _ : st) benchmark::DoNotOptimize(centroidal_momentum_matrix(f.model, f.data, f.q).data());
+  for (auto _ : st)
+    benchmark::DoNotOptimize(centroidal_momentum_matrix(f.model, f.data, f.q).data());
 }
 void BM_coriolis_matrix(benchmark::State& st) {
   Fixture& f = fixture(static_cast<int>(st.range(0)));

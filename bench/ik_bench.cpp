@@ -86,14 +86,30 @@ void run_numerical(benchmark::State& state, const Case& c, IkMethod method, bool
   state.counters["median_us"] = median(times);
 }
 
-void BM_Panda_DLS_Neutral(benchmark::State& s) { run_numerical(s, panda(), IkMethod::DampedLeastSquares, false, 30); }
-void BM_Panda_DLS_Random(benchmark::State& s) { run_numerical(s, panda(), IkMethod::DampedLeastSquares, true, 30); }
-void BM_Panda_DLS_Neutral_NoRestart(benchmark::State& s) { run_numerical(s, panda(), IkMethod::DampedLeastSquares, false, 0); }
-void BM_Panda_NR_Neutral(benchmark::State& s) { run_numerical(s, panda(), IkMethod::NewtonRaphson, false, 30); }
-void BM_Ur5_DLS_Neutral(benchmark::State& s) { run_numerical(s, ur5(), IkMethod::DampedLeastSquares, false, 30); }
-void BM_Ur5_DLS_Random(benchmark::State& s) { run_numerical(s, ur5(), IkMethod::DampedLeastSquares, true, 30); }
-void BM_Ur5_DLS_Neutral_NoRestart(benchmark::State& s) { run_numerical(s, ur5(), IkMethod::DampedLeastSquares, false, 0); }
-void BM_Ur5_NR_Neutral(benchmark::State& s) { run_numerical(s, ur5(), IkMethod::NewtonRaphson, false, 30); }
+void BM_Panda_DLS_Neutral(benchmark::State& s) {
+  run_numerical(s, panda(), IkMethod::DampedLeastSquares, false, 30);
+}
+void BM_Panda_DLS_Random(benchmark::State& s) {
+  run_numerical(s, panda(), IkMethod::DampedLeastSquares, true, 30);
+}
+void BM_Panda_DLS_Neutral_NoRestart(benchmark::State& s) {
+  run_numerical(s, panda(), IkMethod::DampedLeastSquares, false, 0);
+}
+void BM_Panda_NR_Neutral(benchmark::State& s) {
+  run_numerical(s, panda(), IkMethod::NewtonRaphson, false, 30);
+}
+void BM_Ur5_DLS_Neutral(benchmark::State& s) {
+  run_numerical(s, ur5(), IkMethod::DampedLeastSquares, false, 30);
+}
+void BM_Ur5_DLS_Random(benchmark::State& s) {
+  run_numerical(s, ur5(), IkMethod::DampedLeastSquares, true, 30);
+}
+void BM_Ur5_DLS_Neutral_NoRestart(benchmark::State& s) {
+  run_numerical(s, ur5(), IkMethod::DampedLeastSquares, false, 0);
+}
+void BM_Ur5_NR_Neutral(benchmark::State& s) {
+  run_numerical(s, ur5(), IkMethod::NewtonRaphson, false, 30);
+}
 
 void BM_Ur5_Analytic(benchmark::State& state) {
   const Case& c = ur5();

@@ -91,7 +91,8 @@ int main(int argc, char** argv) {
     const std::string s = stem;
     benchmark::RegisterBenchmark(("fk_q/" + s).c_str(), rodyn::BM_ForwardKinematicsQ, s);
     benchmark::RegisterBenchmark(("fk_q_u_du/" + s).c_str(), rodyn::BM_ForwardKinematicsQUdU, s);
-    benchmark::RegisterBenchmark(("joint_jacobians/" + s).c_str(), rodyn::BM_ComputeJointJacobians, s);
+    benchmark::RegisterBenchmark(("joint_jacobians/" + s).c_str(), rodyn::BM_ComputeJointJacobians,
+                                 s);
   }
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;

@@ -74,8 +74,7 @@ QpProblem wbc30_problem() {
   // b is chosen so that it satisfies the dynamics
   Eigen::VectorXd f0(nf);
   for (int c = 0; c < nc; ++c) f0.segment<3>(3 * c) << 2.0, -3.0, 50.0;
-  const Eigen::VectorXd du0 =
-      J_c.completeOrthogonalDecomposition().solve(-Jdot_u);
+  const Eigen::VectorXd du0 = J_c.completeOrthogonalDecomposition().solve(-Jdot_u);
   const Eigen::VectorXd tau0 = 5.0 * gaussian(rng, na, 1);
   const Eigen::VectorXd b = S_T * tau0 + J_c.transpose() * f0 - M * du0;
   // cost: 18 task rows (CoM, base orientation, swing-like) + λ ‖x‖²
@@ -105,11 +104,15 @@ QpProblem wbc30_problem() {
   p.u.head(na) = tau0.cwiseAbs().array() + 3.0;
   for (int c = 0; c < nc; ++c) {
     const int row = na + 5 * c, col = nv + na + 3 * c;
-    p.C(row + 0, col) = 1.0;  p.C(row + 0, col + 2) = -mu;   // f_x − μ f_z ≤ 0
-    p.C(row + 1, col) = -1.0; p.C(row + 1, col + 2) = -mu;   // −f_x − μ f_z ≤ 0
-    p.C(row + 2, col + 1) = 1.0;  p.C(row + 2, col + 2) = -mu;
-    p.C(row + 3, col + 1) = -1.0; p.C(row + 3, col + 2) = -mu;
-    p.C(row + 4, col + 2) = -1.0;                              // −f_z ≤ 0
+    p.C(row + 0, col) = 1.0;
+    p.C(row + 0, col + 2) = -mu;  // f_x − μ f_z ≤ 0
+    p.C(row + 1, col) = -1.0;
+    p.C(row + 1, col + 2) = -mu;  // −f_x − μ f_z ≤ 0
+    p.C(row + 2, col + 1) = 1.0;
+    p.C(row + 2, col + 2) = -mu;
+    p.C(row + 3, col + 1) = -1.0;
+    p.C(row + 3, col + 2) = -mu;
+    p.C(row + 4, col + 2) = -1.0;  // −f_z ≤ 0
   }
   return p;
 }

@@ -47,7 +47,8 @@ void BM_SimPandaOsc(benchmark::State& state) {
   const Model model = load_urdf(std::string(RODYN_SHARED_MODELS_DIR) + "/panda.urdf");
   const std::unique_ptr<OperationalSpaceController> osc = bench::panda_osc(model);
   Simulator sim(model, *osc, Environment(),
-                options(state.range(0) == 0 ? IntegratorType::SemiImplicitEuler : IntegratorType::RK4));
+                options(state.range(0) == 0 ? IntegratorType::SemiImplicitEuler
+                                            : IntegratorType::RK4));
   run_steps(state, sim, panda_home());
   state.SetLabel(state.range(0) == 0 ? "semi_implicit_euler" : "rk4");
 }
@@ -57,7 +58,8 @@ void BM_SimPandaPassive(benchmark::State& state) {
   const Model model = load_urdf(std::string(RODYN_SHARED_MODELS_DIR) + "/panda.urdf");
   std::unique_ptr<Controller> none = make_controller("none", model);
   Simulator sim(model, *none, Environment(),
-                options(state.range(0) == 0 ? IntegratorType::SemiImplicitEuler : IntegratorType::RK4));
+                options(state.range(0) == 0 ? IntegratorType::SemiImplicitEuler
+                                            : IntegratorType::RK4));
   run_steps(state, sim, panda_home());
   state.SetLabel(state.range(0) == 0 ? "semi_implicit_euler" : "rk4");
 }

@@ -9,7 +9,8 @@
 
 int main(int argc, char** argv) {
   using namespace rodyn;
-  const std::string path = argc > 1 ? argv[1] : std::string(RODYN_SHARED_MODELS_DIR) + "/solo12.urdf";
+  const std::string path = argc > 1 ? argv[1]
+                                    : std::string(RODYN_SHARED_MODELS_DIR) + "/solo12.urdf";
   const bool floating = argc > 2 && std::string(argv[2]) == "--floating-base";
   try {
     const Model model = load_urdf(path, floating ? RootJoint::FreeFlyer : RootJoint::Fixed);
@@ -26,8 +27,8 @@ int main(int argc, char** argv) {
     update_frame_placements(model, data);
     const int last = static_cast<int>(model.frames.size()) - 1;
     std::cout << "frame " << model.frames[last].name << " at " << data.T_IF[last].r.transpose()
-              << ", twist (world axes) " << frame_velocity(model, data, last, ReferenceFrame::World).transpose()
-              << "\n";
+              << ", twist (world axes) "
+              << frame_velocity(model, data, last, ReferenceFrame::World).transpose() << "\n";
   } catch (const Error& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 1;

@@ -9,7 +9,8 @@
 
 int main(int argc, char** argv) {
   using namespace rodyn;
-  const std::string path = argc > 1 ? argv[1] : std::string(RODYN_SHARED_MODELS_DIR) + "/ur5_robot.urdf";
+  const std::string path = argc > 1 ? argv[1]
+                                    : std::string(RODYN_SHARED_MODELS_DIR) + "/ur5_robot.urdf";
   const std::string frame_name = argc > 2 ? argv[2] : "tool0";
   try {
     const Model model = load_urdf(path);
@@ -24,9 +25,9 @@ int main(int argc, char** argv) {
 
     std::cout << model.name << ", frame '" << frame_name << "', " << w.samples
               << " samples within the joint limits (seed " << options.seed << ")\n"
-              << std::fixed << std::setprecision(3)
-              << "  bounds  x [" << w.lower.x() << ", " << w.upper.x() << "]  y [" << w.lower.y()
-              << ", " << w.upper.y() << "]  z [" << w.lower.z() << ", " << w.upper.z() << "] m\n"
+              << std::fixed << std::setprecision(3) << "  bounds  x [" << w.lower.x() << ", "
+              << w.upper.x() << "]  y [" << w.lower.y() << ", " << w.upper.y() << "]  z ["
+              << w.lower.z() << ", " << w.upper.z() << "] m\n"
               << "  distance from " << options.reference_point.transpose() << ": min "
               << w.min_distance << ", max " << w.max_distance << " m\n";
     const VoxelGrid& g = w.grid;

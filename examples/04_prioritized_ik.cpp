@@ -29,10 +29,8 @@ int main(int argc, char** argv) {
   std::string path = std::string(RODYN_SHARED_MODELS_DIR) + "/panda.urdf";
   int every = 250;
   for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--every") && i + 1 < argc)
-      every = std::max(1, std::atoi(argv[++i]));
-    else
-      path = argv[i];
+    if (!std::strcmp(argv[i], "--every") && i + 1 < argc) every = std::max(1, std::atoi(argv[++i]));
+    else path = argv[i];
   }
   try {
     const Model model = load_urdf(path);
@@ -49,8 +47,8 @@ int main(int argc, char** argv) {
     const Eigen::VectorXd q_rest = q;
 
     // Reference: horizontal 10 cm circle through the start, period 4 s, two turns, 1 s ramps.
-    const CirclePath circle(T_hand0.r - 0.1 * Vector3::UnitX(), Vector3::UnitZ(),
-                            Vector3::UnitX(), 0.1, 4.0, T_hand0.C, 2.0, 1.0);
+    const CirclePath circle(T_hand0.r - 0.1 * Vector3::UnitX(), Vector3::UnitZ(), Vector3::UnitX(),
+                            0.1, 4.0, T_hand0.C, 2.0, 1.0);
 
     // Task stack (highest first): hand pose, elbow position, posture.
     Task hand_task = Task::frame_pose(hand, T_hand0.r, T_hand0.C, 20.0);
@@ -59,11 +57,12 @@ int main(int argc, char** argv) {
 
     const double dt = 2e-3;
     const int steps = static_cast<int>(circle.duration() / dt + 0.5);
-    std::printf("Panda prioritized IK: hand pose (k = 20) > elbow position (k = 5) > posture (k = 1)\n");
+    std::printf(
+        "Panda prioritized IK: hand pose (k = 20) > elbow position (k = 5) > posture (k = 1)\n");
     std::printf("circle: radius 0.1 m, period 4 s, 2 turns, 1 s ramps; dt = %.0f ms, Euler steps\n",
                 dt * 1e3);
-    std::printf("%8s %14s %14s %14s %12s\n", "t [s]", "hand |dr| [m]", "hand |dphi|", "elbow |dr| [m]",
-                "|q - q_rest|");
+    std::printf("%8s %14s %14s %14s %12s\n", "t [s]", "hand |dr| [m]", "hand |dphi|",
+                "elbow |dr| [m]", "|q - q_rest|");
     double max_hand = 0.0, elbow_start = 0.0, elbow_end = 0.0;
     for (int k = 0; k <= steps; ++k) {
       const double t = k * dt;

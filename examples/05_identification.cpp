@@ -18,7 +18,8 @@
 
 int main() {
   using namespace rodyn;
-  const Model model = load_urdf(std::string(RODYN_SHARED_MODELS_DIR) + "/ur5_robot.urdf", RootJoint::Fixed);
+  const Model model =
+      load_urdf(std::string(RODYN_SHARED_MODELS_DIR) + "/ur5_robot.urdf", RootJoint::Fixed);
   Data data(model);
   std::mt19937_64 rng(2024);
   std::uniform_real_distribution<double> uniform(-1.0, 1.0);
@@ -27,8 +28,10 @@ int main() {
   auto sample = [&](bool noisy, std::vector<Eigen::MatrixXd>& Y, std::vector<Eigen::VectorXd>& tau,
                     std::vector<Eigen::VectorXd>& tau_true) {
     const Eigen::VectorXd q = random_configuration(model, rng);
-    const Eigen::VectorXd u = Eigen::VectorXd::NullaryExpr(model.nv, [&] { return 2.0 * uniform(rng); });
-    const Eigen::VectorXd du = Eigen::VectorXd::NullaryExpr(model.nv, [&] { return 5.0 * uniform(rng); });
+    const Eigen::VectorXd u =
+        Eigen::VectorXd::NullaryExpr(model.nv, [&] { return 2.0 * uniform(rng); });
+    const Eigen::VectorXd du =
+        Eigen::VectorXd::NullaryExpr(model.nv, [&] { return 5.0 * uniform(rng); });
     Y.push_back(joint_torque_regressor(model, data, q, u, du));
     tau_true.push_back(rnea(model, data, q, u, du));
     tau.push_back(tau_true.back());
@@ -42,8 +45,8 @@ int main() {
   for (int k = 0; k < 50; ++k) sample(false, Y_test, tau_test, truth_test);
 
   const IdentificationResult id = identify_base_parameters(Y_train, tau_train);
-  std::printf("model %s: %d joints, %d standard inertial parameters\n", model.name.c_str(), model.nv,
-              id.num_parameters);
+  std::printf("model %s: %d joints, %d standard inertial parameters\n", model.name.c_str(),
+              model.nv, id.num_parameters);
   std::printf("base parameters: %d (rank of the stacked %zu x %d regressor)\n", id.rank,
               Y_train.size() * static_cast<std::size_t>(model.nv), id.num_parameters);
   std::printf("condition number of the base regressor: %.3g\n", id.condition_number);
@@ -74,8 +77,8 @@ int main() {
   for (int o = 0; o < std::min(5, id.rank); ++o) {
     const int j = order[o];
     const int c = id.base_columns[j];
-    std::printf("  %-22s %-4s = %10.5f (true %10.5f)\n", model.body_name[1 + c / 10].c_str(), names[c % 10],
-                id.theta_base[j], theta_B_true[j]);
+    std::printf("  %-22s %-4s = %10.5f (true %10.5f)\n", model.body_name[1 + c / 10].c_str(),
+                names[c % 10], id.theta_base[j], theta_B_true[j]);
   }
   return 0;
 }

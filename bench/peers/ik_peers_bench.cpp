@@ -66,8 +66,9 @@ IkCase make_case(const std::string& stem, const std::string& root, const std::st
   IkCase c{load_urdf(model_path(stem)), 0, 0, nullptr, {}, {}};
   c.frame = c.model.frame_id(tip);
   c.root = c.model.frame_id(root);
-  c.kdl = std::make_unique<peers::KdlModel>(
-      peers::make_kdl(c.model, peers::read_text(model_path(stem)), root, tip));
+  c.kdl =
+      std::make_unique<peers::KdlModel>(peers::make_kdl(c.model, peers::read_text(model_path(stem)),
+                                                        root, tip));
   Data d(c.model);
   std::mt19937_64 rng(2024);
   for (int k = 0; k < kTargets; ++k) {
@@ -200,14 +201,20 @@ BENCHMARK(BM_PandaNeutralRodyn)->Name("panda/ik_neutral/rodyn")->Unit(benchmark:
 BENCHMARK(BM_PandaNeutralKdl)->Name("panda/ik_neutral/kdl")->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_PandaRandomRodyn)->Name("panda/ik_random/rodyn")->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_PandaRandomKdl)->Name("panda/ik_random/kdl")->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_PandaNeutralRodynR10)->Name("panda/ik_neutral_r10/rodyn")->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PandaNeutralRodynR10)
+    ->Name("panda/ik_neutral_r10/rodyn")
+    ->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_PandaRandomRodynR10)->Name("panda/ik_random_r10/rodyn")->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Ur5NeutralRodyn)->Name("ur5_robot/ik_neutral/rodyn")->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Ur5NeutralKdl)->Name("ur5_robot/ik_neutral/kdl")->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Ur5RandomRodyn)->Name("ur5_robot/ik_random/rodyn")->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Ur5RandomKdl)->Name("ur5_robot/ik_random/kdl")->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_Ur5NeutralRodynR10)->Name("ur5_robot/ik_neutral_r10/rodyn")->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_Ur5RandomRodynR10)->Name("ur5_robot/ik_random_r10/rodyn")->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Ur5NeutralRodynR10)
+    ->Name("ur5_robot/ik_neutral_r10/rodyn")
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Ur5RandomRodynR10)
+    ->Name("ur5_robot/ik_random_r10/rodyn")
+    ->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace rodyn

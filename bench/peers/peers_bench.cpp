@@ -96,17 +96,19 @@ void setup() {
   auto& L = benches();
   {
     auto b = std::make_unique<Bench>("panda", load_urdf(model_path("panda")), "panda_hand_tcp");
-    b->kdl = std::make_unique<peers::KdlModel>(
-        peers::make_kdl(b->model, peers::read_text(model_path("panda")), "panda_link0", "panda_hand_tcp"));
+    b->kdl = std::make_unique<peers::KdlModel>(peers::make_kdl(
+        b->model, peers::read_text(model_path("panda")), "panda_link0", "panda_hand_tcp"));
     b->mj = std::make_unique<peers::MjPeer>(peers::make_mujoco(b->model, model_path("panda")));
     L.push_back(std::move(b));
   }
   {
     const std::string xml = peers::remove_links(peers::read_text(model_path("panda")),
                                                 {"panda_leftfinger", "panda_rightfinger"});
-    auto b = std::make_unique<Bench>("panda_arm", load_urdf_string(xml, RootJoint::Fixed, "panda_arm"),
+    auto b = std::make_unique<Bench>("panda_arm",
+                                     load_urdf_string(xml, RootJoint::Fixed, "panda_arm"),
                                      "panda_hand_tcp");
-    b->kdl = std::make_unique<peers::KdlModel>(peers::make_kdl(b->model, xml, "panda_link0", "panda_hand_tcp"));
+    b->kdl = std::make_unique<peers::KdlModel>(peers::make_kdl(b->model, xml, "panda_link0",
+                                                               "panda_hand_tcp"));
     b->kdl_chain = true;
     L.push_back(std::move(b));
   }
@@ -131,12 +133,12 @@ void setup() {
 
 // ---- rodyn ---------------------------------------------------------------------------------
 
-#define RODYN_LOOP(body)                       \
-  int s = 0;                                   \
-  for (auto _ : st) {                          \
-    body;                                      \
-    benchmark::ClobberMemory();                \
-    s = (s + 1) % kPool;                       \
+#define RODYN_LOOP(body)        \
+  int s = 0;                    \
+  for (auto _ : st) {           \
+    body;                       \
+    benchmark::ClobberMemory(); \
+    s = (s + 1) % kPool;        \
   }
 
 void rodyn_fk(benchmark::State& st, Bench* b) {
@@ -155,7 +157,8 @@ void rodyn_id(benchmark::State& st, Bench* b) {
   RODYN_LOOP(benchmark::DoNotOptimize(rnea(b->model, b->data, b->q[s], b->u[s], b->du[s]).data()))
 }
 void rodyn_nle(benchmark::State& st, Bench* b) {
-  RODYN_LOOP(benchmark::DoNotOptimize(nonlinear_effects(b->model, b->data, b->q[s], b->u[s]).data()))
+  RODYN_LOOP(
+      benchmark::DoNotOptimize(nonlinear_effects(b->model, b->data, b->q[s], b->u[s]).data()))
 }
 void rodyn_M(benchmark::State& st, Bench* b) {
   RODYN_LOOP(benchmark::DoNotOptimize(crba(b->model, b->data, b->q[s]).data()))
@@ -197,14 +200,16 @@ void kdl_chain_id(benchmark::State& st, Bench* b) {
   KDL::ChainIdSolver_RNE id(b->kdl->chain, b->kdl->gravity);
   KDL::Wrenches f(b->kdl->chain.getNrOfSegments(), KDL::Wrench::Zero());
   KDL::JntArray tau(b->kdl->chain.getNrOfJoints());
-  RODYN_LOOP(id.CartToJnt(in.q[s], in.u[s], in.du[s], f, tau); benchmark::DoNotOptimize(tau.data.data()))
+  RODYN_LOOP(id.CartToJnt(in.q[s], in.u[s], in.du[s], f, tau);
+             benchmark::DoNotOptimize(tau.data.data()))
 }
 void kdl_tree_id(benchmark::State& st, Bench* b) {
   const KdlInputs in(*b, b->kdl->tree_v);
   KDL::TreeIdSolver_RNE id(b->kdl->tree, b->kdl->gravity);
   const KDL::WrenchMap f;
   KDL::JntArray tau(b->kdl->tree.getNrOfJoints());
-  RODYN_LOOP(id.CartToJnt(in.q[s], in.u[s], in.du[s], f, tau); benchmark::DoNotOptimize(tau.data.data()))
+  RODYN_LOOP(id.CartToJnt(in.q[s], in.u[s], in.du[s], f, tau);
+             benchmark::DoNotOptimize(tau.data.data()))
 }
 void kdl_nle(benchmark::State& st, Bench* b) {
   const KdlInputs in(*b, b->kdl->chain_v);
@@ -251,7 +256,8 @@ void mj_fk(benchmark::State& st, Bench* b) {
   const MjInputs in(*b);
   mjModel* m = b->mj->m;
   mjData* d = b->mj->d;
-  RODYN_LOOP(in.load(d, s, false, false, false); mj_kinematics(m, d); benchmark::DoNotOptimize(d->xpos))
+  RODYN_LOOP(in.load(d, s, false, false, false); mj_kinematics(m, d);
+             benchmark::DoNotOptimize(d->xpos))
 }
 void mj_jac_tip(benchmark::State& st, Bench* b) {
   const MjInputs in(*b);
@@ -261,11 +267,10 @@ void mj_jac_tip(benchmark::State& st, Bench* b) {
   const int body = b->mj_tip_body;
   const Transform T_BF = b->model.frames[b->tip].T_BF;
   RODYN_LOOP(in.load(d, s, false, false, false); mj_kinematics(m, d); mj_comPos(m, d);
-             mjtNum point[3];
-             for (int r = 0; r < 3; ++r) point[r] = d->xpos[3 * body + r] +
-                                                     d->xmat[9 * body + 3 * r] * T_BF.r[0] +
-                                                     d->xmat[9 * body + 3 * r + 1] * T_BF.r[1] +
-                                                     d->xmat[9 * body + 3 * r + 2] * T_BF.r[2];
+             mjtNum point[3]; for (int r = 0; r < 3; ++r) point[r] =
+                                  d->xpos[3 * body + r] + d->xmat[9 * body + 3 * r] * T_BF.r[0] +
+                                  d->xmat[9 * body + 3 * r + 1] * T_BF.r[1] +
+                                  d->xmat[9 * body + 3 * r + 2] * T_BF.r[2];
              mj_jac(m, d, jacp.data(), jacr.data(), point, body);
              benchmark::DoNotOptimize(jacp.data()); benchmark::DoNotOptimize(jacr.data()))
 }
@@ -274,16 +279,16 @@ void mj_id(benchmark::State& st, Bench* b) {
   mjModel* m = b->mj->m;
   mjData* d = b->mj->d;
   std::vector<mjtNum> res(m->nv);
-  RODYN_LOOP(in.load(d, s, true, true, false); mj_kinematics(m, d); mj_comPos(m, d); mj_comVel(m, d);
-             mj_rne(m, d, 1, res.data()); benchmark::DoNotOptimize(res.data()))
+  RODYN_LOOP(in.load(d, s, true, true, false); mj_kinematics(m, d); mj_comPos(m, d);
+             mj_comVel(m, d); mj_rne(m, d, 1, res.data()); benchmark::DoNotOptimize(res.data()))
 }
 void mj_nle(benchmark::State& st, Bench* b) {
   const MjInputs in(*b);
   mjModel* m = b->mj->m;
   mjData* d = b->mj->d;
   std::vector<mjtNum> res(m->nv);
-  RODYN_LOOP(in.load(d, s, true, false, false); mj_kinematics(m, d); mj_comPos(m, d); mj_comVel(m, d);
-             mj_rne(m, d, 0, res.data()); benchmark::DoNotOptimize(res.data()))
+  RODYN_LOOP(in.load(d, s, true, false, false); mj_kinematics(m, d); mj_comPos(m, d);
+             mj_comVel(m, d); mj_rne(m, d, 0, res.data()); benchmark::DoNotOptimize(res.data()))
 }
 void mj_M(benchmark::State& st, Bench* b) {
   const MjInputs in(*b);
@@ -367,8 +372,8 @@ class RatioReporter : public benchmark::ConsoleReporter {
       const std::size_t a = name.find('/'), c = name.rfind('/');
       if (name.substr(c + 1) != "rodyn") continue;
       const std::string key = name.substr(0, c);
-      std::printf("%-14s %-8s %10.0f  ", name.substr(0, a).c_str(), name.substr(a + 1, c - a - 1).c_str(),
-                  ns.at(name));
+      std::printf("%-14s %-8s %10.0f  ", name.substr(0, a).c_str(),
+                  name.substr(a + 1, c - a - 1).c_str(), ns.at(name));
       for (const char* lib : {"kdl", "kdl_tree", "mujoco"}) {
         const auto it = ns.find(key + "/" + lib);
         if (it != ns.end())

@@ -31,11 +31,11 @@ struct EvalOptions {
 int eval_command(const EvalOptions& opt);
 
 struct SimOptions {
-  std::string scenario;   ///< scenario YAML file
-  std::string out;        ///< output directory; default ./<scenario name>_out
-  bool no_plots = false;  ///< skip the gnuplot plots
-  bool quiet = false;     ///< no progress bar and no table
-  double duration = 0.0;  ///< > 0: overrides the scenario's duration (s)
+  std::string scenario;           ///< scenario YAML file
+  std::string out;                ///< output directory; default ./<scenario name>_out
+  bool no_plots = false;          ///< skip the gnuplot plots
+  bool quiet = false;             ///< no progress bar and no table
+  double duration = 0.0;          ///< > 0: overrides the scenario's duration (s)
   RunSummary* summary = nullptr;  ///< when set, receives the run's summary (in memory)
 };
 /// Runs a robot or a flight scenario (a file with a `vehicle` key): log.csv, summary.json,
@@ -58,23 +58,23 @@ struct IkOptions {
   std::string model;
   bool floating_base = false;
   bool strict = false;
-  std::string frame;        ///< frame whose pose is solved for
-  std::string target;       ///< "x y z" or "x y z qw qx qy qz" (world)
-  std::string seed;         ///< initial q (nq numbers); neutral when empty
+  std::string frame;   ///< frame whose pose is solved for
+  std::string target;  ///< "x y z" or "x y z qw qx qy qz" (world)
+  std::string seed;    ///< initial q (nq numbers); neutral when empty
   bool json = false;
   bool position_only = false;
-  bool numerical = false;   ///< never use a closed form
-  int restarts = 10;        ///< random restarts of the numerical solver
+  bool numerical = false;  ///< never use a closed form
+  int restarts = 10;       ///< random restarts of the numerical solver
 };
 /// Solves IK for one frame target (analytic for UR arms, numerical otherwise; see src/cli/ik.cpp).
 /// Returns 0 when solved, 3 when no solution was found.
 int ik_command(const IkOptions& opt);
 
 struct PropOptions {
-  std::string propeller;           ///< propeller description YAML (aerial/propeller_description.hpp)
-  std::vector<double> rpm;         ///< rotor speeds, rev/min
-  std::vector<double> airspeed;    ///< axial speeds, m/s (default 0: hover)
-  std::vector<double> inplane;     ///< in-plane (edgewise) speeds, m/s: forward-flight table
+  std::string propeller;         ///< propeller description YAML (aerial/propeller_description.hpp)
+  std::vector<double> rpm;       ///< rotor speeds, rev/min
+  std::vector<double> airspeed;  ///< axial speeds, m/s (default 0: hover)
+  std::vector<double> inplane;   ///< in-plane (edgewise) speeds, m/s: forward-flight table
   bool json = false;
 };
 /// BEMT coefficients of a propeller at each (rpm, airspeed) with momentum theory alongside.
@@ -82,9 +82,9 @@ struct PropOptions {
 int prop_command(const PropOptions& opt);
 
 struct TrimOptions {
-  std::string aircraft;   ///< fixed-wing parameter file (YAML) or a preset name ("aerosonde")
-  double airspeed = 25.0; ///< V_a, m/s
-  double gamma_deg = 0.0; ///< flight-path angle, deg
+  std::string aircraft;    ///< fixed-wing parameter file (YAML) or a preset name ("aerosonde")
+  double airspeed = 25.0;  ///< V_a, m/s
+  double gamma_deg = 0.0;  ///< flight-path angle, deg
   double radius = std::numeric_limits<double>::infinity();  ///< turn radius, m (signed)
   bool json = false;
 };

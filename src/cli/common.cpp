@@ -30,8 +30,9 @@ nlohmann::json model_json(const Model& model) {
                       {"nv", model.nv_joint[i]}});
   nlohmann::json frames = nlohmann::json::array();
   for (const Frame& f : model.frames) frames.push_back(f.name);
-  return {{"name", model.name},         {"nq", model.nq},     {"nv", model.nv},
-          {"floating_base", model.floating_base}, {"joints", joints}, {"frames", frames}};
+  return {{"name", model.name}, {"nq", model.nq},
+          {"nv", model.nv},     {"floating_base", model.floating_base},
+          {"joints", joints},   {"frames", frames}};
 }
 
 nlohmann::json to_json(const Eigen::Ref<const Eigen::MatrixXd>& A) {

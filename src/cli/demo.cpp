@@ -30,14 +30,10 @@ struct DemoScenario {
 
 // The default set, in order (a missing file is reported, not fatal).
 const DemoScenario kScenarios[] = {
-    {"double_pendulum_swing.yaml", 2.0},
-    {"panda_pd_gravity.yaml", 1.0},
-    {"panda_computed_torque.yaml", 1.0},
-    {"panda_osc_circle.yaml", 2.0},
-    {"panda_hybrid_table.yaml", 2.0},
-    {"ur5_qp_torque_limits.yaml", 1.0},
-    {"quadrotor_figure8.yaml", 4.0},
-    {"hexa_motor_failure.yaml", 4.0},
+    {"double_pendulum_swing.yaml", 2.0}, {"panda_pd_gravity.yaml", 1.0},
+    {"panda_computed_torque.yaml", 1.0}, {"panda_osc_circle.yaml", 2.0},
+    {"panda_hybrid_table.yaml", 2.0},    {"ur5_qp_torque_limits.yaml", 1.0},
+    {"quadrotor_figure8.yaml", 4.0},     {"hexa_motor_failure.yaml", 4.0},
     {"aerosonde_autopilot.yaml", 20.0},
 };
 
@@ -70,7 +66,8 @@ fs::path find_scenarios(const std::string& given) {
     if (has_scenarios(p)) return fs::absolute(p);
   std::string list;
   for (const fs::path& p : tried) list += "\n  " + p.string();
-  throw ParseError("cannot find the demo scenarios (examples/sim); give --scenarios DIR. Tried:" + list);
+  throw ParseError("cannot find the demo scenarios (examples/sim); give --scenarios DIR. Tried:" +
+                   list);
 }
 
 std::string num(double x, const char* f = "%.3g") {
@@ -161,8 +158,7 @@ int demo_command(const DemoOptions& opt) {
     if (sum.energy)
       row.drift = sum.energy->passive ? num(sum.energy->relative_drift()) + " rel"
                                       : num(sum.energy->max_gain) + " J gain";
-    else
-      row.drift = "-";
+    else row.drift = "-";
     row.rtf = num(r.real_time_factor());
     if (rc != 0) row.note = r.message;
     rows.push_back(row);
@@ -171,8 +167,8 @@ int demo_command(const DemoOptions& opt) {
   }
 
   // table
-  const std::vector<std::string> head{"scenario", "controller", "status", "steps", "RMS err",
-                                      "max err", "max|tau|", "sat [s]", "energy", "RTF"};
+  const std::vector<std::string> head{"scenario", "controller", "status",  "steps",  "RMS err",
+                                      "max err",  "max|tau|",   "sat [s]", "energy", "RTF"};
   std::vector<std::vector<std::string>> cells;
   for (const Row& r : rows)
     cells.push_back({r.scenario, r.controller, r.status, r.steps, r.rms, r.max_err, r.max_tau,
@@ -196,9 +192,10 @@ int demo_command(const DemoOptions& opt) {
   for (std::size_t c : w) total += c + 2;
   std::printf("%s\n", std::string(total - 2, '-').c_str());
   for (const auto& r : cells) line(r);
-  std::printf("\nRMS/max err: tracking error after the controller's settle_time (m, rad or N, "
-              "see the name); energy: relative drift of passive runs, else max E - E0 - W_act; "
-              "RTF: real-time factor; (act): max rotor speed [rad/s] or max throttle of an aerial run.\n");
+  std::printf(
+      "\nRMS/max err: tracking error after the controller's settle_time (m, rad or N, "
+      "see the name); energy: relative drift of passive runs, else max E - E0 - W_act; "
+      "RTF: real-time factor; (act): max rotor speed [rad/s] or max throttle of an aerial run.\n");
   for (const Row& r : rows)
     if (!r.note.empty()) std::printf("  %s: %s\n", r.scenario.c_str(), r.note.c_str());
   std::printf("logs, summaries and plots: %s/<scenario>/\n", out.string().c_str());

@@ -56,8 +56,9 @@ std::string compact(const nlohmann::json& x) {
 
 void print_summary(const EvalOptions& opt, const nlohmann::json& out, std::ostream& os) {
   const auto& samples = out["samples"];
-  os << "evaluated " << samples.size() << " sample(s) of " << out["model"]["name"].get<std::string>()
-     << " (nq " << out["model"]["nq"] << ", nv " << out["model"]["nv"] << ")";
+  os << "evaluated " << samples.size() << " sample(s) of "
+     << out["model"]["name"].get<std::string>() << " (nq " << out["model"]["nq"] << ", nv "
+     << out["model"]["nv"] << ")";
   if (!opt.out.empty()) os << "; full results in " << opt.out;
   os << "\n";
   for (size_t s = 0; s < samples.size(); ++s) {
@@ -70,7 +71,8 @@ void print_summary(const EvalOptions& opt, const nlohmann::json& out, std::ostre
       os << "    jacobian (world axes, linear rows first):\n";
       for (const auto& row : J) os << "      " << compact(row) << "\n";
     }
-    if (o["frames"].size() > shown) os << "  ... " << o["frames"].size() - shown << " more frames\n";
+    if (o["frames"].size() > shown)
+      os << "  ... " << o["frames"].size() - shown << " more frames\n";
     for (const char* key : {"tau", "g", "nle", "ddq", "com", "kinetic_energy", "potential_energy"})
       if (o.contains(key)) os << "  " << key << ": " << compact(o[key]) << "\n";
   }
@@ -102,7 +104,8 @@ int eval_command(const EvalOptions& opt) {
   const nlohmann::json& samples = input["samples"];
   for (size_t s = 0; s < samples.size(); ++s) {
     const nlohmann::json& sample = samples[s];
-    if (!sample.is_object()) throw ParseError("sample " + std::to_string(s) + ": expected an object");
+    if (!sample.is_object())
+      throw ParseError("sample " + std::to_string(s) + ": expected an object");
     EvalInput in;
     in.q = read_vector(sample, "q", model.nq, s, true);
     in.v = read_vector(sample, "v", model.nv, s, false);
@@ -131,10 +134,8 @@ int eval_command(const EvalOptions& opt) {
   }
   nlohmann::json out = {{"model", model_json(model)}, {"samples", std::move(out_samples)}};
   const std::string text = out.dump();
-  if (opt.out.empty())
-    std::cout << text << "\n";
-  else
-    write_file_atomic(opt.out, text + "\n");
+  if (opt.out.empty()) std::cout << text << "\n";
+  else write_file_atomic(opt.out, text + "\n");
   if (opt.summary) print_summary(opt, out, std::cout);
   return 0;
 }

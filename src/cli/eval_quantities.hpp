@@ -13,7 +13,8 @@ struct EvalInput {
 };
 
 /// Adds "tau", "M", "nle", "g", "ddq", "kinetic_energy", "potential_energy", "com", "Ag".
-void add_dynamics_quantities(const Model& model, Data& data, const EvalInput& in, nlohmann::json& out);
+void add_dynamics_quantities(const Model& model, Data& data, const EvalInput& in,
+                             nlohmann::json& out);
 
 }  // namespace cli
 }  // namespace rodyn

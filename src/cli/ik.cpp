@@ -87,9 +87,11 @@ int ik_command(const IkOptions& opt) {
   const bool pose = t.size() == 7 && !opt.position_only;
   IkTarget target;
   Quaternion xi;
-  if (t.size() == 7) xi = normalize_checked(Quaternion(t[3], t[4], t[5], t[6]), 1e-3, "--target quaternion");
+  if (t.size() == 7)
+    xi = normalize_checked(Quaternion(t[3], t[4], t[5], t[6]), 1e-3, "--target quaternion");
   const Vector3 r_star(t[0], t[1], t[2]);
-  target = pose ? IkTarget::pose(Transform(xi.rotation_matrix(), r_star)) : IkTarget::position(r_star);
+  target = pose ? IkTarget::pose(Transform(xi.rotation_matrix(), r_star))
+                : IkTarget::position(r_star);
 
   Eigen::VectorXd q_seed = neutral(m);
   if (!opt.seed.empty()) {
@@ -169,17 +171,15 @@ int ik_command(const IkOptions& opt) {
     }
     std::cout << j.dump(2) << "\n";
   } else {
-    std::cout << "model " << m.name << ", frame " << opt.frame << ", target position ("
-              << fmt(t[0]) << " " << fmt(t[1]) << " " << fmt(t[2]) << ") m";
+    std::cout << "model " << m.name << ", frame " << opt.frame << ", target position (" << fmt(t[0])
+              << " " << fmt(t[1]) << " " << fmt(t[2]) << ") m";
     if (pose)
       std::cout << ", quaternion [w x y z] (" << fmt(xi.w()) << " " << fmt(xi.x()) << " "
                 << fmt(xi.y()) << " " << fmt(xi.z()) << ")";
-    else
-      std::cout << ", orientation free";
+    else std::cout << ", orientation free";
     std::cout << "\nsolver: " << solver << "\nstatus: " << status << (ok ? "" : " (no solution)")
               << "\n";
-    if (tool0 < 0)
-      std::cout << "iterations: " << iterations << ", attempts: " << attempts << "\n";
+    if (tool0 < 0) std::cout << "iterations: " << iterations << ", attempts: " << attempts << "\n";
     std::cout << (tool0 >= 0 ? "solutions within the joint limits: " : "solutions: ")
               << (tool0 >= 0 || ok ? solutions.size() : 0) << "\n";
     for (std::size_t k = 0; k < solutions.size(); ++k) {

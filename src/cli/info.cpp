@@ -13,7 +13,9 @@ namespace cli {
 
 namespace {
 
-std::string vec3(const Vector3& v) { return "(" + format_number(v.x()) + " " + format_number(v.y()) + " " + format_number(v.z()) + ")"; }
+std::string vec3(const Vector3& v) {
+  return "(" + format_number(v.x()) + " " + format_number(v.y()) + " " + format_number(v.z()) + ")";
+}
 
 const Mimic* mimic_of(const Model& m, int body) {
   for (const Mimic& x : m.mimics)
@@ -28,32 +30,36 @@ void print_body(const Model& m, int i, const std::string& indent, bool last, std
     const JointType t = m.joint_type[i];
     os << branch << m.joint_name[i] << "  " << to_string(t);
     if (t != JointType::FreeFlyer) os << "  axis " << vec3(m.joint_axis[i]);
-    os << "  q[" << m.idx_q[i] << (m.nq_joint[i] > 1 ? ":" + std::to_string(m.idx_q[i] + m.nq_joint[i]) : "")
-       << "] v[" << m.idx_v[i] << (m.nv_joint[i] > 1 ? ":" + std::to_string(m.idx_v[i] + m.nv_joint[i]) : "")
+    os << "  q[" << m.idx_q[i]
+       << (m.nq_joint[i] > 1 ? ":" + std::to_string(m.idx_q[i] + m.nq_joint[i]) : "") << "] v["
+       << m.idx_v[i] << (m.nv_joint[i] > 1 ? ":" + std::to_string(m.idx_v[i] + m.nv_joint[i]) : "")
        << "]";
     if (t == JointType::Revolute || t == JointType::Prismatic) {
       const int iq = m.idx_q[i], iv = m.idx_v[i];
-      os << "  limits [" << format_number(m.lower_position_limit[iq]) << ", " << format_number(m.upper_position_limit[iq])
-         << "]" << (t == JointType::Revolute ? " rad" : " m");
-      if (std::isfinite(m.velocity_limit[iv])) os << "  |v|<=" << format_number(m.velocity_limit[iv]);
+      os << "  limits [" << format_number(m.lower_position_limit[iq]) << ", "
+         << format_number(m.upper_position_limit[iq]) << "]"
+         << (t == JointType::Revolute ? " rad" : " m");
+      if (std::isfinite(m.velocity_limit[iv]))
+        os << "  |v|<=" << format_number(m.velocity_limit[iv]);
       if (std::isfinite(m.effort_limit[iv])) os << "  |tau|<=" << format_number(m.effort_limit[iv]);
     }
     if (const Mimic* x = mimic_of(m, i))
-      os << "  [mimic of " << x->mimicked << " x" << format_number(x->multiplier) << " + " << format_number(x->offset)
-         << ", loaded as independent joint]";
+      os << "  [mimic of " << x->mimicked << " x" << format_number(x->multiplier) << " + "
+         << format_number(x->offset) << ", loaded as independent joint]";
     os << "\n";
   }
   os << next << (i == 0 ? "" : "   ") << "body " << m.body_name[i];
-  if (i == 0)
-    os << " (world)";
+  if (i == 0) os << " (world)";
   else
-    os << "  mass " << format_number(m.inertia[i].mass()) << " kg  com " << vec3(m.inertia[i].com());
+    os << "  mass " << format_number(m.inertia[i].mass()) << " kg  com "
+       << vec3(m.inertia[i].com());
   os << "\n";
   std::string attached;
   for (const Frame& f : m.frames)
     if (f.body == i && f.type == FrameType::Body && f.name != m.body_name[i])
       attached += (attached.empty() ? "" : ", ") + f.name;
-  if (!attached.empty()) os << next << (i == 0 ? "" : "   ") << "  fixed links: " << attached << "\n";
+  if (!attached.empty())
+    os << next << (i == 0 ? "" : "   ") << "  fixed links: " << attached << "\n";
   const auto& ch = m.children[i];
   for (size_t k = 0; k < ch.size(); ++k) print_body(m, ch[k], next, k + 1 == ch.size(), os);
 }
@@ -77,11 +83,14 @@ int info_command(const InfoOptions& opt) {
       jj["effort_limit"] = to_json_vector(m.effort_limit.segment(m.idx_v[i], m.nv_joint[i]));
       jj["mass"] = m.inertia[i].mass();
       if (const Mimic* x = mimic_of(m, i))
-        jj["mimic"] = {{"joint", x->mimicked}, {"multiplier", x->multiplier}, {"offset", x->offset}};
+        jj["mimic"] = {
+            {"joint", x->mimicked}, {"multiplier", x->multiplier}, {"offset", x->offset}};
     }
     nlohmann::json frames = nlohmann::json::array();
     for (const Frame& f : m.frames)
-      frames.push_back({{"name", f.name}, {"type", to_string(f.type)}, {"body", m.body_name[f.body]}});
+      frames.push_back({{"name", f.name},
+                        {"type", to_string(f.type)},
+                        {"body", m.body_name[f.body]}});
     j["frame_details"] = frames;
     nlohmann::json warnings = nlohmann::json::array();
     for (const ModelWarning& w : m.warnings)
@@ -117,9 +126,10 @@ int info_command(const InfoOptions& opt) {
   os << "\ncoordinates (idx_q / idx_v):\n";
   for (int i = 1; i < m.nbodies; ++i) {
     char line[256];
-    std::snprintf(line, sizeof line, "  %-32s %-11s q %2d..%-2d v %2d..%-2d%s\n", m.joint_name[i].c_str(),
-                  to_string(m.joint_type[i]), m.idx_q[i], m.idx_q[i] + m.nq_joint[i] - 1, m.idx_v[i],
-                  m.idx_v[i] + m.nv_joint[i] - 1, mimic_of(m, i) ? "  (mimic)" : "");
+    std::snprintf(line, sizeof line, "  %-32s %-11s q %2d..%-2d v %2d..%-2d%s\n",
+                  m.joint_name[i].c_str(), to_string(m.joint_type[i]), m.idx_q[i],
+                  m.idx_q[i] + m.nq_joint[i] - 1, m.idx_v[i], m.idx_v[i] + m.nv_joint[i] - 1,
+                  mimic_of(m, i) ? "  (mimic)" : "");
     os << line;
   }
   if (m.floating_base)

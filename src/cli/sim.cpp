@@ -56,7 +56,8 @@ const std::vector<PlotSpec> kFixedWingPlots{
 void override_duration(const SimOptions& opt, const std::string& source, RunOptions& o) {
   if (opt.duration <= 0.0) return;
   if (!(opt.duration >= o.dt))
-    throw ParseError(source + ": --duration " + format_number(opt.duration) + " is shorter than dt");
+    throw ParseError(source + ": --duration " + format_number(opt.duration) +
+                     " is shorter than dt");
   o.duration = opt.duration;
 }
 
@@ -91,7 +92,8 @@ int finish(const SimOptions& opt, const ScenarioOutputs& outputs, const RunFiles
   if (!opt.quiet) print_summary(s);
   const bool ok = s.completed();
   if (!ok) {
-    std::fprintf(stderr, "rodyn: simulation stopped: %s\n  %s\n  the log up to that point is in %s\n",
+    std::fprintf(stderr,
+                 "rodyn: simulation stopped: %s\n  %s\n  the log up to that point is in %s\n",
                  s.run.message.c_str(), s.hint.c_str(), files.log.c_str());
   }
   if (opt.summary != nullptr) *opt.summary = std::move(s);  // in memory for the caller (demo)

@@ -59,8 +59,9 @@ std::vector<std::string> make_plots(const std::string& log_path, const fs::path&
   std::vector<std::vector<int>> columns(specs.size());
   for (std::size_t i = 1; i < cols.size(); ++i)
     for (std::size_t g = 0; g < specs.size(); ++g) {
-      const bool match = std::any_of(specs[g].prefixes.begin(), specs[g].prefixes.end(),
-                                     [&](const std::string& p) { return cols[i].rfind(p, 0) == 0; });
+      const bool match =
+          std::any_of(specs[g].prefixes.begin(), specs[g].prefixes.end(),
+                      [&](const std::string& p) { return cols[i].rfind(p, 0) == 0; });
       if (match) {
         columns[g].push_back(static_cast<int>(i));
         break;
@@ -110,7 +111,8 @@ void print_summary(const RunSummary& s) {
   row("simulated", buf);
   std::snprintf(buf, sizeof buf, "%ld (dt = %g s, %s)", r.steps, s.dt, s.integrator.c_str());
   row("steps", buf);
-  std::snprintf(buf, sizeof buf, "%.3g s (real-time factor %.3g)", r.wall_time_s, r.real_time_factor());
+  std::snprintf(buf, sizeof buf, "%.3g s (real-time factor %.3g)", r.wall_time_s,
+                r.real_time_factor());
   row("wall time", buf);
   if (s.max_abs_tau) {
     std::snprintf(buf, sizeof buf, "%.6g", *s.max_abs_tau);
@@ -148,9 +150,9 @@ void print_summary(const RunSummary& s) {
     row(f.name, buf);
   }
   row("log", s.outputs.log.empty() ? "(none)" : s.outputs.log);
-  row("plots", s.outputs.plots.empty()
-                   ? s.outputs.plots_note
-                   : std::to_string(s.outputs.plots.size()) + " SVG in " + s.outputs.directory + "/plots");
+  row("plots", s.outputs.plots.empty() ? s.outputs.plots_note
+                                       : std::to_string(s.outputs.plots.size()) + " SVG in " +
+                                             s.outputs.directory + "/plots");
   if (!s.completed()) {
     row("stopped", r.message);
     row("hint", s.hint);

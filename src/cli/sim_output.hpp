@@ -27,7 +27,7 @@ class ProgressBar {
 
 /// One plot: the log columns whose names start with one of `prefixes` (or equal one of them).
 struct PlotSpec {
-  std::string file;    ///< SVG name, e.g. "q.svg"
+  std::string file;  ///< SVG name, e.g. "q.svg"
   std::string ylabel;
   std::vector<std::string> prefixes;
 };

@@ -25,8 +25,8 @@ namespace {
 constexpr double kDeg = 180.0 / 3.14159265358979323846;
 
 nlohmann::json mode_json(const FixedWingMode& m) {
-  return {{"found", m.found},        {"re", m.lambda.real()},         {"im", m.lambda.imag()},
-          {"omega_n", m.omega_n},    {"zeta", m.zeta},                {"time_constant_s", m.time_constant},
+  return {{"found", m.found},     {"re", m.lambda.real()}, {"im", m.lambda.imag()},
+          {"omega_n", m.omega_n}, {"zeta", m.zeta},        {"time_constant_s", m.time_constant},
           {"period_s", m.period}};
 }
 
@@ -36,11 +36,11 @@ void print_mode(const char* name, const FixedWingMode& m) {
     return;
   }
   if (m.lambda.imag() != 0.0)
-    std::printf("  %-13s %10.5f ± %9.5fi   omega_n %8.4f rad/s  zeta %7.4f  period %8.3f s\n",
-                name, m.lambda.real(), m.lambda.imag(), m.omega_n, m.zeta, m.period);
+    std::printf("  %-13s %10.5f ± %9.5fi   omega_n %8.4f rad/s  zeta %7.4f  period %8.3f s\n", name,
+                m.lambda.real(), m.lambda.imag(), m.omega_n, m.zeta, m.period);
   else
-    std::printf("  %-13s %10.5f                time constant %8.3f s (%s)\n", name,
-                m.lambda.real(), m.time_constant, m.lambda.real() > 0.0 ? "unstable" : "stable");
+    std::printf("  %-13s %10.5f                time constant %8.3f s (%s)\n", name, m.lambda.real(),
+                m.time_constant, m.lambda.real() > 0.0 ? "unstable" : "stable");
 }
 
 }  // namespace
@@ -93,7 +93,8 @@ int trim_command(const TrimOptions& opt) {
     return 0;
   }
   std::printf("rodyn trim: %s at V_a = %g m/s, gamma = %g deg, R = %s\n", ac.name.c_str(), t.V_a,
-              opt.gamma_deg, std::isinf(t.R) ? "inf (straight)" : (std::to_string(t.R) + " m").c_str());
+              opt.gamma_deg,
+              std::isinf(t.R) ? "inf (straight)" : (std::to_string(t.R) + " m").c_str());
   std::printf("  alpha   %9.4f deg     beta    %9.4f deg\n", t.alpha * kDeg, t.beta * kDeg);
   std::printf("  phi     %9.4f deg     theta   %9.4f deg     psi_dot %9.5f rad/s\n", t.phi * kDeg,
               t.theta * kDeg, t.psi_dot);
@@ -104,7 +105,8 @@ int trim_command(const TrimOptions& opt) {
               p.Q_p);
   std::printf("  residual |xdot - xdot*|_inf = %.3g after %d iterations (%s)\n", t.residual,
               t.iterations, t.feasible ? "feasible" : t.message.c_str());
-  std::printf("modes (exact linearization, longitudinal (u, w, q, theta, h), lateral (v, p, r, phi, psi)):\n");
+  std::printf(
+      "modes (exact linearization, longitudinal (u, w, q, theta, h), lateral (v, p, r, phi, psi)):\n");
   print_mode("short period", modes.short_period);
   print_mode("phugoid", modes.phugoid);
   print_mode("roll", modes.roll);

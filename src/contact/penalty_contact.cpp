@@ -50,7 +50,8 @@ PenaltyContact::PenaltyContact(const Model& model, const Environment& environmen
     } else {
       throw NameError("contact point '" + c.name + "': give a frame or a body");
     }
-    if (!c.offset.allFinite()) throw DomainError("contact point '" + c.name + "': offset not finite");
+    if (!c.offset.allFinite())
+      throw DomainError("contact point '" + c.name + "': offset not finite");
     points_.push_back(r);
   }
   if (!env_.sensor_frame.empty()) sensor_frame_ = model.frame_id(env_.sensor_frame);
@@ -171,8 +172,8 @@ double PenaltyContact::potential_energy(const PenaltyContactState& state) const 
     const ContactPlane& pl = env_.planes[cf.plane];
     E += 0.5 * pl.stiffness * cf.penetration * cf.penetration;
     if (pl.friction == FrictionModel::StickSlip && state.anchored[c]) {
-      const Vector3 e_t =
-          (Matrix3::Identity() - pl.I_n * pl.I_n.transpose()) * (cf.I_r_IP - state.anchor[c]);
+      const Vector3 e_t = (Matrix3::Identity() - pl.I_n * pl.I_n.transpose()) *
+                          (cf.I_r_IP - state.anchor[c]);
       E += 0.5 * pl.tangential_stiffness * e_t.squaredNorm();
     }
   }

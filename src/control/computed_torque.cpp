@@ -26,7 +26,9 @@ ComputedTorqueGains ComputedTorqueGains::from_frequency(int nv, double omega_n, 
 ComputedTorqueController::ComputedTorqueController(SharedModel control_model,
                                                    const ComputedTorqueGains& gains)
     : shared_model_(std::move(control_model)),
-      model_(checked_model(shared_model_, "ComputedTorqueController")), data_(model_), gains_(gains) {
+      model_(checked_model(shared_model_, "ComputedTorqueController")),
+      data_(model_),
+      gains_(gains) {
   internal::require_fixed_base(model_, "ComputedTorqueController");
   internal::check_gain("K_p", gains_.K_p, model_.nv);
   internal::check_gain("K_d", gains_.K_d, model_.nv);

@@ -36,7 +36,8 @@ void validate(const Model& model, JointImpedanceGains& g, const char* who) {
 JointImpedanceController::JointImpedanceController(SharedModel model,
                                                    const JointImpedanceGains& gains)
     : shared_model_(std::move(model)),
-      model_(checked_model(shared_model_, "JointImpedanceController")), gains_(gains) {
+      model_(checked_model(shared_model_, "JointImpedanceController")),
+      gains_(gains) {
   validate(model_, gains_, "JointImpedanceController");
   integral_ = (gains_.K_i.array() > 0.0).any();
   reference_.set_point(neutral(model_));
@@ -93,7 +94,9 @@ void JointImpedanceController::diagnostic_values(Eigen::Ref<Eigen::VectorXd> out
 PdGravityController::PdGravityController(SharedModel gravity_model,
                                          const JointImpedanceGains& gains)
     : shared_model_(std::move(gravity_model)),
-      model_(checked_model(shared_model_, "PdGravityController")), data_(model_), gains_(gains) {
+      model_(checked_model(shared_model_, "PdGravityController")),
+      data_(model_),
+      gains_(gains) {
   validate(model_, gains_, "PdGravityController");
   reference_.set_point(neutral(model_));
   ref_ = JointSample(model_.nv);

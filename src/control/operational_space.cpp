@@ -65,10 +65,8 @@ Transform frame_pose_at_neutral(const Model& model, int frame) {
 }
 
 void posture_acceleration(const PostureTask& p, const RobotState& x, Eigen::VectorXd& du0) {
-  if (p.enabled)
-    du0 = p.K_p.cwiseProduct(p.q0 - x.q) - p.K_d.cwiseProduct(x.u);
-  else
-    du0.setZero();
+  if (p.enabled) du0 = p.K_p.cwiseProduct(p.q0 - x.q) - p.K_d.cwiseProduct(x.u);
+  else du0.setZero();
 }
 
 }  // namespace internal
@@ -152,7 +150,8 @@ void OperationalSpaceController::diagnostic_values(Eigen::Ref<Eigen::VectorXd> o
   out[3] = posture_error_;
 }
 
-HybridForceMotionController::HybridForceMotionController(SharedModel control_model, const std::string& frame, const Matrix3& C_IC,
+HybridForceMotionController::HybridForceMotionController(
+    SharedModel control_model, const std::string& frame, const Matrix3& C_IC,
     const Vector3& sigma_p, const Vector3& sigma_r, const Vector6& C_F_d, const HybridGains& gains,
     const PostureTask& posture, const OperationalSpaceSettings& settings)
     : shared_model_(std::move(control_model)),
@@ -208,8 +207,8 @@ const Eigen::VectorXd& HybridForceMotionController::compute(const RobotState& x)
   check_finite("x.I_F_contact", x.I_F_contact);
   compute_task_space_dynamics(model_, data_, frame_, x.q, x.u, settings_.damping, tsd_);
   const PoseSample ref = reference_.sample(x.t);
-  const Vector6 dw_cmd = task_acceleration_command(ref, tsd_.T_IF, tsd_.I_w_F, gains_.motion,
-                                                   error_);
+  const Vector6 dw_cmd =
+      task_acceleration_command(ref, tsd_.T_IF, tsd_.I_w_F, gains_.motion, error_);
   // (5): F_meas = −I_F_contact (wrench of the frame on the environment)
   force_error_ = S_F_ * (I_F_d_ + x.I_F_contact);
   if (has_prev_ && x.t > t_prev_) {

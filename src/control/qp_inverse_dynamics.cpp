@@ -197,7 +197,8 @@ void QpInverseDynamicsController::diagnostic_values(Eigen::Ref<Eigen::VectorXd> 
   out[5] = error_.tail<3>().norm();
 }
 
-HierarchicalInverseDynamicsController::HierarchicalInverseDynamicsController(SharedModel control_model, const std::string& frame, const TaskGains& gains,
+HierarchicalInverseDynamicsController::HierarchicalInverseDynamicsController(
+    SharedModel control_model, const std::string& frame, const TaskGains& gains,
     const PostureTask& posture, const QpInverseDynamicsSettings& settings)
     : shared_model_(std::move(control_model)),
       model_(checked_model(shared_model_, "HierarchicalInverseDynamicsController")),
@@ -207,8 +208,8 @@ HierarchicalInverseDynamicsController::HierarchicalInverseDynamicsController(Sha
       posture_(posture),
       settings_(settings),
       tsd_(model_) {
-  prepare_qp_controller("HierarchicalInverseDynamicsController", model_, frame_, gains_, posture_, settings_,
-                        reference_);
+  prepare_qp_controller("HierarchicalInverseDynamicsController", model_, frame_, gains_, posture_,
+                        settings_, reference_);
   const int n = model_.nv;
   hard_.A.setZero(n, 2 * n);
   hard_.A.rightCols(n) = -Eigen::MatrixXd::Identity(n, n);
@@ -271,7 +272,8 @@ const Eigen::VectorXd& HierarchicalInverseDynamicsController::compute(const Robo
   return tau_;
 }
 
-void HierarchicalInverseDynamicsController::diagnostic_specs(std::vector<DiagnosticSpec>& out) const {
+void HierarchicalInverseDynamicsController::diagnostic_specs(
+    std::vector<DiagnosticSpec>& out) const {
   internal::append_specs(out, kHqpDiagnostics);
 }
 

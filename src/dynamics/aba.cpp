@@ -20,8 +20,8 @@
 namespace rodyn {
 namespace {
 
-void aba_passes(const Model& model, Data& data, const double* q, const double* u,
-                const double* tau, const std::vector<Force>* f_ext) {
+void aba_passes(const Model& model, Data& data, const double* q, const double* u, const double* tau,
+                const std::vector<Force>* f_ext) {
   const int n = model.nbodies;
   data.v[0] = Motion();
   // (1)-(2)
@@ -51,8 +51,7 @@ void aba_passes(const Model& model, Data& data, const double* q, const double* u
       data.aba.u[iv] = ui;
       if (p > 0) {
         const Matrix6 Ia = IA - (Dinv * Ui) * Ui.transpose();
-        const Vector6 pa =
-            data.aba.pA[i].vector() + Ia * data.aba.c[i].vector() + (Dinv * ui) * Ui;
+        const Vector6 pa = data.aba.pA[i].vector() + Ia * data.aba.c[i].vector() + (Dinv * ui) * Ui;
         internal::add_articulated_to_parent(data.T_pB[i], Ia, data.aba.IA[p]);
         data.aba.pA[p] += act(data.T_pB[i], Force(pa));
       }
@@ -62,8 +61,8 @@ void aba_passes(const Model& model, Data& data, const double* q, const double* u
       data.aba.U.middleCols<6>(iv) = U6;
       const Matrix6 D = S6.transpose() * U6;
       internal::invert_articulated_6(model, i, D, data.aba.D6_inv[i], "aba");
-      const Vector6 ui =
-          Eigen::Map<const Vector6>(tau + iv) - S6.transpose() * data.aba.pA[i].vector();
+      const Vector6 ui = Eigen::Map<const Vector6>(tau + iv) -
+                         S6.transpose() * data.aba.pA[i].vector();
       data.aba.u.segment<6>(iv) = ui;
       if (p > 0) {
         const Matrix6 UDinv = U6 * data.aba.D6_inv[i];

@@ -124,8 +124,8 @@ const Vector6& centroidal_momentum(const Model& model, Data& data,
 }
 
 const Vector6& centroidal_momentum_matrix_rate_times_u(const Model& model, Data& data,
-                                                  const Eigen::Ref<const Eigen::VectorXd>& q,
-                                                  const Eigen::Ref<const Eigen::VectorXd>& u) {
+                                                       const Eigen::Ref<const Eigen::VectorXd>& q,
+                                                       const Eigen::Ref<const Eigen::VectorXd>& u) {
   centroidal_momentum(model, data, q, u);
   // accelerations at u̇ = 0:  aᵢ⁰ = Ad(T_λi)⁻¹ a_λ⁰ + c_J,i + vᵢ ×ₘ v_J,i,  a_0 = 0
   data.a[0] = Motion();

@@ -32,15 +32,11 @@ namespace {
 /// (j1, j2) the cyclic successors of j:
 ///   C_0 R e_j1 = c C_0 e_j1 + σs C_0 e_j2,   C_0 R e_j2 = c C_0 e_j2 − σs C_0 e_j1
 /// (12 products instead of Rodrigues' matrix and a 3×3 product); any other axis: C_0 R(a, θ).
-inline void rotate_about_axis(const Matrix3& C0, const Vector3& a, double s, double c,
-                              Matrix3& C) {
+inline void rotate_about_axis(const Matrix3& C0, const Vector3& a, double s, double c, Matrix3& C) {
   int j = -1;
-  if (a.y() == 0.0 && a.z() == 0.0)
-    j = 0;
-  else if (a.x() == 0.0 && a.z() == 0.0)
-    j = 1;
-  else if (a.x() == 0.0 && a.y() == 0.0)
-    j = 2;
+  if (a.y() == 0.0 && a.z() == 0.0) j = 0;
+  else if (a.x() == 0.0 && a.z() == 0.0) j = 1;
+  else if (a.x() == 0.0 && a.y() == 0.0) j = 2;
   if (j < 0) {
     C.noalias() = C0 * axis_rotation(a, s, c);
     return;
@@ -131,7 +127,8 @@ inline void column(const Model& model, const Data& data, int i, Eigen::MatrixXd&
       case JointType::Revolute:
       case JointType::Continuous:
       case JointType::Prismatic: {
-        const double x = model.joint_axis[j].dot(model.joint_type[j] == JointType::Prismatic ? f : n);
+        const double x =
+            model.joint_axis[j].dot(model.joint_type[j] == JointType::Prismatic ? f : n);
         M(kj, k) = x;
         if (both) M(k, kj) = x;
         break;

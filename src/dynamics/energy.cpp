@@ -17,7 +17,8 @@ double kinetic_energy(const Model& model, Data& data, const Eigen::Ref<const Eig
   return T + 0.5 * u.dot(model.armature.cwiseProduct(u));  // + ½ uᵀ diag(a) u
 }
 
-double potential_energy(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& q) {
+double potential_energy(const Model& model, Data& data,
+                        const Eigen::Ref<const Eigen::VectorXd>& q) {
   forward_kinematics(model, data, q);
   // (2)
   double U = 0.0;

@@ -78,7 +78,8 @@ void actuator_generalized_force(const Model& model, const Data& data,
     check_body(model, a.body, "actuator_generalized_force (body)");
     check_body(model, a.reaction_body, "actuator_generalized_force (reaction_body)");
     // action on the body at P, reaction on the other body at Q
-    add_world_point_force(model, data, a.body, data.T_IB[a.body].act(a.B_r_BP), a.I_F, a.I_T, tau_a);
+    add_world_point_force(model, data, a.body, data.T_IB[a.body].act(a.B_r_BP), a.I_F, a.I_T,
+                          tau_a);
     add_world_point_force(model, data, a.reaction_body, data.T_IB[a.reaction_body].act(a.R_r_RQ),
                           -a.I_F, -a.I_T, tau_a);
   }

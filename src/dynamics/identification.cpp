@@ -35,7 +35,8 @@ IdentificationResult identify_base_parameters(const Eigen::Ref<const Eigen::Matr
   Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(W);
   const Eigen::MatrixXd& QR = qr.matrixQR();
   const double r00 = std::abs(QR(0, 0));
-  if (!(r00 > 0.0)) throw DomainError("identify_base_parameters: the regressor is zero (nothing excited)");
+  if (!(r00 > 0.0))
+    throw DomainError("identify_base_parameters: the regressor is zero (nothing excited)");
   const int kmax = static_cast<int>(std::min(W.rows(), W.cols()));
   int r = 0;
   while (r < kmax && std::abs(QR(r, r)) > settings.rank_tolerance * r00) ++r;

@@ -34,10 +34,10 @@ namespace {
 void check_pivot(const Model& model, int k, double D, double M_kk) {
   if (!(D > internal::kSingularArticulatedTolerance * M_kk)) {
     const int i = model.dof_body[k];
-    throw SingularInertiaError(
-        internal::singular_message(model, i, "compute_minverse",
-                                   "pivot D = " + format_number(D) + " of M = L^T D L"),
-        model.joint_name[i]);
+    throw SingularInertiaError(internal::singular_message(model, i, "compute_minverse",
+                                                          "pivot D = " + format_number(D) +
+                                                              " of M = L^T D L"),
+                               model.joint_name[i]);
   }
 }
 

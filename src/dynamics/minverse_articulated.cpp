@@ -39,7 +39,8 @@ const Eigen::MatrixXd& compute_minverse_articulated(const Model& model, Data& da
     const Matrix6& IA = data.aba.IA[i];
     Matrix6X& F = data.minverse.F[i];
     if (model.joint_type[i] != JointType::FreeFlyer) {
-      const double Dinv = internal::articulated_pivot(model, data, i, "compute_minverse_articulated");
+      const double Dinv =
+          internal::articulated_pivot(model, data, i, "compute_minverse_articulated");
       const Vector6 s = data.S.col(iv);
       const Vector6 Ui = data.aba.U.col(iv);
       // (2)

@@ -59,8 +59,8 @@ double limit_spring_energy(const Model& model, const JointPassiveForces& passive
   for (int i = 1; i < model.nbodies; ++i) {
     if (model.joint_type[i] == JointType::FreeFlyer) continue;
     const int iq = model.idx_q[i], iv = model.idx_v[i];
-    const double pen = std::max(q[iq] - model.upper_position_limit[iq],
-                                model.lower_position_limit[iq] - q[iq]);
+    const double pen =
+        std::max(q[iq] - model.upper_position_limit[iq], model.lower_position_limit[iq] - q[iq]);
     if (pen > 0.0) E += 0.5 * passive.limit_stiffness[iv] * pen * pen;
   }
   return E;

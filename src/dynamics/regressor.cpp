@@ -12,14 +12,16 @@ namespace rodyn {
 
 Eigen::VectorXd inertial_parameters(const Model& model) {
   Eigen::VectorXd theta(num_inertial_parameters(model));
-  for (int i = 1; i < model.nbodies; ++i) theta.segment<10>(10 * (i - 1)) = model.inertia[i].parameters();
+  for (int i = 1; i < model.nbodies; ++i)
+    theta.segment<10>(10 * (i - 1)) = model.inertia[i].parameters();
   return theta;
 }
 
 void joint_torque_regressor(const Model& model, Data& data,
                             const Eigen::Ref<const Eigen::VectorXd>& q,
                             const Eigen::Ref<const Eigen::VectorXd>& u,
-                            const Eigen::Ref<const Eigen::VectorXd>& du, Eigen::Ref<Eigen::MatrixXd> Y) {
+                            const Eigen::Ref<const Eigen::VectorXd>& du,
+                            Eigen::Ref<Eigen::MatrixXd> Y) {
   check_size("Y (rows)", Y.rows(), model.nv);
   check_size("Y (columns)", Y.cols(), num_inertial_parameters(model));
   forward_kinematics(model, data, q, u, du);
@@ -45,8 +47,7 @@ void joint_torque_regressor(const Model& model, Data& data,
       const Transform& T = data.T_pB[j];  // X*_{λ(j)←j}: [C F; C T + r × (C F)]
       F.topRows<3>() = T.C * F.topRows<3>();
       F.bottomRows<3>() = T.C * F.bottomRows<3>();
-      for (int p = 0; p < 10; ++p)
-        F.col(p).tail<3>() += T.r.cross(Vector3(F.col(p).head<3>()));
+      for (int p = 0; p < 10; ++p) F.col(p).tail<3>() += T.r.cross(Vector3(F.col(p).head<3>()));
     }
   }
 }

@@ -15,9 +15,8 @@
 namespace rodyn {
 namespace internal {
 
-void rnea_passes(const Model& model, Data& data, const double* q, const double* u,
-                 const double* du, bool gravity, const std::vector<Force>* f_ext,
-                 Eigen::VectorXd& tau) {
+void rnea_passes(const Model& model, Data& data, const double* q, const double* u, const double* du,
+                 bool gravity, const std::vector<Force>* f_ext, Eigen::VectorXd& tau) {
   const int n = model.nbodies;
   data.v[0] = Motion();
   data.a_gf[0] = gravity ? Motion(-model.gravity, Vector3::Zero()) : Motion();
@@ -96,8 +95,9 @@ Force body_wrench_from_world(const Model& model, const Data& data, int body, con
     throw SizeError("body_wrench_from_world: body index " + std::to_string(body) +
                     " out of range [0, " + std::to_string(model.nbodies) + ")");
   if ((data.stage & kStagePositions) == 0 || data.nbodies != model.nbodies)
-    throw StateError("body_wrench_from_world: needs the body placements (forward_kinematics(q) "
-                     "or a dynamics algorithm) first");
+    throw StateError(
+        "body_wrench_from_world: needs the body placements (forward_kinematics(q) "
+        "or a dynamics algorithm) first");
   if (!I_F.allFinite() || !I_T.allFinite() || !I_r_IP.allFinite())
     throw DomainError("body_wrench_from_world: non-finite force, torque or point");
   const Transform& T_IB = data.T_IB[body];

@@ -23,14 +23,16 @@ constexpr double kSpringMinLength = 1e-12;
 
 void check_spring(const Model& model, const Spring& s, std::size_t index) {
   const std::string where = "spring " + std::to_string(index);
-  if (!std::isfinite(s.k) || s.k < 0.0) throw ModelError(where + ": stiffness k must be finite and >= 0");
+  if (!std::isfinite(s.k) || s.k < 0.0)
+    throw ModelError(where + ": stiffness k must be finite and >= 0");
   if (!std::isfinite(s.rest)) throw ModelError(where + ": non-finite rest value");
   if (s.kind == Spring::Kind::Linear) {
     for (int b : {s.body_A, s.body_B})
       if (b < 0 || b >= model.nbodies)
         throw NameError(where + ": body index " + std::to_string(b) + " out of range");
     if (s.rest < 0.0) throw ModelError(where + ": rest length d0 must be >= 0");
-    if (!s.A_r_AP.allFinite() || !s.B_r_BQ.allFinite()) throw ModelError(where + ": non-finite point");
+    if (!s.A_r_AP.allFinite() || !s.B_r_BQ.allFinite())
+      throw ModelError(where + ": non-finite point");
   } else {
     if (s.joint < 1 || s.joint >= model.nbodies)
       throw NameError(where + ": joint (body) index " + std::to_string(s.joint) + " out of range");
@@ -104,7 +106,8 @@ double spring_potential_energy(const Model& model, Data& data,
 
 void spring_generalized_force(const Model& model, Data& data,
                               const Eigen::Ref<const Eigen::VectorXd>& q,
-                              const std::vector<Spring>& springs, Eigen::Ref<Eigen::VectorXd> tau_s) {
+                              const std::vector<Spring>& springs,
+                              Eigen::Ref<Eigen::VectorXd> tau_s) {
   check_size("tau_s", tau_s.size(), model.nv);
   compute_joint_jacobians(model, data, q);
   tau_s.setZero();

@@ -80,8 +80,8 @@ AnalyticIkResult finish(std::vector<Eigen::VectorXd> sols, bool singular) {
     if (!dup) r.solutions.push_back(s);
   }
   r.status = r.solutions.empty() ? AnalyticIkStatus::Unreachable
-             : singular         ? AnalyticIkStatus::Singular
-                                : AnalyticIkStatus::Solved;
+             : singular          ? AnalyticIkStatus::Singular
+                                 : AnalyticIkStatus::Solved;
   return r;
 }
 
@@ -146,24 +146,28 @@ AnalyticIkResult planar_3r_ik(double l1, double l2, double l3, double x, double 
   bool singular = false;
   const int n = planar2(l1, l2, x - l3 * std::cos(phi), y - l3 * std::sin(phi), a, &singular);
   std::vector<Eigen::VectorXd> sols;
-  for (int k = 0; k < n; ++k) sols.push_back(Eigen::Vector3d(a[k].t1, a[k].t2, phi - a[k].t1 - a[k].t2));
+  for (int k = 0; k < n; ++k)
+    sols.push_back(Eigen::Vector3d(a[k].t1, a[k].t2, phi - a[k].t1 - a[k].t2));
   return finish(sols, singular);
 }
 
 AnalyticIkResult spherical_wrist_6r_ik(const std::vector<DHRow>& rows, const Transform& T_06) {
   check_transform(T_06);
-  if (rows.size() != 6) throw ModelError("spherical_wrist_6r_ik: expected 6 DH rows, got " +
-                                         std::to_string(rows.size()));
+  if (rows.size() != 6)
+    throw ModelError("spherical_wrist_6r_ik: expected 6 DH rows, got " +
+                     std::to_string(rows.size()));
   for (const DHRow& r : rows)
     if (r.type != JointType::Revolute)
       throw ModelError("spherical_wrist_6r_ik: every joint must be revolute");
-  const DHRow &r1 = rows[0], &r2 = rows[1], &r3 = rows[2], &r4 = rows[3], &r5 = rows[4], &r6 = rows[5];
+  const DHRow &r1 = rows[0], &r2 = rows[1], &r3 = rows[2], &r4 = rows[3], &r5 = rows[4],
+              &r6 = rows[5];
   if (!near(r1.a, 0) || !near(std::abs(r1.alpha), kHalfPi) || !near(r2.alpha, 0) ||
       !near(std::abs(r3.alpha), kHalfPi) || !near(r4.a, 0) || !near(r5.a, 0) || !near(r5.d, 0) ||
       !near(std::abs(r4.alpha), kHalfPi) || !near(r5.alpha, -r4.alpha) || !near(r6.a, 0))
-    throw ModelError("spherical_wrist_6r_ik: DH table lacks the PUMA spherical-wrist structure "
-                     "(a1 = 0, |α1| = π/2, α2 = 0, |α3| = π/2, a4 = a5 = d5 = 0, |α4| = π/2, "
-                     "α5 = −α4, a6 = 0)");
+    throw ModelError(
+        "spherical_wrist_6r_ik: DH table lacks the PUMA spherical-wrist structure "
+        "(a1 = 0, |α1| = π/2, α2 = 0, |α3| = π/2, a4 = a5 = d5 = 0, |α4| = π/2, "
+        "α5 = −α4, a6 = 0)");
   auto T = [&](int i, double theta) {
     return dh_transform(rows[i], DHConvention::Standard, theta - rows[i].theta);
   };
@@ -236,7 +240,8 @@ UrGeometry ur_geometry(const Model& model) {
   g.d1 = origin("shoulder_pan_joint").z();
   g.a2 = -origin("elbow_joint").z();
   g.a3 = -origin("wrist_1_joint").z();
-  g.d4 = origin("shoulder_lift_joint").y() + origin("elbow_joint").y() + origin("wrist_2_joint").y();
+  g.d4 = origin("shoulder_lift_joint").y() + origin("elbow_joint").y() +
+         origin("wrist_2_joint").y();
   g.d5 = origin("wrist_3_joint").z();
   const Frame& tool = model.frames[model.frame_id("tool0")];
   g.d6 = tool.T_BF.r.norm();
@@ -248,7 +253,9 @@ UrGeometry ur_geometry(const Model& model) {
 AnalyticIkResult ur_ik(const UrGeometry& g, const Transform& T_06) {
   check_transform(T_06);
   const std::vector<DHRow> rows = g.dh_rows();
-  auto T = [&](int i, double theta) { return dh_transform(rows[i], DHConvention::Standard, theta); };
+  auto T = [&](int i, double theta) {
+    return dh_transform(rows[i], DHConvention::Standard, theta);
+  };
   const Vector3 z6 = T_06.C.col(2);
   // (5)
   const Vector3 p5 = T_06.r - g.d6 * z6;

@@ -35,8 +35,8 @@ Eigen::VectorXd row_scale(const TaskEquation& t, int nv, std::size_t i) {
 
 Eigen::VectorXd redundancy_resolution(const Eigen::Ref<const Eigen::MatrixXd>& J,
                                       const Eigen::Ref<const Eigen::VectorXd>& w_star,
-                                      const Eigen::Ref<const Eigen::VectorXd>& u_0,
-                                      double rank_tol, PinvInfo* info) {
+                                      const Eigen::Ref<const Eigen::VectorXd>& u_0, double rank_tol,
+                                      PinvInfo* info) {
   check_vector("w_star", w_star, J.rows());
   const Eigen::MatrixXd Jp = pseudo_inverse(J, rank_tol, info);
   Eigen::VectorXd u = Jp * w_star;
@@ -81,7 +81,7 @@ Eigen::VectorXd prioritized_differential_ik(const std::vector<TaskEquation>& tas
   if (info) info->assign(tasks.size(), PinvInfo{});
   Eigen::VectorXd u = Eigen::VectorXd::Zero(nv);
   Eigen::MatrixXd N = Eigen::MatrixXd::Identity(nv, nv);  // N̄ᵢ
-  Eigen::MatrixXd J_bar(m, nv);                            // J̄ᵢ₊₁ (first `row` rows used)
+  Eigen::MatrixXd J_bar(m, nv);                           // J̄ᵢ₊₁ (first `row` rows used)
   Eigen::Index row = 0;
   for (std::size_t i = 0; i < tasks.size(); ++i) {
     const TaskEquation& t = tasks[i];

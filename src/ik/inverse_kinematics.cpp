@@ -114,8 +114,8 @@ class Solver {
           damping.lambda *= f;
           damping.lambda_max *= f;
         }
-        Eigen::VectorXd du =
-            o_.step_scale * (damped_pseudo_inverse(J_A, damping, kPinvRankTolerance, &info) * e_);
+        Eigen::VectorXd du = o_.step_scale *
+                             (damped_pseudo_inverse(J_A, damping, kPinvRankTolerance, &info) * e_);
         *sigma_min = J_A.rows() > J_A.cols() ? 0.0 : info.sigma_min;
         return du;
       }
@@ -189,7 +189,8 @@ class Solver {
         break;
       }
     }
-    if (o_.method == IkMethod::JacobianTranspose || a.iterations == 0) a.sigma_min = sigma_min_of(J_);
+    if (o_.method == IkMethod::JacobianTranspose || a.iterations == 0)
+      a.sigma_min = sigma_min_of(J_);
     return a;
   }
 
@@ -255,7 +256,8 @@ IkResult solve_ik(const Model& model, Data& data, int frame, const IkTarget& tar
   if (best.converged) {
     result.status = IkStatus::Converged;
   } else if (all_stalled) {
-    result.status = options.method == IkMethod::NewtonRaphson && best.sigma_min < options.singular_tol
+    result.status = options.method == IkMethod::NewtonRaphson &&
+                            best.sigma_min < options.singular_tol
                         ? IkStatus::Singular
                         : IkStatus::Unreachable;
   } else {

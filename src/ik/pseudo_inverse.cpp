@@ -97,8 +97,7 @@ Eigen::MatrixXd pseudo_inverse(const Eigen::Ref<const Eigen::MatrixXd>& J, doubl
 }
 
 Eigen::MatrixXd damped_pseudo_inverse(const Eigen::Ref<const Eigen::MatrixXd>& J,
-                                      const Damping& damping, double rank_tol,
-                                      PinvInfo* info) {
+                                      const Damping& damping, double rank_tol, PinvInfo* info) {
   check_finite("J", J);
   check_tol(rank_tol);
   // (1): with λ > 0 every σ > 0 is kept (the filter is bounded by 1/(2λ)); λ = 0 falls back
@@ -109,8 +108,8 @@ Eigen::MatrixXd damped_pseudo_inverse(const Eigen::Ref<const Eigen::MatrixXd>& J
 }
 
 Eigen::MatrixXd weighted_pseudo_inverse(const Eigen::Ref<const Eigen::MatrixXd>& J,
-                                        const Eigen::Ref<const Eigen::MatrixXd>& W,
-                                        double rank_tol, PinvInfo* info) {
+                                        const Eigen::Ref<const Eigen::MatrixXd>& W, double rank_tol,
+                                        PinvInfo* info) {
   check_finite("J", J);
   check_tol(rank_tol);
   const Eigen::MatrixXd L = cholesky_factor("W", W, J.cols());
@@ -131,8 +130,8 @@ Eigen::MatrixXd task_weighted_pseudo_inverse(const Eigen::Ref<const Eigen::Matri
   return svd_inverse(LtJ, rank_tol, false, Damping{}, info) * L.transpose();
 }
 
-Eigen::MatrixXd null_space_projector(const Eigen::Ref<const Eigen::MatrixXd>& J,
-                                     double rank_tol, PinvInfo* info) {
+Eigen::MatrixXd null_space_projector(const Eigen::Ref<const Eigen::MatrixXd>& J, double rank_tol,
+                                     PinvInfo* info) {
   const Eigen::MatrixXd Jp = pseudo_inverse(J, rank_tol, info);
   Eigen::MatrixXd N = -Jp * J;
   N.diagonal().array() += 1.0;

@@ -30,8 +30,8 @@ bool is_frame_task(TaskType t) {
 
 void check_frame(const Model& model, int frame) {
   if (frame < 0 || frame >= static_cast<int>(model.frames.size()))
-    throw SizeError("task.frame: expected an index in [0, " +
-                    std::to_string(model.frames.size()) + "), got " + std::to_string(frame));
+    throw SizeError("task.frame: expected an index in [0, " + std::to_string(model.frames.size()) +
+                    "), got " + std::to_string(frame));
 }
 
 }  // namespace

@@ -104,9 +104,8 @@ Eigen::VectorXd resolved_rate_velocity(const Model& model, Data& data, int frame
   return rate(model, data, frame, path, t, q, options, error_out);
 }
 
-TrackingLog track_trajectory(const Model& model, Data& data, int frame,
-                             const TaskTrajectory& path, const Eigen::VectorXd& q0,
-                             const TrackingOptions& o) {
+TrackingLog track_trajectory(const Model& model, Data& data, int frame, const TaskTrajectory& path,
+                             const Eigen::VectorXd& q0, const TrackingOptions& o) {
   check_options(model, frame, o);
   check_configuration(model, q0, "q0");
   const double T_end = o.duration < 0.0 ? path.duration() : o.duration;
@@ -133,10 +132,10 @@ TrackingLog track_trajectory(const Model& model, Data& data, int frame,
       q = integrate(model, q, k1 * o.dt);
     } else {
       const double h = o.dt;
-      const Eigen::VectorXd k2 =
-          rate(model, data, frame, path, t + 0.5 * h, integrate(model, q, 0.5 * h * k1), o, nullptr);
-      const Eigen::VectorXd k3 =
-          rate(model, data, frame, path, t + 0.5 * h, integrate(model, q, 0.5 * h * k2), o, nullptr);
+      const Eigen::VectorXd k2 = rate(model, data, frame, path, t + 0.5 * h,
+                                      integrate(model, q, 0.5 * h * k1), o, nullptr);
+      const Eigen::VectorXd k3 = rate(model, data, frame, path, t + 0.5 * h,
+                                      integrate(model, q, 0.5 * h * k2), o, nullptr);
       const Eigen::VectorXd k4 =
           rate(model, data, frame, path, t + h, integrate(model, q, h * k3), o, nullptr);
       q = integrate(model, q, (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4));

@@ -136,8 +136,10 @@ JointTrajectory JointTrajectory::via_points(const std::vector<Eigen::VectorXd>& 
                       std::to_string(times[0]));
   for (std::size_t k = 1; k < times.size(); ++k)
     if (!std::isfinite(times[k]) || !(times[k] > times[k - 1]))
-      throw DomainError("JointTrajectory::via_points: times must be finite and strictly "
-                        "increasing (index " + std::to_string(k) + ")");
+      throw DomainError(
+          "JointTrajectory::via_points: times must be finite and strictly "
+          "increasing (index " +
+          std::to_string(k) + ")");
 
   const int K = static_cast<int>(q.size()) - 1;  // segments
   std::vector<double> h(K);
@@ -153,8 +155,9 @@ JointTrajectory JointTrajectory::via_points(const std::vector<Eigen::VectorXd>& 
         if (k > 1) A(k - 1, k - 2) = hn;
         A(k - 1, k - 1) = 2.0 * (hp + hn);
         if (k < K - 1) A(k - 1, k) = hp;
-        rhs.row(k - 1) = (3.0 * (hp * hp * (q[k + 1] - q[k]) + hn * hn * (q[k] - q[k - 1])) /
-                          (hp * hn)).transpose();
+        rhs.row(k - 1) =
+            (3.0 * (hp * hp * (q[k + 1] - q[k]) + hn * hn * (q[k] - q[k - 1])) / (hp * hn))
+                .transpose();
       }
       const Eigen::MatrixXd sol = A.partialPivLu().solve(rhs);  // (K−1)×n
       v.middleCols(1, K - 1) = sol.transpose();

@@ -39,7 +39,9 @@ std::string ConfigNode::where() const {
   return s;
 }
 
-void ConfigNode::fail(const std::string& message) const { throw ParseError(where() + ": " + message); }
+void ConfigNode::fail(const std::string& message) const {
+  throw ParseError(where() + ": " + message);
+}
 
 bool ConfigNode::has(const std::string& key) const {
   if (kind_ != Kind::Map) return false;
@@ -52,7 +54,8 @@ const ConfigNode& ConfigNode::at(const std::string& key) const {
   if (kind_ == Kind::Map)
     for (const auto& kv : map_)
       if (kv.first == key) return kv.second;
-  if (kind_ != Kind::Map && kind_ != Kind::Null) fail("expected a map with '" + key + "', got " + kind_name(kind_));
+  if (kind_ != Kind::Map && kind_ != Kind::Null)
+    fail("expected a map with '" + key + "', got " + kind_name(kind_));
   throw ParseError(where() + ": '" + child_path(path_, key) + "' is missing (required)");
 }
 
@@ -60,7 +63,8 @@ ConfigNode ConfigNode::operator[](const std::string& key) const {
   if (kind_ == Kind::Map)
     for (const auto& kv : map_)
       if (kv.first == key) return kv.second;
-  if (kind_ != Kind::Map && kind_ != Kind::Null) fail("expected a map, got " + std::string(kind_name(kind_)));
+  if (kind_ != Kind::Map && kind_ != Kind::Null)
+    fail("expected a map, got " + std::string(kind_name(kind_)));
   return ConfigNode(Kind::Null, child_path(path_, key), source_, line_);
 }
 
@@ -93,7 +97,8 @@ std::size_t ConfigNode::size() const {
 const ConfigNode& ConfigNode::at(std::size_t i) const {
   if (kind_ != Kind::Sequence) fail("expected a list, got " + std::string(kind_name(kind_)));
   if (i >= seq_.size())
-    fail("index " + std::to_string(i) + " out of range (" + std::to_string(seq_.size()) + " elements)");
+    fail("index " + std::to_string(i) + " out of range (" + std::to_string(seq_.size()) +
+         " elements)");
   return seq_[i];
 }
 
@@ -133,12 +138,14 @@ bool ConfigNode::as_bool() const {
 Eigen::VectorXd ConfigNode::as_vector(Eigen::Index expected, const std::string& what) const {
   if (kind_ == Kind::Scalar && expected >= 0)
     return Eigen::VectorXd::Constant(expected, as_double());
-  if (kind_ != Kind::Sequence) fail("expected a list of numbers, got " + std::string(kind_name(kind_)));
+  if (kind_ != Kind::Sequence)
+    fail("expected a list of numbers, got " + std::string(kind_name(kind_)));
   if (expected >= 0 && static_cast<Eigen::Index>(seq_.size()) != expected)
-    fail("expected " + std::to_string(expected) + " values" + (what.empty() ? "" : " (" + what + ")") +
-         ", got " + std::to_string(seq_.size()));
+    fail("expected " + std::to_string(expected) + " values" +
+         (what.empty() ? "" : " (" + what + ")") + ", got " + std::to_string(seq_.size()));
   Eigen::VectorXd x(static_cast<Eigen::Index>(seq_.size()));
-  for (std::size_t i = 0; i < seq_.size(); ++i) x[static_cast<Eigen::Index>(i)] = seq_[i].as_double();
+  for (std::size_t i = 0; i < seq_.size(); ++i)
+    x[static_cast<Eigen::Index>(i)] = seq_[i].as_double();
   return x;
 }
 
@@ -189,7 +196,8 @@ ConfigNode convert(const YAML::Node& y, const std::string& path, const std::stri
     case YAML::NodeType::Sequence: {
       ConfigNode n(ConfigNode::Kind::Sequence, path, source, line);
       std::size_t i = 0;
-      for (const YAML::Node& e : y) n.push_back(convert(e, path + "[" + std::to_string(i++) + "]", source));
+      for (const YAML::Node& e : y)
+        n.push_back(convert(e, path + "[" + std::to_string(i++) + "]", source));
       return n;
     }
     case YAML::NodeType::Map: {
@@ -203,8 +211,7 @@ ConfigNode convert(const YAML::Node& y, const std::string& path, const std::stri
       }
       return n;
     }
-    default:
-      return ConfigNode(ConfigNode::Kind::Null, path, source, line);
+    default: return ConfigNode(ConfigNode::Kind::Null, path, source, line);
   }
 }
 

@@ -21,8 +21,8 @@ Vector3 quadratic(const ConfigNode& map, const char* key) {
 }  // namespace
 
 FixedWing fixed_wing_from_yaml(const ConfigNode& root) {
-  root.check_keys({"name", "mass", "inertia", "gravity", "air_density", "geometry",
-                   "longitudinal", "lateral", "propulsion", "limits", "initial_state"});
+  root.check_keys({"name", "mass", "inertia", "gravity", "air_density", "geometry", "longitudinal",
+                   "lateral", "propulsion", "limits", "initial_state"});
   FixedWing a;
   a.name = root.at("name").as_string();
   a.mass = num(root, "mass");
@@ -44,9 +44,9 @@ FixedWing fixed_wing_from_yaml(const ConfigNode& root) {
   a.S_prop = num(g, "prop_area");
 
   const ConfigNode& lo = root.at("longitudinal");
-  lo.check_keys({"C_L_0", "C_D_0", "C_m_0", "C_L_alpha", "C_D_alpha", "C_m_alpha", "C_L_q",
-                 "C_D_q", "C_m_q", "C_L_delta_e", "C_D_delta_e", "C_m_delta_e", "M", "alpha0",
-                 "epsilon", "C_D_p"});
+  lo.check_keys({"C_L_0", "C_D_0", "C_m_0", "C_L_alpha", "C_D_alpha", "C_m_alpha", "C_L_q", "C_D_q",
+                 "C_m_q", "C_L_delta_e", "C_D_delta_e", "C_m_delta_e", "M", "alpha0", "epsilon",
+                 "C_D_p"});
   a.C_L_0 = num(lo, "C_L_0");
   a.C_D_0 = num(lo, "C_D_0");
   a.C_m_0 = num(lo, "C_m_0");
@@ -66,9 +66,8 @@ FixedWing fixed_wing_from_yaml(const ConfigNode& root) {
 
   const ConfigNode& la = root.at("lateral");
   la.check_keys({"C_Y_0", "C_ell_0", "C_n_0", "C_Y_beta", "C_ell_beta", "C_n_beta", "C_Y_p",
-                 "C_ell_p", "C_n_p", "C_Y_r", "C_ell_r", "C_n_r", "C_Y_delta_a",
-                 "C_ell_delta_a", "C_n_delta_a", "C_Y_delta_r", "C_ell_delta_r",
-                 "C_n_delta_r"});
+                 "C_ell_p", "C_n_p", "C_Y_r", "C_ell_r", "C_n_r", "C_Y_delta_a", "C_ell_delta_a",
+                 "C_n_delta_a", "C_Y_delta_r", "C_ell_delta_r", "C_n_delta_r"});
   a.C_Y_0 = num(la, "C_Y_0");
   a.C_ell_0 = num(la, "C_ell_0");
   a.C_n_0 = num(la, "C_n_0");
@@ -89,8 +88,8 @@ FixedWing fixed_wing_from_yaml(const ConfigNode& root) {
   a.C_n_delta_r = num(la, "C_n_delta_r");
 
   const ConfigNode& p = root.at("propulsion");
-  p.check_keys({"prop_diameter", "motor_kv_rpm_per_volt", "motor_resistance",
-                "no_load_current", "battery_cells", "C_Q", "C_T"});
+  p.check_keys({"prop_diameter", "motor_kv_rpm_per_volt", "motor_resistance", "no_load_current",
+                "battery_cells", "C_Q", "C_T"});
   a.D_prop = num(p, "prop_diameter");
   const ConfigNode& kv = p.at("motor_kv_rpm_per_volt");
   const double kv_rpm = kv.as_double();
@@ -109,8 +108,8 @@ FixedWing fixed_wing_from_yaml(const ConfigNode& root) {
 
   const ConfigNode lim = root["limits"];
   if (!lim.is_null()) {
-    lim.check_keys(
-        {"delta_e_max_deg", "delta_a_max_deg", "delta_r_max_deg", "delta_t_min", "delta_t_max"});
+    lim.check_keys({"delta_e_max_deg", "delta_a_max_deg", "delta_r_max_deg", "delta_t_min",
+                    "delta_t_max"});
     const double deg = kPi / 180.0;
     a.delta_e_max = lim.get("delta_e_max_deg", a.delta_e_max / deg) * deg;
     a.delta_a_max = lim.get("delta_a_max_deg", a.delta_a_max / deg) * deg;

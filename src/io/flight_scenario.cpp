@@ -25,7 +25,8 @@ Vector3 vec3(const ConfigNode& n, const Vector3& fallback) {
   return n.is_null() ? fallback : n.as_vector3();
 }
 
-void parse_multirotor_vehicle(const ConfigNode& v, const std::string& base_dir, FlightScenario& sc) {
+void parse_multirotor_vehicle(const ConfigNode& v, const std::string& base_dir,
+                              FlightScenario& sc) {
   v.check_keys({"type", "preset", "urdf", "motor_time_constant", "linear_drag", "omega_min",
                 "omega_max"});
   const ConfigNode& p = v.at("preset");
@@ -46,7 +47,8 @@ void parse_multirotor_vehicle(const ConfigNode& v, const std::string& base_dir, 
     sc.vehicle_name += " + " + u.as_string();
   }
   Multirotor& m = sc.multirotor;
-  if (v.has("motor_time_constant")) m.motor_time_constant = positive(v.at("motor_time_constant"), true);
+  if (v.has("motor_time_constant"))
+    m.motor_time_constant = positive(v.at("motor_time_constant"), true);
   if (v.has("linear_drag")) m.linear_drag = v.at("linear_drag").as_vector3().asDiagonal();
   if (v.has("omega_min")) m.omega_min = positive(v.at("omega_min"), true);
   if (v.has("omega_max")) m.omega_max = positive(v.at("omega_max"), false);
@@ -58,7 +60,8 @@ void parse_multirotor_vehicle(const ConfigNode& v, const std::string& base_dir, 
 }
 
 FlightReference parse_reference(const ConfigNode& r) {
-  if (r.is_null()) r.fail("missing (required): the flight reference (type hover, waypoints or figure8)");
+  if (r.is_null())
+    r.fail("missing (required): the flight reference (type hover, waypoints or figure8)");
   const std::string type = r.at("type").as_string();
   try {
     if (type == "hover") {
@@ -141,8 +144,8 @@ void parse_multirotor_initial(const ConfigNode& i, FlightScenario& sc) {
   x = MultirotorState(sc.multirotor, hover_rotor_speed(sc.multirotor));
   x.r = vec3(i["position"], r0.r);
   const Vector3 rpy = vec3(i["rpy"], Vector3(0.0, 0.0, r0.yaw));
-  x.xi = Quaternion::from_rotation_matrix(
-      rotation_from_euler(EulerSequence::ZYX, Vector3(rpy[2], rpy[1], rpy[0])));
+  x.xi = Quaternion::from_rotation_matrix(rotation_from_euler(EulerSequence::ZYX,
+                                                              Vector3(rpy[2], rpy[1], rpy[0])));
   x.v = x.xi.conjugate().rotate(vec3(i["velocity"], r0.v));
   x.w = vec3(i["rates"], Vector3::Zero());
 }
@@ -203,11 +206,11 @@ void parse_fixed_wing(const ConfigNode& r, const std::string& base_dir, FlightSc
                 "dtheta_max_deg", "T_hdot", "h_zone"});
   AutopilotGains& a = sc.autopilot_gains;
   const std::pair<const char*, double*> fields[] = {
-      {"omega_phi", &a.omega_phi}, {"zeta_phi", &a.zeta_phi},   {"W_chi", &a.W_chi},
-      {"zeta_chi", &a.zeta_chi},   {"omega_beta", &a.omega_beta}, {"zeta_beta", &a.zeta_beta},
+      {"omega_phi", &a.omega_phi},     {"zeta_phi", &a.zeta_phi},     {"W_chi", &a.W_chi},
+      {"zeta_chi", &a.zeta_chi},       {"omega_beta", &a.omega_beta}, {"zeta_beta", &a.zeta_beta},
       {"omega_theta", &a.omega_theta}, {"zeta_theta", &a.zeta_theta}, {"W_h", &a.W_h},
-      {"zeta_h", &a.zeta_h},       {"omega_V", &a.omega_V},     {"zeta_V", &a.zeta_V},
-      {"T_hdot", &a.T_hdot},       {"h_zone", &a.h_zone}};
+      {"zeta_h", &a.zeta_h},           {"omega_V", &a.omega_V},       {"zeta_V", &a.zeta_V},
+      {"T_hdot", &a.T_hdot},           {"h_zone", &a.h_zone}};
   for (const auto& f : fields)
     if (g.has(f.first)) *f.second = positive(g.at(f.first), std::string(f.first) == "T_hdot");
   if (g.has("phi_max_deg")) a.phi_max = positive(g.at("phi_max_deg"), false) * kDeg;

@@ -27,8 +27,8 @@ std::vector<double> list(const ConfigNode& n, double scale = 1.0) {
 
 PropellerDescription parse_propeller(const ConfigNode& r, const std::string& source) {
   if (!r.is_map()) r.fail("a propeller description is a map (radius, blades, blade, airfoil)");
-  r.check_keys({"name", "description", "radius", "hub_radius", "blades", "blade", "airfoil",
-                "bemt", "air_density"});
+  r.check_keys({"name", "description", "radius", "hub_radius", "blades", "blade", "airfoil", "bemt",
+                "air_density"});
   PropellerDescription d;
   d.name = r.get("name", std::filesystem::path(source).stem().string());
   const double R = positive(r.at("radius"));

@@ -125,7 +125,8 @@ Scenario parse_scenario(const ConfigNode& root, const std::string& source,
   try {
     model = load_urdf(sc.model_path, sc.base);
   } catch (const Error& e) {
-    m.fail("cannot load '" + m.as_string() + "' (resolved to '" + sc.model_path + "'): " + e.what());
+    m.fail("cannot load '" + m.as_string() + "' (resolved to '" + sc.model_path +
+           "'): " + e.what());
   }
 
   // simulation settings
@@ -138,8 +139,10 @@ Scenario parse_scenario(const ConfigNode& root, const std::string& source,
       r.at("integrator").fail(e.what());
     }
     if (o.integrator == IntegratorType::Variational && model.floating_base)
-      r.at("integrator").fail("'variational' is implemented for fixed-base models only (base: "
-                              "floating) — use rk4, semi_implicit_euler or implicit_euler");
+      r.at("integrator")
+          .fail(
+              "'variational' is implemented for fixed-base models only (base: "
+              "floating) — use rk4, semi_implicit_euler or implicit_euler");
   }
   const ConfigNode opt = r["options"];
   opt.check_keys({"gravity", "joint_damping", "joint_friction", "friction_velocity",
@@ -165,7 +168,8 @@ Scenario parse_scenario(const ConfigNode& root, const std::string& source,
     const ConfigNode& a = opt.at("armature");
     try {
       if (a.is_map()) {
-        for (const std::string& joint : a.keys()) set_armature(model, joint, a.at(joint).as_double());
+        for (const std::string& joint : a.keys())
+          set_armature(model, joint, a.at(joint).as_double());
       } else {
         const double value = a.as_double();
         for (int i = 1; i < model.nbodies; ++i)
@@ -181,8 +185,7 @@ Scenario parse_scenario(const ConfigNode& root, const std::string& source,
   const ConfigNode init = r["initial"];
   init.check_keys({"q", "u"});
   sc.q0 = state_vector(init["q"], neutral(model), model.configuration_names(), "nq");
-  sc.u0 = state_vector(init["u"], Eigen::VectorXd::Zero(model.nv), model.velocity_names(),
-                       "nv");
+  sc.u0 = state_vector(init["u"], Eigen::VectorXd::Zero(model.nv), model.velocity_names(), "nv");
   try {
     check_configuration(model, sc.q0, "q");
   } catch (const Error& e) {
@@ -253,7 +256,8 @@ std::unique_ptr<Controller> make_scenario_controller(const Scenario& sc) {
   } catch (const ParseError&) {
     throw;  // already names the field
   } catch (const Error& e) {
-    std::string where = sc.controller.is_null() ? sc.source + ": controller" : sc.controller.where();
+    std::string where = sc.controller.is_null() ? sc.source + ": controller"
+                                                : sc.controller.where();
     throw ParseError(where + " (type '" + sc.controller_type + "'): " + e.what());
   }
 }

@@ -127,21 +127,26 @@ void joint_reference(const Model& model, const ConfigNode& r, JointReference& re
     const Eigen::VectorXd q = config_vector(model, r.at("q"));
     Eigen::VectorXd u;
     if (r.has("u")) u = r.at("u").as_vector(model.nv, "nv");
-    at_field(r.at("q"), [&] { ref.set_point(q, u); return 0; });
+    at_field(r.at("q"), [&] {
+      ref.set_point(q, u);
+      return 0;
+    });
   }
   if (!r.has("trajectory")) return;
   const ConfigNode& t = r.at("trajectory");
   const std::string type = t.at("type").as_string();
   std::shared_ptr<const JointTrajectory> traj;
   if (type == "quintic" || type == "cubic" || type == "trapezoidal") {
-    const Eigen::VectorXd q0 = t.has("start") ? config_vector(model, t.at("start")) : neutral(model);
+    const Eigen::VectorXd q0 = t.has("start") ? config_vector(model, t.at("start"))
+                                              : neutral(model);
     const Eigen::VectorXd q1 = config_vector(model, t.at("goal"));
     if (type == "trapezoidal") {
       t.check_keys({"type", "start", "goal", "max_velocity", "max_acceleration"});
       const Eigen::VectorXd vmax = t.at("max_velocity").as_vector(model.nv, "nv");
       const Eigen::VectorXd amax = t.at("max_acceleration").as_vector(model.nv, "nv");
       traj = at_field(t, [&] {
-        return std::make_shared<const JointTrajectory>(JointTrajectory::trapezoidal(q0, q1, vmax, amax));
+        return std::make_shared<const JointTrajectory>(JointTrajectory::trapezoidal(q0, q1, vmax,
+                                                                                    amax));
       });
     } else {
       t.check_keys({"type", "start", "goal", "duration"});
@@ -157,14 +162,16 @@ void joint_reference(const Model& model, const ConfigNode& r, JointReference& re
     const ConfigNode& p = t.at("points");
     std::vector<Eigen::VectorXd> pts;
     for (std::size_t i = 0; i < p.size(); ++i) pts.push_back(config_vector(model, p.at(i)));
-    const Eigen::VectorXd tv = t.at("times").as_vector(static_cast<Eigen::Index>(pts.size()), "points");
+    const Eigen::VectorXd tv =
+        t.at("times").as_vector(static_cast<Eigen::Index>(pts.size()), "points");
     const std::vector<double> times(tv.data(), tv.data() + tv.size());
     const std::string cont = t.get("continuity", "velocity");
     ViaContinuity vc = ViaContinuity::Velocity;
     if (cont == "acceleration") vc = ViaContinuity::Acceleration;
     else if (cont == "quintic") vc = ViaContinuity::QuinticAcceleration;
     else if (cont != "velocity")
-      t.at("continuity").fail("unknown continuity '" + cont + "' (velocity, acceleration, quintic)");
+      t.at("continuity")
+          .fail("unknown continuity '" + cont + "' (velocity, acceleration, quintic)");
     traj = at_field(t, [&] {
       return std::make_shared<const JointTrajectory>(JointTrajectory::via_points(pts, times, vc));
     });
@@ -172,7 +179,10 @@ void joint_reference(const Model& model, const ConfigNode& r, JointReference& re
     t.at("type").fail("unknown joint trajectory '" + type +
                       "' (known: quintic, cubic, via_points, trapezoidal)");
   }
-  at_field(t, [&] { ref.set_trajectory(traj); return 0; });
+  at_field(t, [&] {
+    ref.set_trajectory(traj);
+    return 0;
+  });
 }
 
 // ---- task references ---------------------------------------------------------------------------
@@ -205,8 +215,8 @@ Transform pose_of(const ConfigNode& n, const Transform& start) {
 }
 
 const std::vector<std::string> kTaskReferenceKeys = {"start_q", "pose", "path"};
-const std::vector<std::string> kHybridReferenceKeys = {"start_q", "pose", "path", "force",
-                                                       "sigma_p", "sigma_r", "contact_rotation"};
+const std::vector<std::string> kHybridReferenceKeys = {
+    "start_q", "pose", "path", "force", "sigma_p", "sigma_r", "contact_rotation"};
 
 // reference: {start_q: [...], pose: {...}} | {start_q, path: {type: line, target: {...},
 // duration}} | {start_q, path: {type: circle, center?, normal, e0, radius, period, turns, ramp}}
@@ -254,7 +264,10 @@ void task_reference(const Model& model, int frame, const ConfigNode& r, bool hyb
   } else {
     p.at("type").fail("unknown path '" + type + "' (known: line, circle)");
   }
-  at_field(p, [&] { ref.set_trajectory(path); return 0; });
+  at_field(p, [&] {
+    ref.set_trajectory(path);
+    return 0;
+  });
 }
 
 // ---- gains -------------------------------------------------------------------------------------
@@ -292,8 +305,8 @@ OperationalSpaceSettings osc_settings(const ConfigNode& c) {
   return s;
 }
 
-const std::vector<std::string> kTaskKeys = {"type", "frame", "kp", "kd", "omega", "zeta",
-                                            "posture", "damping", "settle_time"};
+const std::vector<std::string> kTaskKeys = {"type", "frame",   "kp",      "kd",         "omega",
+                                            "zeta", "posture", "damping", "settle_time"};
 
 std::vector<std::string> with(std::vector<std::string> a, const std::vector<std::string>& b) {
   a.insert(a.end(), b.begin(), b.end());
@@ -318,7 +331,7 @@ QpInverseDynamicsSettings qp_settings(const Model& model, const ConfigNode& c) {
 }
 
 const std::vector<std::string> kQpKeys = {"task_weight", "posture_weight", "torque_regularization",
-                                          "tau_max", "tau_max_scale", "max_iterations"};
+                                          "tau_max",     "tau_max_scale",  "max_iterations"};
 
 // The two QP inverse-dynamics controllers: same keys, same construction, same reference.
 template <class QpController>
@@ -375,18 +388,21 @@ void register_standard_controllers() {
   for (const bool integral : {false, true}) {
     register_controller_type(
         integral ? "pid" : "pd",
-        [joint_gains, integral](const SharedModel& shared, const ConfigNode& c, const ConfigNode& r) {
+        [joint_gains, integral](const SharedModel& shared, const ConfigNode& c,
+                                const ConfigNode& r) {
           const Model& model = *shared;
           c.check_keys(integral ? std::vector<std::string>{"type", "kp", "kd", "ki",
                                                            "integral_limit", "settle_time"}
                                 : std::vector<std::string>{"type", "kp", "kd", "settle_time"});
           const JointImpedanceGains g = joint_gains(model, c, integral);
-          auto ctrl = at_field(c, [&] { return std::make_unique<JointImpedanceController>(shared, g); });
+          auto ctrl =
+              at_field(c, [&] { return std::make_unique<JointImpedanceController>(shared, g); });
           joint_reference(model, r, ctrl->reference());
           return std::unique_ptr<Controller>(std::move(ctrl));
         },
-        integral ? "PID: tau = Kp e + Kd de + Ki int e (kp, kd, ki, integral_limit; reference q or trajectory)"
-                 : "PD: tau = Kp e + Kd de (kp, kd; reference q or trajectory)");
+        integral
+            ? "PID: tau = Kp e + Kd de + Ki int e (kp, kd, ki, integral_limit; reference q or trajectory)"
+            : "PD: tau = Kp e + Kd de (kp, kd; reference q or trajectory)");
   }
   register_controller_type(
       "pd_gravity",
@@ -410,7 +426,8 @@ void register_standard_controllers() {
         });
         if (c.has("kp")) g.K_p = joint_vector(c, "kp", model.nv, 0.0);
         if (c.has("kd")) g.K_d = joint_vector(c, "kd", model.nv, 0.0);
-        auto ctrl = at_field(c, [&] { return std::make_unique<ComputedTorqueController>(shared, g); });
+        auto ctrl =
+            at_field(c, [&] { return std::make_unique<ComputedTorqueController>(shared, g); });
         joint_reference(model, r, ctrl->reference());
         return std::unique_ptr<Controller>(std::move(ctrl));
       },
@@ -426,8 +443,8 @@ void register_standard_controllers() {
         const TaskGains g = task_gains(c);
         const PostureTask p = posture_task(model, c);
         auto ctrl = at_field(c, [&] {
-          return std::make_unique<OperationalSpaceController>(shared, model.frames[frame].name, g, p,
-                                                              osc_settings(c));
+          return std::make_unique<OperationalSpaceController>(shared, model.frames[frame].name, g,
+                                                              p, osc_settings(c));
         });
         task_reference(model, frame, r, false, ctrl->reference());
         return std::unique_ptr<Controller>(std::move(ctrl));
@@ -463,8 +480,8 @@ void register_standard_controllers() {
           if (r.has("contact_rotation")) C = rotation_of(r.at("contact_rotation"));
         }
         auto ctrl = at_field(r.is_null() ? c : r, [&] {
-          return std::make_unique<HybridForceMotionController>(shared, model.frames[frame].name, C, sp,
-                                                               sr, F, g, p, osc_settings(c));
+          return std::make_unique<HybridForceMotionController>(shared, model.frames[frame].name, C,
+                                                               sp, sr, F, g, p, osc_settings(c));
         });
         task_reference(model, frame, r, true, ctrl->reference());
         return std::unique_ptr<Controller>(std::move(ctrl));

@@ -96,9 +96,12 @@ std::string summary_json(const RunSummary& s) {
   }
   if (s.energy) {
     const EnergyAudit& e = *s.energy;
-    j["energy"] = {{"initial_J", e.initial},       {"final_J", e.final},
-                   {"actuation_work_J", e.actuation_work}, {"max_gain_J", e.max_gain},
-                   {"max_drift_J", e.max_drift},   {"passive", e.passive}};
+    j["energy"] = {{"initial_J", e.initial},
+                   {"final_J", e.final},
+                   {"actuation_work_J", e.actuation_work},
+                   {"max_gain_J", e.max_gain},
+                   {"max_drift_J", e.max_drift},
+                   {"passive", e.passive}};
     if (e.passive) j["energy"]["relative_drift"] = e.relative_drift();
   }
   if (s.trim) {
@@ -119,8 +122,11 @@ std::string summary_json(const RunSummary& s) {
   }
   json tracking = json::array(), settled = json::array();
   for (const TrackingStatistic& t : r.tracking) {
-    tracking.push_back({{"name", t.name}, {"unit", t.unit}, {"rms", t.rms}, {"max_abs", t.max_abs}});
-    settled.push_back({{"name", t.name}, {"unit", t.unit}, {"rms", t.settled_rms},
+    tracking.push_back(
+        {{"name", t.name}, {"unit", t.unit}, {"rms", t.rms}, {"max_abs", t.max_abs}});
+    settled.push_back({{"name", t.name},
+                       {"unit", t.unit},
+                       {"rms", t.settled_rms},
                        {"max_abs", t.settled_max_abs}});
   }
   j["tracking"] = tracking;
@@ -137,9 +143,8 @@ std::string summary_json(const RunSummary& s) {
     for (const RunFigure& f : r.figures) fig[f.name] = f.value;
     j["figures"] = fig;
   }
-  j["outputs"] = {{"directory", s.outputs.directory},
-                  {"log", s.outputs.log},
-                  {"plots", s.outputs.plots}};
+  j["outputs"] = {
+      {"directory", s.outputs.directory}, {"log", s.outputs.log}, {"plots", s.outputs.plots}};
   if (!s.outputs.plots_note.empty()) j["outputs"]["plots_note"] = s.outputs.plots_note;
   return j.dump(2) + "\n";
 }

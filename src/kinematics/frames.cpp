@@ -22,10 +22,8 @@ void check_body(const Model& model, int body) {
 // [a; b] in the requested axes, given both in world axes and the frame rotation C_IF.
 Vector6 express(const Vector3& I_a, const Vector3& I_b, const Matrix3& C_IF, ReferenceFrame rf) {
   Vector6 out;
-  if (rf == ReferenceFrame::World)
-    out << I_a, I_b;
-  else
-    out << C_IF.transpose() * I_a, C_IF.transpose() * I_b;
+  if (rf == ReferenceFrame::World) out << I_a, I_b;
+  else out << C_IF.transpose() * I_a, C_IF.transpose() * I_b;
   return out;
 }
 
@@ -83,8 +81,7 @@ Vector3 point_velocity(const Model& model, const Data& data, int body, const Vec
   return data.T_IB[body].C * (v.v + v.w.cross(B_r_BP));
 }
 
-Vector3 point_acceleration(const Model& model, const Data& data, int body,
-                           const Vector3& B_r_BP) {
+Vector3 point_acceleration(const Model& model, const Data& data, int body, const Vector3& B_r_BP) {
   check_body(model, body);
   internal::require_stage(model, data, kStagePositions | kStageVelocities | kStageAccelerations,
                           "point_acceleration");

@@ -18,8 +18,8 @@ const Matrix6X& compute_joint_jacobians(const Model& model, Data& data,
 }
 
 const Matrix6X& compute_joint_jacobian_rates(const Model& model, Data& data,
-                                                       const Eigen::Ref<const Eigen::VectorXd>& q,
-                                                       const Eigen::Ref<const Eigen::VectorXd>& u) {
+                                             const Eigen::Ref<const Eigen::VectorXd>& q,
+                                             const Eigen::Ref<const Eigen::VectorXd>& u) {
   forward_kinematics(model, data, q, u);
   for (int k = 0; k < model.nv; ++k) {
     const int b = model.dof_body[k];
@@ -27,8 +27,8 @@ const Matrix6X& compute_joint_jacobian_rates(const Model& model, Data& data,
     const Motion J_k = act(T, Motion(Vector6(data.S.col(k))));
     data.J.col(k) = J_k.vector();
     // The free-flyer's translation columns are the constant world unit vectors.
-    const bool ff_translation =
-        model.joint_type[b] == JointType::FreeFlyer && k < model.idx_v[b] + 3;
+    const bool ff_translation = model.joint_type[b] == JointType::FreeFlyer &&
+                                k < model.idx_v[b] + 3;
     data.dJ.col(k) = ff_translation ? Vector6::Zero() : cross(act(T, data.v[b]), J_k).vector();
   }
   data.stage |= kStageJacobians | kStageJacobianRates;
@@ -78,8 +78,8 @@ void point_jacobian(const Model& model, const Data& data, int body, const Vector
   shift_columns(model, data.J, body, T.act(B_r_BP), T.C, rf, J);
 }
 
-void frame_jacobian_rate(const Model& model, const Data& data, int frame,
-                                   ReferenceFrame rf, Eigen::Ref<Matrix6X> dJ) {
+void frame_jacobian_rate(const Model& model, const Data& data, int frame, ReferenceFrame rf,
+                         Eigen::Ref<Matrix6X> dJ) {
   internal::require_stage(model, data, kStageJacobianRates | kStageVelocities,
                           "frame_jacobian_rate");
   check_size("dJ (columns)", dJ.cols(), model.nv);
@@ -107,7 +107,7 @@ void frame_jacobian_rate(const Model& model, const Data& data, int frame,
 }
 
 Vector6 frame_jacobian_rate_times_u(const Model& model, const Data& data, int frame,
-                                   ReferenceFrame rf) {
+                                    ReferenceFrame rf) {
   // J̇u = classical acceleration at u̇ = 0: the terms of frame_acceleration that do not
   // depend on u̇, rebuilt here from the body twists (no second kinematics pass).
   internal::require_stage(model, data, kStagePositions | kStageVelocities,
@@ -147,8 +147,9 @@ Vector6 frame_jacobian_rate_times_u(const Model& model, const Data& data, int fr
   return out;
 }
 
-Matrix6X compute_frame_jacobian(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& q,
-                        int frame, ReferenceFrame rf) {
+Matrix6X compute_frame_jacobian(const Model& model, Data& data,
+                                const Eigen::Ref<const Eigen::VectorXd>& q, int frame,
+                                ReferenceFrame rf) {
   compute_joint_jacobians(model, data, q);
   Matrix6X J(6, model.nv);
   frame_jacobian(model, data, frame, rf, J);

@@ -26,16 +26,15 @@ namespace {
 
 
 long long flat(const VoxelGrid& g, int ix, int iy, int iz) {
-  return ix + static_cast<long long>(g.dims.x()) *
-                  (iy + static_cast<long long>(g.dims.y()) * iz);
+  return ix + static_cast<long long>(g.dims.x()) * (iy + static_cast<long long>(g.dims.y()) * iz);
 }
 
 void check_slice(const VoxelGrid& g, int axis, int slice, const char* who) {
   if (axis < 0 || axis > 2)
     throw DomainError(std::string(who) + ": axis must be 0, 1 or 2, got " + std::to_string(axis));
   if (slice < 0 || slice >= g.dims[axis])
-    throw DomainError(std::string(who) + ": slice " + std::to_string(slice) +
-                      " outside [0, " + std::to_string(g.dims[axis]) + ")");
+    throw DomainError(std::string(who) + ": slice " + std::to_string(slice) + " outside [0, " +
+                      std::to_string(g.dims[axis]) + ")");
 }
 
 }  // namespace

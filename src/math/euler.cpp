@@ -97,7 +97,8 @@ Vector3 euler_from_rotation(EulerSequence seq, const Matrix3& C) {
     chi3 = 0.0;
   } else {
     // (5)
-    const Matrix3 R = Cj.transpose() * elementary_rotation(static_cast<Axis>(i), chi1).transpose() * C;
+    const Matrix3 R = Cj.transpose() * elementary_rotation(static_cast<Axis>(i), chi1).transpose() *
+                      C;
     chi3 = elementary_angle(k, R);
   }
   return {chi1, chi2, chi3};

@@ -51,9 +51,10 @@ Matrix3 E_P_cylindrical_inverse(const Vector3& chi, double tol) {
   const double c = std::cos(chi[1]), s = std::sin(chi[1]), rho = chi[0];
   if (std::abs(rho) <= tol)
     throw DomainError("E_P_cylindrical_inverse: cylindrical coordinates are singular at rho = " +
-                      format_number(rho, 9) + " (on the z axis, |rho| <= " + format_number(tol, 9) + ")");
+                      format_number(rho, 9) + " (on the z axis, |rho| <= " + format_number(tol, 9) +
+                      ")");
   Matrix3 E;
-  E << c, s, 0.0,            //
+  E << c, s, 0.0,              //
       -s / rho, c / rho, 0.0,  //
       0.0, 0.0, 1.0;
   return E;
@@ -92,12 +93,12 @@ Matrix3 E_P_spherical_inverse(const Vector3& chi, double tol) {
   const double sp = std::sin(chi[2]), cp = std::cos(chi[2]);
   if (std::abs(r) <= tol || std::abs(st) <= tol)
     throw DomainError("E_P_spherical_inverse: spherical coordinates are singular at r = " +
-                      format_number(r, 9) + ", theta = " + format_number(chi[1], 9) + " (|r| or |sin theta| <= " +
-                      format_number(tol, 9) + ": origin or z axis)");
+                      format_number(r, 9) + ", theta = " + format_number(chi[1], 9) +
+                      " (|r| or |sin theta| <= " + format_number(tol, 9) + ": origin or z axis)");
   // (3)
   Matrix3 E;
-  E << st * cp, st * sp, ct,                    //
-      ct * cp / r, ct * sp / r, -st / r,        //
+  E << st * cp, st * sp, ct,              //
+      ct * cp / r, ct * sp / r, -st / r,  //
       -sp / (r * st), cp / (r * st), 0.0;
   return E;
 }
@@ -106,12 +107,9 @@ int parametrization_size(PositionParametrization) { return 3; }
 
 Vector3 parametrize(PositionParametrization p, const Vector3& r) {
   switch (p) {
-    case PositionParametrization::Cylindrical:
-      return cylindrical_from_position(r);
-    case PositionParametrization::Spherical:
-      return spherical_from_position(r);
-    case PositionParametrization::Cartesian:
-      break;
+    case PositionParametrization::Cylindrical: return cylindrical_from_position(r);
+    case PositionParametrization::Spherical: return spherical_from_position(r);
+    case PositionParametrization::Cartesian: break;
   }
   finite("parametrize: r", r);
   return r;
@@ -119,12 +117,9 @@ Vector3 parametrize(PositionParametrization p, const Vector3& r) {
 
 Vector3 position_from_parameters(PositionParametrization p, const Vector3& chi) {
   switch (p) {
-    case PositionParametrization::Cylindrical:
-      return position_from_cylindrical(chi);
-    case PositionParametrization::Spherical:
-      return position_from_spherical(chi);
-    case PositionParametrization::Cartesian:
-      break;
+    case PositionParametrization::Cylindrical: return position_from_cylindrical(chi);
+    case PositionParametrization::Spherical: return position_from_spherical(chi);
+    case PositionParametrization::Cartesian: break;
   }
   finite("position_from_parameters: chi", chi);
   return chi;
@@ -132,12 +127,9 @@ Vector3 position_from_parameters(PositionParametrization p, const Vector3& chi) 
 
 Matrix3 E_P(PositionParametrization p, const Vector3& chi) {
   switch (p) {
-    case PositionParametrization::Cylindrical:
-      return E_P_cylindrical(chi);
-    case PositionParametrization::Spherical:
-      return E_P_spherical(chi);
-    case PositionParametrization::Cartesian:
-      break;
+    case PositionParametrization::Cylindrical: return E_P_cylindrical(chi);
+    case PositionParametrization::Spherical: return E_P_spherical(chi);
+    case PositionParametrization::Cartesian: break;
   }
   finite("E_P: chi", chi);
   return Matrix3::Identity();
@@ -145,12 +137,9 @@ Matrix3 E_P(PositionParametrization p, const Vector3& chi) {
 
 Matrix3 E_P_inverse(PositionParametrization p, const Vector3& chi, double tol) {
   switch (p) {
-    case PositionParametrization::Cylindrical:
-      return E_P_cylindrical_inverse(chi, tol);
-    case PositionParametrization::Spherical:
-      return E_P_spherical_inverse(chi, tol);
-    case PositionParametrization::Cartesian:
-      break;
+    case PositionParametrization::Cylindrical: return E_P_cylindrical_inverse(chi, tol);
+    case PositionParametrization::Spherical: return E_P_spherical_inverse(chi, tol);
+    case PositionParametrization::Cartesian: break;
   }
   finite("E_P_inverse: chi", chi);
   return Matrix3::Identity();
@@ -158,20 +147,17 @@ Matrix3 E_P_inverse(PositionParametrization p, const Vector3& chi, double tol) {
 
 std::string to_string(PositionParametrization p) {
   switch (p) {
-    case PositionParametrization::Cylindrical:
-      return "cylindrical";
-    case PositionParametrization::Spherical:
-      return "spherical";
-    case PositionParametrization::Cartesian:
-      break;
+    case PositionParametrization::Cylindrical: return "cylindrical";
+    case PositionParametrization::Spherical: return "spherical";
+    case PositionParametrization::Cartesian: break;
   }
   return "cartesian";
 }
 
 PositionParametrization position_parametrization_from_string(const std::string& name) {
-  for (PositionParametrization p : {PositionParametrization::Cartesian,
-                                    PositionParametrization::Cylindrical,
-                                    PositionParametrization::Spherical})
+  for (PositionParametrization p :
+       {PositionParametrization::Cartesian, PositionParametrization::Cylindrical,
+        PositionParametrization::Spherical})
     if (to_string(p) == name) return p;
   throw NameError("position_parametrization_from_string: unknown position parametrization '" +
                   name + "'; valid: cartesian, cylindrical, spherical");

@@ -23,7 +23,7 @@ Matrix3 C_x(double a) {
 Matrix3 C_y(double a) {
   const double c = std::cos(a), s = std::sin(a);
   Matrix3 C;
-  C << c, 0.0, s,    //
+  C << c, 0.0, s,     //
       0.0, 1.0, 0.0,  //
       -s, 0.0, c;
   return C;
@@ -40,12 +40,9 @@ Matrix3 C_z(double a) {
 
 Matrix3 elementary_rotation(Axis axis, double a) {
   switch (axis) {
-    case Axis::X:
-      return C_x(a);
-    case Axis::Y:
-      return C_y(a);
-    case Axis::Z:
-      return C_z(a);
+    case Axis::X: return C_x(a);
+    case Axis::Y: return C_y(a);
+    case Axis::Z: return C_z(a);
   }
   throw InternalError("elementary_rotation: invalid Axis value");
 }
@@ -62,8 +59,8 @@ void check_rotation_matrix(const char* what, const Matrix3& C, double tol) {
   const double det = C.determinant();
   if (orth > tol || std::abs(det - 1.0) > tol)
     throw DomainError(std::string(what) + ": not a rotation matrix (max |CᵀC − I| = " +
-                      std::to_string(orth) + ", det = " + std::to_string(det) +
-                      ", tolerance " + std::to_string(tol) + ")");
+                      std::to_string(orth) + ", det = " + std::to_string(det) + ", tolerance " +
+                      std::to_string(tol) + ")");
 }
 
 Matrix3 project_to_rotation(const Matrix3& M) {

@@ -54,15 +54,16 @@ Matrix3 E_R_euler(EulerSequence seq, const Vector3& chi, ReferenceFrame frame) {
   return E;
 }
 
-Matrix3 E_R_euler_inverse(EulerSequence seq, const Vector3& chi, ReferenceFrame frame,
-                          double tol) {
+Matrix3 E_R_euler_inverse(EulerSequence seq, const Vector3& chi, ReferenceFrame frame, double tol) {
   if (!chi.allFinite()) check_finite("E_R_euler_inverse: chi", chi);
   if (is_gimbal_lock(seq, chi, tol)) {
     const bool proper = is_proper_euler(seq);
     throw DomainError("E_R_euler_inverse: Euler " + to_string(seq) +
-                      " angles are singular (gimbal lock) at chi2 = " + format_number(chi[1], 9) + " (|" +
-                      (proper ? "sin" : "cos") + " chi2| = " +
-                      format_number(proper ? std::abs(std::sin(chi[1])) : std::abs(std::cos(chi[1])), 9) +
+                      " angles are singular (gimbal lock) at chi2 = " + format_number(chi[1], 9) +
+                      " (|" + (proper ? "sin" : "cos") + " chi2| = " +
+                      format_number(proper ? std::abs(std::sin(chi[1]))
+                                           : std::abs(std::cos(chi[1])),
+                                    9) +
                       " <= " + format_number(tol, 9) + "); test is_gimbal_lock first");
   }
   return E_R_euler(seq, chi, frame).inverse();
@@ -73,8 +74,7 @@ Matrix3 E_R_rotation_vector(const Vector3& phi, ReferenceFrame frame) {
 }
 
 Matrix3 E_R_rotation_vector_inverse(const Vector3& phi, ReferenceFrame frame, double tol) {
-  return frame == ReferenceFrame::World ? J_l_so3_inverse(phi, tol)
-                                                 : J_r_so3_inverse(phi, tol);
+  return frame == ReferenceFrame::World ? J_l_so3_inverse(phi, tol) : J_r_so3_inverse(phi, tol);
 }
 
 Matrix34 E_R_quaternion(const Quaternion& xi, ReferenceFrame frame) {
@@ -104,8 +104,9 @@ Matrix43 E_R_angle_axis_inverse(const AngleAxis& aa, ReferenceFrame frame, doubl
   const double sh = std::sin(0.5 * u.angle);
   if (std::abs(sh) <= tol)
     throw DomainError("E_R_angle_axis_inverse: angle-axis is singular at theta = " +
-                      format_number(u.angle, 9) + " (|sin(theta/2)| = " + format_number(std::abs(sh), 9) + " <= " +
-                      format_number(tol, 9) + "; the axis rate is undetermined at theta = 2*pi*k)");
+                      format_number(u.angle, 9) + " (|sin(theta/2)| = " +
+                      format_number(std::abs(sh), 9) + " <= " + format_number(tol, 9) +
+                      "; the axis rate is undetermined at theta = 2*pi*k)");
   const double sgn = frame == ReferenceFrame::World ? 1.0 : -1.0;
   const Vector3& n = u.axis;
   const double den = 4.0 * sh * sh;  // 2 (1 − cos θ)
@@ -166,8 +167,8 @@ Eigen::MatrixXd E_R(RotationParametrization p, const Eigen::Ref<const Eigen::Vec
   return E_R_quaternion(quat_of("E_R: chi", chi), f);
 }
 
-Eigen::MatrixXd E_R_inverse(RotationParametrization p,
-                            const Eigen::Ref<const Eigen::VectorXd>& chi, ReferenceFrame f) {
+Eigen::MatrixXd E_R_inverse(RotationParametrization p, const Eigen::Ref<const Eigen::VectorXd>& chi,
+                            ReferenceFrame f) {
   check_chi("E_R_inverse: chi", p, chi);
   if (is_euler(p)) return E_R_euler_inverse(euler_of(p), chi.head<3>(), f);
   if (p == RotationParametrization::RotationVector)

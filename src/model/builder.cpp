@@ -40,12 +40,13 @@ void check_link_inertia(const std::string& link, const SpatialInertia& I, bool s
   if ((Ic - Ic.transpose()).cwiseAbs().maxCoeff() > 1e-9 * Ic.cwiseAbs().maxCoeff() + nu)
     throw ModelError("link '" + link + "': inertia matrix is not symmetric");
   Ic = 0.5 * (Ic + Ic.transpose()).eval();
-  const Vector3 l = Eigen::SelfAdjointEigenSolver<Matrix3>(Ic, Eigen::EigenvaluesOnly).eigenvalues();
+  const Vector3 l =
+      Eigen::SelfAdjointEigenSolver<Matrix3>(Ic, Eigen::EigenvaluesOnly).eigenvalues();
   const double scale = l.cwiseAbs().maxCoeff();
   const double tol = std::max(kMomentRelative * scale, kMomentAbsolute + nu);
   const bool zero_tensor = scale <= tol;
-  const std::string moments = "principal moments (" + format_number(l[0]) + ", " + format_number(l[1]) + ", " +
-                              format_number(l[2]) + ") kg m^2";
+  const std::string moments = "principal moments (" + format_number(l[0]) + ", " +
+                              format_number(l[1]) + ", " + format_number(l[2]) + ") kg m^2";
   auto warn = [&](ModelWarningKind kind, const std::string& what) {
     const std::string message = "link '" + link + "': " + what;
     if (strict) throw ModelError(message + " (strict load)");
@@ -59,12 +60,14 @@ void check_link_inertia(const std::string& link, const SpatialInertia& I, bool s
                 "placeholder inertia: zero mass with a non-zero inertia tensor (" + moments + ")");
   if (m < kPlaceholderMass)
     return warn(ModelWarningKind::PlaceholderInertia,
-                "placeholder inertia: mass " + format_number(m) + " kg below " + format_number(kPlaceholderMass) +
-                    " kg stands in for a massless link (" + moments + ")");
+                "placeholder inertia: mass " + format_number(m) + " kg below " +
+                    format_number(kPlaceholderMass) + " kg stands in for a massless link (" +
+                    moments + ")");
   if (!zero_tensor && l[1] <= tol && l[0] >= -tol)
     return warn(ModelWarningKind::PlaceholderInertia,
                 "placeholder inertia: a rank-one tensor (such as the same value in all six "
-                "entries), " + moments);
+                "entries), " +
+                    moments);
   if (zero_tensor)
     return warn(ModelWarningKind::NonPositiveMoment,
                 "zero inertia tensor with mass " + format_number(m) + " kg (a point mass)");
@@ -78,8 +81,8 @@ void check_link_inertia(const std::string& link, const SpatialInertia& I, bool s
   if (excess > tol)
     return warn(ModelWarningKind::TriangleInequality,
                 "non-physical inertia: " + moments +
-                    " violate the triangle inequality A + B >= C by " + format_number(100.0 * excess / l[2]) +
-                    " %");
+                    " violate the triangle inequality A + B >= C by " +
+                    format_number(100.0 * excess / l[2]) + " %");
 }
 
 }  // namespace
@@ -115,8 +118,7 @@ int ModelBuilder::add_joint(int parent_body, JointType type, const std::string& 
   if (parent_body < 0 || parent_body >= m.nbodies)
     throw ModelError("joint '" + joint_name + "': unknown parent body " +
                      std::to_string(parent_body));
-  if (!finite(T_parent_joint))
-    throw ModelError("joint '" + joint_name + "': non-finite origin");
+  if (!finite(T_parent_joint)) throw ModelError("joint '" + joint_name + "': non-finite origin");
   Vector3 a = axis;
   if (type != JointType::FreeFlyer) {
     if (!a.allFinite() || a.norm() < 1e-12)
@@ -234,14 +236,13 @@ void warn_massless_bodies(Model& m, bool strict) {
     std::string message = "link '" + link + "': zero mass on a moving body (joint '" +
                           m.joint_name[i] + "')";
     if (subtree[i] == 0.0)
-      message += " with no mass or inertia below it: M is singular at that joint (aba and "
-                 "compute_minverse report it; set_armature or a fixed joint makes it solvable)";
+      message +=
+          " with no mass or inertia below it: M is singular at that joint (aba and "
+          "compute_minverse report it; set_armature or a fixed joint makes it solvable)";
     else if (!m.children[i].empty())
-      message += " with " + std::to_string(m.children[i].size()) +
-                 " child bod" + (m.children[i].size() == 1 ? "y" : "ies") +
-                 " (a dummy link between joints)";
-    else
-      continue;  // rotational inertia only: a placeholder warning was already given
+      message += " with " + std::to_string(m.children[i].size()) + " child bod" +
+                 (m.children[i].size() == 1 ? "y" : "ies") + " (a dummy link between joints)";
+    else continue;  // rotational inertia only: a placeholder warning was already given
     if (strict) throw ModelError(message + " (strict load)");
     m.warnings.push_back({ModelWarningKind::MasslessBody, link, message});
   }
@@ -310,8 +311,7 @@ int add_frame(Model& model, const std::string& name, const std::string& body_or_
               const Transform& T) {
   if (!T.C.allFinite() || !T.r.allFinite())
     throw DomainError("frame '" + name + "': non-finite placement");
-  if (model.has_frame(name))
-    throw ModelError("frame '" + name + "' already exists");
+  if (model.has_frame(name)) throw ModelError("frame '" + name + "' already exists");
   const Frame& base = model.frames[model.frame_id(body_or_frame)];
   model.frames.push_back({name, FrameType::User, base.body, base.T_BF * T});
   model.index_frames();

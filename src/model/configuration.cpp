@@ -57,11 +57,10 @@ Eigen::VectorXd neutral(const Model& model) {
   Eigen::VectorXd q = Eigen::VectorXd::Zero(model.nq);
   for (int i = 1; i < model.nbodies; ++i) {
     const int iq = model.idx_q[i];
-    if (model.joint_type[i] == JointType::FreeFlyer)
-      q[iq + 3] = 1.0;
+    if (model.joint_type[i] == JointType::FreeFlyer) q[iq + 3] = 1.0;
     else
-      q[iq] = std::min(std::max(0.0, model.lower_position_limit[iq]),
-                       model.upper_position_limit[iq]);
+      q[iq] =
+          std::min(std::max(0.0, model.lower_position_limit[iq]), model.upper_position_limit[iq]);
   }
   return q;
 }
@@ -206,8 +205,8 @@ Eigen::VectorXd clamp_to_limits(const Model& model, const Eigen::Ref<const Eigen
   for (int i = 1; i < model.nbodies; ++i) {
     if (model.joint_type[i] == JointType::FreeFlyer) continue;
     const int iq = model.idx_q[i];
-    out[iq] = std::min(std::max(out[iq], model.lower_position_limit[iq]),
-                       model.upper_position_limit[iq]);
+    out[iq] =
+        std::min(std::max(out[iq], model.lower_position_limit[iq]), model.upper_position_limit[iq]);
   }
   return out;
 }

@@ -57,7 +57,8 @@ Transform z_part(double theta, double d) { return {rot_z(theta), Vector3(0.0, 0.
 Transform x_part(double a, double alpha) { return {rot_x(alpha), Vector3(a, 0.0, 0.0)}; }
 
 void validate_row(const DHRow& row, int i) {
-  const std::string where = "DH row " + std::to_string(i) + (row.name.empty() ? "" : " ('" + row.name + "')");
+  const std::string where = "DH row " + std::to_string(i) +
+                            (row.name.empty() ? "" : " ('" + row.name + "')");
   if (!std::isfinite(row.a) || !std::isfinite(row.alpha) || !std::isfinite(row.d) ||
       !std::isfinite(row.theta))
     throw ModelError(where + ": non-finite DH parameter");
@@ -72,8 +73,7 @@ Transform dh_transform(const DHRow& row, DHConvention convention, double q) {
   const bool prismatic = row.type == JointType::Prismatic;
   const double theta = row.theta + (prismatic ? 0.0 : q);
   const double d = row.d + (prismatic ? q : 0.0);
-  if (convention == DHConvention::Standard)
-    return z_part(theta, d) * x_part(row.a, row.alpha);
+  if (convention == DHConvention::Standard) return z_part(theta, d) * x_part(row.a, row.alpha);
   return x_part(row.a, row.alpha) * z_part(theta, d);
 }
 
@@ -115,8 +115,8 @@ Model dh_model(const std::vector<DHRow>& rows, DHConvention convention, const st
       T_BF = Transform();
     }
     const SpatialInertia I_B = row.inertia.transformed(T_BF);  // row inertia is given in F_i
-    parent = builder.add_joint(parent, row.type, joint, T_parent_joint, z_axis, link, I_B,
-                               row.limits);
+    parent =
+        builder.add_joint(parent, row.type, joint, T_parent_joint, z_axis, link, I_B, row.limits);
     frames.push_back({"dh_frame_" + std::to_string(i), parent, T_BF});
     X_prev = T_BF;
   }

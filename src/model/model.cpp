@@ -100,8 +100,7 @@ void Model::index_frames() {
   // A Body frame wins a name clash (a link and a joint may share a name).
   for (int k = 0; k < static_cast<int>(frames.size()); ++k)
     if (frames[k].type == FrameType::Body) frame_index_.emplace(frames[k].name, k);
-  for (int k = 0; k < static_cast<int>(frames.size()); ++k)
-    frame_index_.emplace(frames[k].name, k);
+  for (int k = 0; k < static_cast<int>(frames.size()); ++k) frame_index_.emplace(frames[k].name, k);
 }
 
 bool Model::supports(int ancestor, int body) const {
@@ -122,8 +121,7 @@ std::vector<std::string> Model::velocity_names() const {
   for (int i = 1; i < nbodies; ++i) {
     if (joint_type[i] == JointType::FreeFlyer)
       for (int k = 0; k < 6; ++k) names[idx_v[i] + k] = joint_name[i] + "." + ff[k];
-    else
-      names[idx_v[i]] = joint_name[i];
+    else names[idx_v[i]] = joint_name[i];
   }
   return names;
 }
@@ -134,8 +132,7 @@ std::vector<std::string> Model::configuration_names() const {
   for (int i = 1; i < nbodies; ++i) {
     if (joint_type[i] == JointType::FreeFlyer)
       for (int k = 0; k < 7; ++k) names[idx_q[i] + k] = joint_name[i] + "." + ff[k];
-    else
-      names[idx_q[i]] = joint_name[i];
+    else names[idx_q[i]] = joint_name[i];
   }
   return names;
 }

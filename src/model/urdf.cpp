@@ -137,7 +137,8 @@ struct Loader {
       if (!child) throw ModelError("joint '" + j->name + "': unknown child link");
       if (!finite(j->parent_to_joint_origin_transform))
         throw ModelError("joint '" + j->name + "': non-finite <origin>");
-      const Transform T_body_joint = T_body_link * to_transform(j->parent_to_joint_origin_transform);
+      const Transform T_body_joint = T_body_link *
+                                     to_transform(j->parent_to_joint_origin_transform);
       const SpatialInertia inertia = link_inertia(*child);
       add_shapes(*child, base_dir, options.package_paths, shapes);
       const Vector3 axis(j->axis.x, j->axis.y, j->axis.z);
@@ -157,8 +158,7 @@ struct Loader {
                            "free-flyer root option)");
         case urdf::Joint::PLANAR:
           throw ModelError("joint '" + j->name + "': type 'planar' is not supported");
-        default:
-          throw ModelError("joint '" + j->name + "': unknown joint type");
+        default: throw ModelError("joint '" + j->name + "': unknown joint type");
       }
       JointLimits limits;
       if (j->limits) {
@@ -174,8 +174,8 @@ struct Loader {
         dyn.damping = j->dynamics->damping;
         dyn.friction = j->dynamics->friction;
       }
-      const int b = builder.add_joint(body, type, j->name, T_body_joint, axis, child->name,
-                                      inertia, limits, dyn);
+      const int b = builder.add_joint(body, type, j->name, T_body_joint, axis, child->name, inertia,
+                                      limits, dyn);
       if (j->mimic)
         builder.add_mimic(j->name, j->mimic->joint_name, j->mimic->multiplier, j->mimic->offset);
       add_children(*child, b, Transform());
@@ -208,12 +208,13 @@ std::string resolve_resource(const std::string& name, const std::string& base_di
     for (const std::string& root : roots) {
       const fs::path dir(root);
       if (is_file(dir / pkg / rel)) return (dir / pkg / rel).lexically_normal().string();
-      if (dir.filename() == pkg && is_file(dir / rel)) return (dir / rel).lexically_normal().string();
+      if (dir.filename() == pkg && is_file(dir / rel))
+        return (dir / rel).lexically_normal().string();
     }
     return "";
   }
   fs::path p(name.compare(0, file_scheme.size(), file_scheme) == 0 ? name.substr(file_scheme.size())
-                                                                      : name);
+                                                                   : name);
   if (p.is_relative()) p = fs::path(base_dir.empty() ? "." : base_dir) / p;
   return is_file(p) ? p.lexically_normal().string() : "";
 }

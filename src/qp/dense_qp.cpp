@@ -125,8 +125,8 @@ void DenseQpSolver::validate(const QpProblem& p) {
     for (Eigen::Index i = j + 1; i < n; ++i)
       if (std::abs(p.H(i, j) - p.H(j, i)) > 1e-10 * H_scale)
         throw DomainError("H: not symmetric, H(" + std::to_string(i) + "," + std::to_string(j) +
-                          ") = " + std::to_string(p.H(i, j)) + " but H(" + std::to_string(j) +
-                          "," + std::to_string(i) + ") = " + std::to_string(p.H(j, i)));
+                          ") = " + std::to_string(p.H(i, j)) + " but H(" + std::to_string(j) + "," +
+                          std::to_string(i) + ") = " + std::to_string(p.H(j, i)));
 }
 
 void DenseQpSolver::setup(const QpProblem& p, const QpSettings& settings) {
@@ -164,8 +164,7 @@ void DenseQpSolver::update(const QpProblem& p, const QpSettings& settings) {
 void DenseQpSolver::load(const QpProblem& p) {
   // every buffer keeps its size when the dimensions repeat (Eigen resizes are then no-ops),
   // so that update() allocates nothing
-  const Eigen::Index n = p.g.size(), m_e = p.b.size(), m_i = p.l.size(),
-                     n_box = p.x_lower.size();
+  const Eigen::Index n = p.g.size(), m_e = p.b.size(), m_i = p.l.size(), n_box = p.x_lower.size();
   QpWorkspace& w = ws_;
   w.n = static_cast<int>(n);
   w.m_e = static_cast<int>(m_e);
@@ -224,8 +223,8 @@ void DenseQpSolver::load(const QpProblem& p) {
   if (!spd) {
     const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(w.H, Eigen::EigenvaluesOnly);
     std::ostringstream os;
-    os << "H is not positive definite: smallest eigenvalue " << eig.eigenvalues()(0)
-       << ", largest " << eig.eigenvalues()(n - 1)
+    os << "H is not positive definite: smallest eigenvalue " << eig.eigenvalues()(0) << ", largest "
+       << eig.eigenvalues()(n - 1)
        << " (DenseQpSolver needs a strictly convex QP; add regularization)";
     result_.status = QpStatus::NotConvex;
     result_.message = os.str();
@@ -315,10 +314,8 @@ void DenseQpSolver::constraint_normal_product(int id) {
   }
   const int row = (id - w.m_e) / 2;
   const bool upper = ((id - w.m_e) % 2) == 1;
-  if (row < w.m_i)
-    w.d.noalias() = w.J.transpose() * w.C_T.col(row);
-  else
-    w.d = w.J.row(row - w.m_i).transpose();
+  if (row < w.m_i) w.d.noalias() = w.J.transpose() * w.C_T.col(row);
+  else w.d = w.J.row(row - w.m_i).transpose();
   if (upper) w.d = -w.d;
 }
 
@@ -335,10 +332,8 @@ void DenseQpSolver::compute_step() {
   QpWorkspace& w = ws_;
   const int n = w.n, q = w.q;
   // (3) z = J₂ d₂
-  if (q < n)
-    w.step.noalias() = w.J.rightCols(n - q) * w.d.tail(n - q);
-  else
-    w.step.setZero();
+  if (q < n) w.step.noalias() = w.J.rightCols(n - q) * w.d.tail(n - q);
+  else w.step.setZero();
   // (3) r = R⁻¹ d₁ by back substitution
   for (int i = q - 1; i >= 0; --i) {
     double s = w.d(i);
@@ -462,8 +457,7 @@ const QpResult& DenseQpSolver::run(bool warm) {
       }
       if (force_active(m_e + 2 * i + (upper ? 1 : 0)))
         w.state(i) = upper ? kUpperActive : kLowerActive;
-      else
-        w.warm(i) = kInactive;
+      else w.warm(i) = kInactive;
     }
     // dual feasibility of the guess: drop the most negative multiplier and refactor
     int worst = -1;
@@ -579,10 +573,8 @@ void DenseQpSolver::finish(QpStatus status, const char* message) {
     }
     const int row = (id - m_e) / 2;
     const double zk = ((id - m_e) % 2) == 1 ? w.mult(k) : -w.mult(k);
-    if (row < m_i)
-      res.z(row) = zk;
-    else
-      res.z_box(row - m_i) = zk;
+    if (row < m_i) res.z(row) = zk;
+    else res.z_box(row - m_i) = zk;
   }
   res.active_set = w.state;
   for (int i = 0; i < res.active_set.size(); ++i)
@@ -591,8 +583,7 @@ void DenseQpSolver::finish(QpStatus status, const char* message) {
   w.tmp.noalias() = w.H * w.x;
   res.objective = 0.5 * w.x.dot(w.tmp) + w.g.dot(w.x);
   double primal = 0.0;
-  for (int e = 0; e < m_e; ++e)
-    primal = std::max(primal, std::abs(w.A_T.col(e).dot(w.x) - w.b(e)));
+  for (int e = 0; e < m_e; ++e) primal = std::max(primal, std::abs(w.A_T.col(e).dot(w.x) - w.b(e)));
   for (int i = 0; i < m_i + w.n_box; ++i) {
     const double value = i < m_i ? w.C_T.col(i).dot(w.x) : w.x(i - m_i);
     primal = std::max({primal, w.lo(i) - value, value - w.hi(i)});

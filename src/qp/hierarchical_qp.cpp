@@ -132,7 +132,8 @@ void HierarchicalQp::setup(int n, const HqpLevel& hard, const std::vector<HqpLev
                       std::to_string(settings.regularization));
   n_ = 0;
   check_level(0, n, hard);
-  for (std::size_t k = 0; k < levels.size(); ++k) check_level(static_cast<int>(k + 1), n, levels[k]);
+  for (std::size_t k = 0; k < levels.size(); ++k)
+    check_level(static_cast<int>(k + 1), n, levels[k]);
   store_level(n, hard, hard_);
   levels_.resize(levels.size());
   for (std::size_t k = 0; k < levels.size(); ++k) store_level(n, levels[k], levels_[k]);
@@ -160,7 +161,8 @@ void HierarchicalQp::update(const HqpLevel& hard, const std::vector<HqpLevel>& l
   for (std::size_t k = 0; k < levels.size(); ++k)
     same_shape(static_cast<int>(k + 1), levels[k], levels_[k]);
   check_level(0, n_, hard);
-  for (std::size_t k = 0; k < levels.size(); ++k) check_level(static_cast<int>(k + 1), n_, levels[k]);
+  for (std::size_t k = 0; k < levels.size(); ++k)
+    check_level(static_cast<int>(k + 1), n_, levels[k]);
   store_level(n_, hard, hard_);
   for (std::size_t k = 0; k < levels.size(); ++k) store_level(n_, levels[k], levels_[k]);
 }

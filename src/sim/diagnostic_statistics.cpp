@@ -58,7 +58,8 @@ std::vector<TrackingStatistic> DiagnosticStatistics::tracking() const {
     s.unit = d.unit;
     s.rms = n_ > 0 ? std::sqrt(sq_[e] / static_cast<double>(n_)) : 0.0;
     s.max_abs = max_[e];
-    s.settled_rms = settled_n_ > 0 ? std::sqrt(settled_sq_[e] / static_cast<double>(settled_n_)) : 0.0;
+    s.settled_rms = settled_n_ > 0 ? std::sqrt(settled_sq_[e] / static_cast<double>(settled_n_))
+                                   : 0.0;
     s.settled_max_abs = settled_max_[e];
     out.push_back(s);
   }

@@ -39,14 +39,16 @@ IntegratorType parse_integrator(const std::string& name) {
 }
 
 void SecondOrderSystem::mass_matrix(const Eigen::VectorXd&, Eigen::MatrixXd&) {
-  throw StateError("this SecondOrderSystem does not provide mass_matrix(), which the "
-                   "variational integrator needs");
+  throw StateError(
+      "this SecondOrderSystem does not provide mass_matrix(), which the "
+      "variational integrator needs");
 }
 
 void SecondOrderSystem::variational_force(const Eigen::VectorXd&, const Eigen::VectorXd&,
                                           Eigen::VectorXd&, Eigen::MatrixXd*) {
-  throw StateError("this SecondOrderSystem does not provide variational_force(), which the "
-                   "variational integrator needs");
+  throw StateError(
+      "this SecondOrderSystem does not provide variational_force(), which the "
+      "variational integrator needs");
 }
 
 namespace {
@@ -78,8 +80,7 @@ void tangent_rate(const Model& model, const Eigen::VectorXd& theta, const Eigen:
   for (int i = 1; i < model.nbodies; ++i) {
     if (model.joint_type[i] != JointType::FreeFlyer) continue;
     const int iv = model.idx_v[i];
-    K.segment<3>(iv + 3) =
-        dexp_inv_right(theta.segment<3>(iv + 3), u.segment<3>(iv + 3));
+    K.segment<3>(iv + 3) = dexp_inv_right(theta.segment<3>(iv + 3), u.segment<3>(iv + 3));
   }
 }
 
@@ -174,10 +175,24 @@ void integrate_into(const Model& model, const Eigen::Ref<const Eigen::VectorXd>&
 }
 
 IntegratorWorkspace::IntegratorWorkspace(const Model& model)
-    : q_stage(model.nq), u_stage(model.nv), theta(model.nv), K1(model.nv), K2(model.nv),
-      K3(model.nv), K4(model.nv), L1(model.nv), L2(model.nv), L3(model.nv), L4(model.nv),
-      A(model.nv, model.nv), r(model.nv), ldlt(model.nv), M(model.nv, model.nv),
-      D(model.nv, model.nv), p(model.nv), f(model.nv) {
+    : q_stage(model.nq),
+      u_stage(model.nv),
+      theta(model.nv),
+      K1(model.nv),
+      K2(model.nv),
+      K3(model.nv),
+      K4(model.nv),
+      L1(model.nv),
+      L2(model.nv),
+      L3(model.nv),
+      L4(model.nv),
+      A(model.nv, model.nv),
+      r(model.nv),
+      ldlt(model.nv),
+      M(model.nv, model.nv),
+      D(model.nv, model.nv),
+      p(model.nv),
+      f(model.nv) {
   // one factorization at construction so that every buffer of the LDLT has its final size
   A.setIdentity();
   ldlt.compute(A);

@@ -65,9 +65,7 @@ void MemoryLogger::begin(const std::vector<std::string>& cols) {
   rows.clear();
 }
 
-void MemoryLogger::row(const double* values) {
-  rows.emplace_back(values, values + columns.size());
-}
+void MemoryLogger::row(const double* values) { rows.emplace_back(values, values + columns.size()); }
 
 int MemoryLogger::column(const std::string& name) const {
   for (std::size_t i = 0; i < columns.size(); ++i)

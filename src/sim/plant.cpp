@@ -22,7 +22,9 @@ RobotPlant::RobotPlant(SharedModel model, const Environment& environment,
                        JointPassiveForces passive)
     : shared_model_(std::move(model)),
       model_(checked_model(shared_model_, "RobotPlant")),
-      data_(model_), passive_(std::move(passive)), contact_(model_, environment) {
+      data_(model_),
+      passive_(std::move(passive)),
+      contact_(model_, environment) {
   const int nv = model_.nv;
   if (passive_.limit_stiffness.size() == 0) passive_.limit_stiffness = Eigen::VectorXd::Zero(nv);
   if (passive_.limit_damping.size() == 0) passive_.limit_damping = Eigen::VectorXd::Zero(nv);
@@ -43,8 +45,8 @@ void RobotPlant::set_limit_springs(const Eigen::VectorXd& stiffness,
   passive_.limit_damping = damping;
 }
 
-void RobotPlant::passive_forces(const Eigen::VectorXd& q, const Eigen::VectorXd& u,
-                                bool jacobians, bool advance) {
+void RobotPlant::passive_forces(const Eigen::VectorXd& q, const Eigen::VectorXd& u, bool jacobians,
+                                bool advance) {
   // (1)
   tau_p_.setZero();
   if (jacobians) {
@@ -53,8 +55,8 @@ void RobotPlant::passive_forces(const Eigen::VectorXd& q, const Eigen::VectorXd&
   }
   add_joint_passive_forces(model_, passive_, q, u, tau_p_, jacobians ? &K_ : nullptr,
                            jacobians ? &D_ : nullptr);
-  contact_.evaluate(model_, data_, q, u, contact_state_, advance, tau_p_,
-                    jacobians ? &K_ : nullptr, jacobians ? &D_ : nullptr);
+  contact_.evaluate(model_, data_, q, u, contact_state_, advance, tau_p_, jacobians ? &K_ : nullptr,
+                    jacobians ? &D_ : nullptr);
 }
 
 void RobotPlant::observe(const Eigen::VectorXd& q, const Eigen::VectorXd& u) {

@@ -10,9 +10,7 @@
 
 namespace rodyn {
 
-long RunOptions::step_count() const {
-  return static_cast<long>(std::ceil(duration / dt - 1e-9));
-}
+long RunOptions::step_count() const { return static_cast<long>(std::ceil(duration / dt - 1e-9)); }
 
 void check_run_options(const RunOptions& o, const std::string& who) {
   if (!(o.dt > 0.0) || !std::isfinite(o.dt))
@@ -130,8 +128,8 @@ const RunResult& run_logged(SteppedSystem& system, Logger& log,
     r.status = RunStatus::Completed;
     r.t_end = system.t();
     r.steps = system.steps();
-    r.message = "completed " + std::to_string(r.steps) + " steps to t = " +
-                format_number(r.t_end) + " s";
+    r.message = "completed " + std::to_string(r.steps) + " steps to t = " + format_number(r.t_end) +
+                " s";
   }
   if (progress) progress(system.t(), o.duration);
   r.settle_time = o.settle_time;

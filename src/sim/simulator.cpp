@@ -23,7 +23,9 @@ Simulator::Simulator(SharedModel model, Controller& controller, const Environmen
                      SimulationOptions options)
     : options_(internal::validated(options, checked_model(model, "Simulator"))),
       plant_(std::move(model), environment, internal::passive_of(options_)),
-      data_(plant_.model()), controller_(controller), ws_(plant_.model()) {
+      data_(plant_.model()),
+      controller_(controller),
+      ws_(plant_.model()) {
   const int nv = plant_.model().nv;
   tau_cmd_ = Eigen::VectorXd::Zero(nv);
   tau_ = Eigen::VectorXd::Zero(nv);
@@ -116,9 +118,9 @@ RunStatus Simulator::compute_controls() {
                     std::to_string(tc.size()) + ", expected nv = " + std::to_string(nv));
   for (int k = 0; k < nv; ++k)
     if (!std::isfinite(tc[k]))
-      return fail(RunStatus::ControllerError,
-                  "controller '" + controller_.name() + "' returned non-finite tau[" +
-                      std::to_string(k) + "] (" + m.velocity_names()[k] + ")");
+      return fail(RunStatus::ControllerError, "controller '" + controller_.name() +
+                                                  "' returned non-finite tau[" + std::to_string(k) +
+                                                  "] (" + m.velocity_names()[k] + ")");
   tau_cmd_ = tc;
   // 2. saturation and unactuated base
   tau_ = tau_cmd_;
@@ -134,7 +136,8 @@ RunStatus Simulator::compute_controls() {
     }
   }
   if (m.floating_base) tau_.segment<6>(m.idx_v[1]).setZero();
-  for (int k = 0; k < nv; ++k) result_.max_abs_tau = std::max(result_.max_abs_tau, std::abs(tau_[k]));
+  for (int k = 0; k < nv; ++k)
+    result_.max_abs_tau = std::max(result_.max_abs_tau, std::abs(tau_[k]));
   if (tau_.squaredNorm() > 0.0) result_.passive = false;
   plant_.set_tau(tau_);
   return RunStatus::Running;
@@ -142,12 +145,14 @@ RunStatus Simulator::compute_controls() {
 
 RunStatus Simulator::advance() {
   if (result_.status != RunStatus::Running) return result_.status;
-  if (!prepared_) return fail(RunStatus::Failed, "advance() without prepare(): no command at this state");
+  if (!prepared_)
+    return fail(RunStatus::Failed, "advance() without prepare(): no command at this state");
   prepared_ = false;
   const Model& m = plant_.model();
   const double h = options_.dt;
-  const char* diverged_hint = " — the dynamics diverged (reduce dt, use rk4/implicit_euler, or "
-                              "lower the contact/limit stiffness or controller gains)";
+  const char* diverged_hint =
+      " — the dynamics diverged (reduce dt, use rk4/implicit_euler, or "
+      "lower the contact/limit stiffness or controller gains)";
   // 3. integrate (exceptions of the dynamics are reported, not thrown)
   u_prev_ = u_;
   bool ok = true;
@@ -164,8 +169,9 @@ RunStatus Simulator::advance() {
                 std::string("variational step failed: ") +
                     (ws_.converged ? std::string("M(q) is not positive definite")
                                    : "the momentum equation M u⁺ = M u + h f(q, u⁺) did not "
-                                     "converge in " + std::to_string(ws_.iterations) +
-                                     " iterations (or M − hD is not positive definite)") +
+                                     "converge in " +
+                                         std::to_string(ws_.iterations) +
+                                         " iterations (or M − hD is not positive definite)") +
                     " — reduce dt, or use implicit_euler for stiff damping/friction");
   if (!ok)
     return fail(RunStatus::Diverged,
@@ -174,11 +180,13 @@ RunStatus Simulator::advance() {
   for (int k = 0; k < m.nq; ++k)
     if (!std::isfinite(q_[k]))
       return fail(RunStatus::Diverged, coordinate_label(false, k) + " is not finite after the " +
-                                                  to_string(options_.integrator) + " step" + diverged_hint);
+                                           to_string(options_.integrator) + " step" +
+                                           diverged_hint);
   for (int k = 0; k < m.nv; ++k)
     if (!std::isfinite(u_[k]))
       return fail(RunStatus::Diverged, coordinate_label(true, k) + " is not finite after the " +
-                                                  to_string(options_.integrator) + " step" + diverged_hint);
+                                           to_string(options_.integrator) + " step" +
+                                           diverged_hint);
   try {
     plant_.observe(q_, u_);
     // energy statistics always; the stop only with energy_check

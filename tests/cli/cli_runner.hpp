@@ -24,7 +24,8 @@ inline CliResult run_cli(std::vector<std::string> args) {
   ::testing::internal::CaptureStdout();
   ::testing::internal::CaptureStderr();
   const int rc = cli::run(static_cast<int>(argv.size()), argv.data());
-  CliResult r{rc, ::testing::internal::GetCapturedStdout(), ::testing::internal::GetCapturedStderr()};
+  CliResult r{rc, ::testing::internal::GetCapturedStdout(),
+              ::testing::internal::GetCapturedStderr()};
   return r;
 }
 

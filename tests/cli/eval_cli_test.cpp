@@ -24,8 +24,9 @@ int run_cli(std::vector<std::string> args) {
 class EvalCli : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir = fs::temp_directory_path() / ("rodyn_cli_" + std::to_string(::getpid()) + "_" +
-                                       ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir = fs::temp_directory_path() /
+          ("rodyn_cli_" + std::to_string(::getpid()) + "_" +
+           ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::create_directories(dir);
   }
   void TearDown() override { fs::remove_all(dir); }
@@ -39,8 +40,12 @@ class EvalCli : public ::testing::Test {
 };
 
 TEST_F(EvalCli, WritesFramesAndJacobiansForEverySample) {
-  const std::string in = write("in.json", R"({"samples": [{"q": [0,0,0,0,0,0]}, {"q": [0.1,0.2,0.3,0.4,0.5,0.6], "v": [1,0,0,0,0,0]}]})");
-  ASSERT_EQ(run_cli({"eval", test::shared_model_path("ur5_robot"), "--samples", in, "--out", out(), "--frame", "tool0"}), 0);
+  const std::string in = write(
+      "in.json",
+      R"({"samples": [{"q": [0,0,0,0,0,0]}, {"q": [0.1,0.2,0.3,0.4,0.5,0.6], "v": [1,0,0,0,0,0]}]})");
+  ASSERT_EQ(run_cli({"eval", test::shared_model_path("ur5_robot"), "--samples", in, "--out", out(),
+                     "--frame", "tool0"}),
+            0);
   const nlohmann::json j = nlohmann::json::parse(std::ifstream(out()));
   EXPECT_EQ(j["model"]["nq"], 6);
   EXPECT_EQ(j["model"]["joints"][0]["name"], "shoulder_pan_joint");
@@ -51,8 +56,11 @@ TEST_F(EvalCli, WritesFramesAndJacobiansForEverySample) {
 }
 
 TEST_F(EvalCli, FloatingBaseUsesRootJointFreeFlyer) {
-  const std::string in = write("in.json", R"({"samples": [{"q": [0,0,0.5,1,0,0,0, 0,0,0,0,0,0,0,0,0,0,0,0]}]})");
-  ASSERT_EQ(run_cli({"eval", test::shared_model_path("solo12"), "--floating-base", "--samples", in, "--out", out()}), 0);
+  const std::string in =
+      write("in.json", R"({"samples": [{"q": [0,0,0.5,1,0,0,0, 0,0,0,0,0,0,0,0,0,0,0,0]}]})");
+  ASSERT_EQ(run_cli({"eval", test::shared_model_path("solo12"), "--floating-base", "--samples", in,
+                     "--out", out()}),
+            0);
   const nlohmann::json j = nlohmann::json::parse(std::ifstream(out()));
   EXPECT_EQ(j["model"]["joints"][0]["name"], "root_joint");
   EXPECT_EQ(j["model"]["joints"][0]["type"], "free_flyer");
@@ -77,7 +85,8 @@ TEST_F(EvalCli, BadInputFailsWithoutWritingAnOutputFile) {
   for (const BadEval& c : cases) {
     const std::string in = write(std::string(c.name) + ".json", c.json);
     testing::internal::CaptureStderr();
-    const int rc = run_cli({"eval", test::shared_model_path("ur5_robot"), "--samples", in, "--out", out()});
+    const int rc =
+        run_cli({"eval", test::shared_model_path("ur5_robot"), "--samples", in, "--out", out()});
     const std::string err = testing::internal::GetCapturedStderr();
     EXPECT_NE(rc, 0) << c.name;
     EXPECT_FALSE(fs::exists(out())) << c.name << ": partial output written";
@@ -95,7 +104,9 @@ TEST_F(EvalCli, MissingModelFileAndUnknownFrameAreErrors) {
   const std::string in = write("in.json", R"({"samples": [{"q": [0,0,0,0,0,0]}]})");
   testing::internal::CaptureStderr();
   EXPECT_EQ(run_cli({"eval", "/no/such.urdf", "--samples", in, "--out", out()}), 1);
-  EXPECT_EQ(run_cli({"eval", test::shared_model_path("ur5_robot"), "--samples", in, "--out", out(), "--frame", "tool9"}), 1);
+  EXPECT_EQ(run_cli({"eval", test::shared_model_path("ur5_robot"), "--samples", in, "--out", out(),
+                     "--frame", "tool9"}),
+            1);
   const std::string err = testing::internal::GetCapturedStderr();
   EXPECT_NE(err.find("/no/such.urdf: cannot open"), std::string::npos) << err;
   EXPECT_NE(err.find("unknown frame 'tool9'"), std::string::npos) << err;
@@ -137,7 +148,9 @@ TEST(EvalCliSingular, DdqIsNullWithTheReasonAndTheRestIsComputed) {
   EXPECT_EQ(s["tau"].size(), 3u);
   EXPECT_EQ(s["M"].size(), 3u);
   EXPECT_DOUBLE_EQ(s["M"][2][2].get<double>(), 0.0);
-  EXPECT_NE(run_cli({"eval", urdf, "--strict", "--samples", in, "--out", (dir / "s.json").string()}), 0);
+  EXPECT_NE(run_cli({"eval", urdf, "--strict", "--samples", in, "--out",
+                     (dir / "s.json").string()}),
+            0);
   EXPECT_FALSE(fs::exists(dir / "s.json"));
   fs::remove_all(dir);
 }

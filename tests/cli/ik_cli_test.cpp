@@ -21,8 +21,8 @@ using test::CliResult;
 using test::run_cli;
 
 // "x y z qw qx qy qz" of frame `frame` at q.
-std::string target_string(const std::string& stem, const std::string& frame, const Eigen::VectorXd& q,
-                          bool with_orientation = true) {
+std::string target_string(const std::string& stem, const std::string& frame,
+                          const Eigen::VectorXd& q, bool with_orientation = true) {
   const Model m = load_urdf(test::shared_model_path(stem));
   Data d(m);
   forward_kinematics(m, d, q);
@@ -32,8 +32,7 @@ std::string target_string(const std::string& stem, const std::string& frame, con
   if (with_orientation)
     std::snprintf(buf, sizeof buf, "%.17g %.17g %.17g %.17g %.17g %.17g %.17g", T.r.x(), T.r.y(),
                   T.r.z(), xi.w(), xi.x(), xi.y(), xi.z());
-  else
-    std::snprintf(buf, sizeof buf, "%.17g %.17g %.17g", T.r.x(), T.r.y(), T.r.z());
+  else std::snprintf(buf, sizeof buf, "%.17g %.17g %.17g", T.r.x(), T.r.y(), T.r.z());
   return buf;
 }
 
@@ -51,7 +50,8 @@ Eigen::VectorXd panda_q() {
 
 double wrapped_distance(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
   double m = 0.0;
-  for (int i = 0; i < a.size(); ++i) m = std::max(m, std::abs(std::remainder(a[i] - b[i], 2 * M_PI)));
+  for (int i = 0; i < a.size(); ++i)
+    m = std::max(m, std::abs(std::remainder(a[i] - b[i], 2 * M_PI)));
   return m;
 }
 
@@ -77,9 +77,9 @@ TEST(IkCli, UrArmUsesTheClosedFormAndReturnsEverySolution) {
 }
 
 TEST(IkCli, NumericalFlagAndNonUrModelsUseSolveIk) {
-  const CliResult ur = run_cli({"ik", test::shared_model_path("ur5_robot"), "--frame", "tool0",
-                                "--target", target_string("ur5_robot", "tool0", ur5_q()),
-                                "--numerical", "--json"});
+  const CliResult ur =
+      run_cli({"ik", test::shared_model_path("ur5_robot"), "--frame", "tool0", "--target",
+               target_string("ur5_robot", "tool0", ur5_q()), "--numerical", "--json"});
   ASSERT_EQ(ur.rc, 0) << ur.err;
   const nlohmann::json j = nlohmann::json::parse(ur.out);
   EXPECT_EQ(j["solver"], "numerical");
@@ -100,18 +100,18 @@ TEST(IkCli, NumericalFlagAndNonUrModelsUseSolveIk) {
 
 TEST(IkCli, PositionOnlyTargetsAndSeeds) {
   const std::string target = target_string("panda", "panda_hand", panda_q(), false);
-  const CliResult r = run_cli({"ik", test::shared_model_path("panda"), "--frame", "panda_hand",
-                               "--target", target, "--seed", "0.1,-0.3,0,-1.9,0,1.7,0.6,0.01,0.01", "--json",
-                               "--restarts", "0"});
+  const CliResult r =
+      run_cli({"ik", test::shared_model_path("panda"), "--frame", "panda_hand", "--target", target,
+               "--seed", "0.1,-0.3,0,-1.9,0,1.7,0.6,0.01,0.01", "--json", "--restarts", "0"});
   ASSERT_EQ(r.rc, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["target"]["mode"], "position");
   EXPECT_EQ(j["attempts"], 1);
   EXPECT_LE(j["solutions"][0]["position_error"].get<double>(), 1e-6);
   // --position-only drops the quaternion of a 7-number target; UR then solves numerically.
-  const CliResult u = run_cli({"ik", test::shared_model_path("ur5_robot"), "--frame", "tool0",
-                               "--target", target_string("ur5_robot", "tool0", ur5_q()),
-                               "--position-only", "--json"});
+  const CliResult u =
+      run_cli({"ik", test::shared_model_path("ur5_robot"), "--frame", "tool0", "--target",
+               target_string("ur5_robot", "tool0", ur5_q()), "--position-only", "--json"});
   ASSERT_EQ(u.rc, 0) << u.err;
   const nlohmann::json ju = nlohmann::json::parse(u.out);
   EXPECT_EQ(ju["solver"], "numerical");
@@ -145,7 +145,8 @@ TEST(IkCli, BadTargetsSeedsAndFramesAreClearErrors) {
       {{"--frame", "panda_hand", "--target", "0.3 0.2 0.5 2 0 0 0"}, "--target quaternion"},
       {{"--frame", "panda_hand", "--target", "0.3 0.2 0.5 nan"}, "not a finite number"},
       {{"--frame", "panda_hnd", "--target", "0.3 0.2 0.5"}, "panda_hand"},
-      {{"--frame", "panda_hand", "--target", "0.3 0.2 0.5", "--seed", "0 0"}, "--seed: expected nq = 9"},
+      {{"--frame", "panda_hand", "--target", "0.3 0.2 0.5", "--seed", "0 0"},
+       "--seed: expected nq = 9"},
   };
   for (const Case& c : cases) {
     std::vector<std::string> args = {"ik", panda};

@@ -66,7 +66,8 @@ TEST(InfoCli, PackagePathResolvesMeshes) {
   const test::CliResult found = run_cli({"info", solo, "--json", "--package-path", kPackages});
   ASSERT_EQ(found.rc, 0) << found.err;
   int meshes = 0, resolved_bare = 0, resolved = 0;
-  const nlohmann::json j_bare = nlohmann::json::parse(bare.out), j = nlohmann::json::parse(found.out);
+  const nlohmann::json j_bare = nlohmann::json::parse(bare.out),
+                       j = nlohmann::json::parse(found.out);
   for (const auto& s : j_bare["shapes"])
     if (s["type"] == "mesh" && !s["path"].is_null()) ++resolved_bare;
   for (const auto& s : j["shapes"])

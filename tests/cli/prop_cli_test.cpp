@@ -35,7 +35,8 @@ TEST(PropCli, JsonEqualsTheLibrarySolveAndScalesAsOmegaSquared) {
   EXPECT_NEAR(T8 / T4, 4.0, 1e-9);
   EXPECT_NEAR(j["results"][0]["C_T"].get<double>(), j["results"][2]["C_T"].get<double>(), 1e-12);
   // BEMT power exceeds the momentum-theory ideal for the same thrust (profile drag, tip loss)
-  for (const auto& x : j["results"]) EXPECT_GT(x["P_W"].get<double>(), x["P_momentum_W"].get<double>());
+  for (const auto& x : j["results"])
+    EXPECT_GT(x["P_W"].get<double>(), x["P_momentum_W"].get<double>());
 }
 
 TEST(PropCli, TablePrintsEveryOperatingPoint) {
@@ -69,8 +70,8 @@ TEST(PropellerDescription, FieldErrorsNameTheField) {
   const std::string ok_blade = "blade: {chord: [0.02, 0.01], twist_deg: [20, 8]}\n";
   EXPECT_TRUE(fails_with("radius: -1\nblades: 2\n" + ok_blade, "radius"));
   EXPECT_TRUE(fails_with("radius: 0.1\nblades: 0\n" + ok_blade, "blades"));
-  EXPECT_TRUE(fails_with("radius: 0.1\nblades: 2\nblade: {chord: [0.02, -0.01], twist_deg: [20, 8]}\n",
-                         "blade"));
+  EXPECT_TRUE(fails_with(
+      "radius: 0.1\nblades: 2\nblade: {chord: [0.02, -0.01], twist_deg: [20, 8]}\n", "blade"));
   EXPECT_TRUE(fails_with("radius: 0.1\nblades: 2\n" + ok_blade + "airfoil: {stall: weird}\n",
                          "airfoil.stall"));
   EXPECT_TRUE(fails_with("radius: 0.1\nblades: 2\n" + ok_blade + "colour: red\n", "colour"));

@@ -46,8 +46,8 @@ std::string pendulum(const std::string& controller, const std::string& model = "
 
 TEST(SimCli, RunsTheDoublePendulumExampleWithADurationOverride) {
   const fs::path out = temp_dir("swing");
-  const CliResult r = run_cli({"sim", kExamples + "/double_pendulum_swing.yaml", "--out", out.string(),
-                               "--duration", "0.5", "--no-plots"});
+  const CliResult r = run_cli({"sim", kExamples + "/double_pendulum_swing.yaml", "--out",
+                               out.string(), "--duration", "0.5", "--no-plots"});
   ASSERT_EQ(r.rc, 0) << r.err;
   const nlohmann::json j = summary(out);
   EXPECT_EQ(j["status"], "completed");
@@ -71,7 +71,8 @@ TEST(SimCli, SettledTrackingIsInTheSummary) {
   EXPECT_EQ(j["tracking_settled"][0]["unit"], "m");
   EXPECT_LT(j["tracking_settled"][0]["rms"].get<double>(), 1e-3);
   // the settled statistics are within those of the whole run (the transient included)
-  EXPECT_LE(j["tracking_settled"][0]["max_abs"].get<double>(), j["tracking"][0]["max_abs"].get<double>());
+  EXPECT_LE(j["tracking_settled"][0]["max_abs"].get<double>(),
+            j["tracking"][0]["max_abs"].get<double>());
   EXPECT_TRUE(j["flags"].is_array());
 }
 
@@ -96,7 +97,8 @@ TEST(SimCli, UnknownControllerIsNamedWithTheKnownOnes) {
 
 TEST(SimCli, GainOfTheWrongSizeIsNamed) {
   const fs::path d = temp_dir("bad_gain");
-  const std::string f = write(d, "s.yaml", pendulum("controller: {type: pd_gravity, kp: [1, 2, 3]}\n"));
+  const std::string f =
+      write(d, "s.yaml", pendulum("controller: {type: pd_gravity, kp: [1, 2, 3]}\n"));
   const CliResult r = run_cli({"sim", f, "--out", (d / "out").string(), "--quiet"});
   EXPECT_EQ(r.rc, 1);
   EXPECT_NE(r.err.find("s.yaml"), std::string::npos) << r.err;
@@ -189,8 +191,8 @@ TEST(SimCli, FlightScenarioErrorsNameTheField) {
 }
 
 TEST(DemoCli, MissingScenarioFolderIsAnError) {
-  const CliResult r = run_cli({"demo", "--scenarios", "/no/such/dir", "--out",
-                               temp_dir("demo_bad").string()});
+  const CliResult r =
+      run_cli({"demo", "--scenarios", "/no/such/dir", "--out", temp_dir("demo_bad").string()});
   EXPECT_EQ(r.rc, 1);
   EXPECT_NE(r.err.find("--scenarios"), std::string::npos) << r.err;
 }

@@ -23,7 +23,8 @@ using test::CliResult;
 using test::run_cli;
 
 TEST(TrimCli, JsonTrimEqualsTheLibraryAndTheDataFileEqualsThePreset) {
-  const CliResult a = run_cli({"trim", kSource + "/data/vehicles/aerosonde.yaml", "--airspeed", "25", "--json"});
+  const CliResult a =
+      run_cli({"trim", kSource + "/data/vehicles/aerosonde.yaml", "--airspeed", "25", "--json"});
   const CliResult b = run_cli({"trim", "aerosonde", "--airspeed", "25", "--json"});
   ASSERT_EQ(a.rc, 0) << a.err;
   ASSERT_EQ(b.rc, 0) << b.err;
@@ -39,9 +40,11 @@ TEST(TrimCli, JsonTrimEqualsTheLibraryAndTheDataFileEqualsThePreset) {
 }
 
 TEST(TrimCli, TurnAndClimbArePrintedWithTheModes) {
-  const CliResult r = run_cli({"trim", "aerosonde", "--airspeed", "25", "--gamma", "3", "--radius", "250"});
+  const CliResult r =
+      run_cli({"trim", "aerosonde", "--airspeed", "25", "--gamma", "3", "--radius", "250"});
   ASSERT_EQ(r.rc, 0) << r.err;
-  for (const char* s : {"alpha", "delta_t", "short period", "phugoid", "dutch roll", "spiral", "residual"})
+  for (const char* s :
+       {"alpha", "delta_t", "short period", "phugoid", "dutch roll", "spiral", "residual"})
     EXPECT_NE(r.out.find(s), std::string::npos) << s;
 }
 
@@ -49,7 +52,7 @@ TEST(TrimCli, BadInputIsNamed) {
   CliResult r = run_cli({"trim", "nosuchplane"});
   EXPECT_EQ(r.rc, 1);
   EXPECT_NE(r.err.find("aerosonde"), std::string::npos) << r.err;  // lists the known presets
-  r = run_cli({"trim", "aerosonde", "--airspeed", "8"});             // below stall
+  r = run_cli({"trim", "aerosonde", "--airspeed", "8"});           // below stall
   EXPECT_EQ(r.rc, 1);
   EXPECT_FALSE(r.err.empty());
   r = run_cli({"trim", "aerosonde", "--airspeed", "-3"});
@@ -69,11 +72,13 @@ TEST(SimCli, FixedWingScenarioRunsAndErrorsNameTheField) {
   EXPECT_LT(j["figures"]["max_trim_derivative_deviation"].get<double>(), 1e-6);
   EXPECT_GT(j["trim"]["delta_t"].get<double>(), 0.0);
   const fs::path bad = out / "bad.yaml";
-  std::ofstream(bad) << "vehicle: {type: fixed_wing, preset: aerosonde}\ncontroller: {type: pid}\nduration: 1\n";
+  std::ofstream(bad)
+      << "vehicle: {type: fixed_wing, preset: aerosonde}\ncontroller: {type: pid}\nduration: 1\n";
   const CliResult b = run_cli({"sim", bad.string(), "--out", (out / "b").string(), "--no-plots"});
   EXPECT_EQ(b.rc, 1);
   EXPECT_NE(b.err.find("controller.type"), std::string::npos) << b.err;
-  std::ofstream(bad) << "vehicle: {type: fixed_wing, preset: aerosonde}\ntrim: {airspeed: 7}\nduration: 1\n";
+  std::ofstream(bad)
+      << "vehicle: {type: fixed_wing, preset: aerosonde}\ntrim: {airspeed: 7}\nduration: 1\n";
   const CliResult c = run_cli({"sim", bad.string(), "--out", (out / "c").string(), "--no-plots"});
   EXPECT_EQ(c.rc, 1);
   EXPECT_NE(c.err.find("trim"), std::string::npos) << c.err;

@@ -6,10 +6,12 @@
 int main() {
   using namespace rodyn;
   ModelBuilder b("consumer_2r");
-  const SpatialInertia I = SpatialInertia::from_com(1.0, Vector3(0.5, 0, 0), Matrix3::Identity() * 1e-3);
+  const SpatialInertia I =
+      SpatialInertia::from_com(1.0, Vector3(0.5, 0, 0), Matrix3::Identity() * 1e-3);
   const int b1 = b.add_joint(0, JointType::Revolute, "j1", Transform(), Vector3::UnitZ(), "l1", I);
-  const int b2 = b.add_joint(b1, JointType::Revolute, "j2", Transform(Matrix3::Identity(), Vector3(1, 0, 0)),
-                             Vector3::UnitZ(), "l2", I);
+  const int b2 = b.add_joint(b1, JointType::Revolute, "j2",
+                             Transform(Matrix3::Identity(), Vector3(1, 0, 0)), Vector3::UnitZ(),
+                             "l2", I);
   b.add_frame("tip", b2, Transform(Matrix3::Identity(), Vector3(1, 0, 0)));
   const Model model = b.build();
   Data data(model);

@@ -17,8 +17,10 @@ namespace {
 // A point mass on three prismatic joints x, y, z (the contact point is its origin).
 Model slider() {
   ModelBuilder b("slider");
-  const int bx = b.add_joint(0, JointType::Prismatic, "x", Transform(), Vector3::UnitX(), "cx", SpatialInertia());
-  const int by = b.add_joint(bx, JointType::Prismatic, "y", Transform(), Vector3::UnitY(), "cy", SpatialInertia());
+  const int bx = b.add_joint(0, JointType::Prismatic, "x", Transform(), Vector3::UnitX(), "cx",
+                             SpatialInertia());
+  const int by = b.add_joint(bx, JointType::Prismatic, "y", Transform(), Vector3::UnitY(), "cy",
+                             SpatialInertia());
   b.add_joint(by, JointType::Prismatic, "z", Transform(), Vector3::UnitZ(), "block",
               SpatialInertia::from_com(2.0, Vector3::Zero(), Matrix3::Identity() * 0.01));
   return b.build();
@@ -95,12 +97,14 @@ TEST(PenaltyContact, JacobiansMatchFiniteDifferencesOfTheForces) {
       e[k] = h;
       contact.evaluate(m, d, q + e, u, st, false, tp, nullptr, nullptr);
       contact.evaluate(m, d, q - e, u, st, false, tm, nullptr, nullptr);
-      EXPECT_LT(((tp - tm) / (2 * h) - K.col(k)).norm(), 1e-5 * K.norm()) << to_string(f) << " q" << k;
+      EXPECT_LT(((tp - tm) / (2 * h) - K.col(k)).norm(), 1e-5 * K.norm())
+          << to_string(f) << " q" << k;
       tp.setZero();
       tm.setZero();
       contact.evaluate(m, d, q, u + e, st, false, tp, nullptr, nullptr);
       contact.evaluate(m, d, q, u - e, st, false, tm, nullptr, nullptr);
-      EXPECT_LT(((tp - tm) / (2 * h) - D.col(k)).norm(), 1e-5 * D.norm()) << to_string(f) << " u" << k;
+      EXPECT_LT(((tp - tm) / (2 * h) - D.col(k)).norm(), 1e-5 * D.norm())
+          << to_string(f) << " u" << k;
     }
   }
 }

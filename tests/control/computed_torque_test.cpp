@@ -73,10 +73,8 @@ TEST(ComputedTorque, ExactModelErrorFollowsTheAnalyticSolutionOfTheErrorOde) {
     RecordProperty("worst_zeta_" + std::to_string(zeta), sci(worst));
     RecordProperty("min_ratio_zeta_" + std::to_string(zeta), sci(min_ratio));
     EXPECT_LT(worst, 1e-7 * e0.cwiseAbs().maxCoeff()) << "zeta " << zeta;
-    if (zeta == 1.0)
-      EXPECT_GE(min_ratio, 0.0) << "critically damped: the error never changes sign";
-    else
-      EXPECT_LT(min_ratio, -0.1) << "ζ = 0.5 overshoots by e^(−πζ/√(1−ζ²)) ≈ 16%";
+    if (zeta == 1.0) EXPECT_GE(min_ratio, 0.0) << "critically damped: the error never changes sign";
+    else EXPECT_LT(min_ratio, -0.1) << "ζ = 0.5 overshoots by e^(−πζ/√(1−ζ²)) ≈ 16%";
   }
 }
 
@@ -125,8 +123,7 @@ TEST(ComputedTorque, TenPercentMassErrorStillConvergesToThePredictedOffset) {
     EXPECT_LT(test::rel_err(qs - q, e_pred), 1e-6) << "omega " << omega;
     const double offset = (qs - q).cwiseAbs().maxCoeff();
     RecordProperty("offset_omega_" + std::to_string(omega), sci(offset));
-    RecordProperty("pred_err_omega_" + std::to_string(omega),
-                   sci(test::rel_err(qs - q, e_pred)));
+    RecordProperty("pred_err_omega_" + std::to_string(omega), sci(test::rel_err(qs - q, e_pred)));
     EXPECT_LT(offset, 0.1);
     if (offset_prev > 0.0) {
       EXPECT_NEAR(offset_prev / offset, 4.0, 0.4);  // ∝ 1/ω_n²

@@ -81,8 +81,10 @@ void expect_pair_contract(const Controller& c, const std::vector<std::string>& e
   std::vector<DiagnosticSpec> specs;
   c.diagnostic_specs(specs);
   for (const DiagnosticSpec& d : specs) {
-    const bool error_norm = d.name.size() > 11 && d.name.compare(d.name.size() - 11, 11, "_error_norm") == 0;
-    EXPECT_EQ(d.kind == DiagnosticKind::TrackingError, error_norm && d.name != "posture_error_norm") << d.name;
+    const bool error_norm = d.name.size() > 11 &&
+                            d.name.compare(d.name.size() - 11, 11, "_error_norm") == 0;
+    EXPECT_EQ(d.kind == DiagnosticKind::TrackingError, error_norm && d.name != "posture_error_norm")
+        << d.name;
     if (d.kind == DiagnosticKind::TrackingError) {
       EXPECT_FALSE(d.unit.empty()) << d.name;
     }
@@ -258,8 +260,7 @@ TEST(ControllerDiagnostics, HierarchicalResidualsFromTheSolution) {
   for (const RobotState& x : states(3, 7)) {
     c.compute(x);
     expect_pair_contract(c, {"qp_status", "failed_level", "fallback", "task_residual",
-                             "posture_residual", "position_error_norm",
-                             "orientation_error_norm"});
+                             "posture_residual", "position_error_norm", "orientation_error_norm"});
     EXPECT_EQ(value(c, "qp_status"), 0.0);
     EXPECT_EQ(value(c, "failed_level"), -1.0);
     EXPECT_EQ(value(c, "fallback"), 0.0);

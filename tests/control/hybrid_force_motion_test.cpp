@@ -31,7 +31,13 @@ using test::panda_home;
 class TableLoop {
  public:
   TableLoop(const Model& m, Controller& c, int frame, double z_table, double k, double d)
-      : m_(m), d_(m), c_(c), frame_(frame), z_(z_table), k_(k), c_d_(d),
+      : m_(m),
+        d_(m),
+        c_(c),
+        frame_(frame),
+        z_(z_table),
+        k_(k),
+        c_d_(d),
         f_(m.nbodies, Force{Vector3::Zero(), Vector3::Zero()}) {}
 
   double normal_force(const Eigen::VectorXd& q, const Eigen::VectorXd& u) {
@@ -86,9 +92,9 @@ TEST(HybridForceMotion, SelectionMatricesAreRotatedComplementaryProjectors) {
   HybridForceMotionController c(m, "panda_hand_tcp", C, Vector3(1, 1, 0), Vector3(1, 1, 1),
                                 Vector6::Zero(), HybridGains());
   const Matrix6& S_M = c.S_M();
-  EXPECT_LT((S_M * S_M - S_M).cwiseAbs().maxCoeff(), 1e-14);            // projector
-  EXPECT_LT((S_M * c.S_F()).cwiseAbs().maxCoeff(), 1e-14);              // complementary
-  EXPECT_LT((S_M.topLeftCorner<3, 3>() * C.col(2)).norm(), 1e-14);      // normal: force
+  EXPECT_LT((S_M * S_M - S_M).cwiseAbs().maxCoeff(), 1e-14);                   // projector
+  EXPECT_LT((S_M * c.S_F()).cwiseAbs().maxCoeff(), 1e-14);                     // complementary
+  EXPECT_LT((S_M.topLeftCorner<3, 3>() * C.col(2)).norm(), 1e-14);             // normal: force
   EXPECT_LT((S_M.topLeftCorner<3, 3>() * C.col(0) - C.col(0)).norm(), 1e-14);  // tangent: motion
   EXPECT_THROW(HybridForceMotionController(m, "panda_hand_tcp", C, Vector3(2, 1, 0),
                                            Vector3::Ones(), Vector6::Zero(), HybridGains()),
@@ -115,8 +121,7 @@ TEST(HybridForceMotion, PressesOnATableWithinFivePercentWhileTrackingTheTangenti
   posture.q0 = panda_home();
   HybridForceMotionController c(m, "panda_hand_tcp", Matrix3::Identity(), Vector3(1, 1, 0),
                                 Vector3(1, 1, 1), F_d, gains, posture);
-  auto line = std::make_shared<LinePath>(T0, Transform(T0.C, T0.r + Vector3(0.1, 0.05, 0.0)),
-                                         3.0);
+  auto line = std::make_shared<LinePath>(T0, Transform(T0.C, T0.r + Vector3(0.1, 0.05, 0.0)), 3.0);
   c.reference().set_trajectory(line);
   TableLoop loop(m, c, frame, z_table, 1e4, 100.0);
   Eigen::VectorXd q = panda_home(), u = Eigen::VectorXd::Zero(m.nv);
@@ -132,7 +137,7 @@ TEST(HybridForceMotion, PressesOnATableWithinFivePercentWhileTrackingTheTangenti
   }
   RecordProperty("worst_force_error_N", sci(worst_force));
   RecordProperty("worst_tangential_error_m", sci(worst_tangent));
-  EXPECT_LT(worst_force, 0.5);      // 5% of 10 N
+  EXPECT_LT(worst_force, 0.5);  // 5% of 10 N
   EXPECT_LT(worst_tangent, 1e-3);
   const auto diag = diagnostic_snapshot(c);
   EXPECT_EQ(diag.back().first, "force_error_norm");

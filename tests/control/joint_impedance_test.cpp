@@ -48,8 +48,8 @@ TEST(JointImpedance, PdTorqueIsStiffnessTimesErrorPlusDampingTimesRate) {
   q[1] += 0.1;
   u.setLinSpaced(9, -1.0, 1.0);
   const Eigen::VectorXd tau = c.compute(state(0.0, q, u));
-  const Eigen::VectorXd expected =
-      c.gains().K_p.cwiseProduct(qs - q) - c.gains().K_d.cwiseProduct(u);
+  const Eigen::VectorXd expected = c.gains().K_p.cwiseProduct(qs - q) -
+                                   c.gains().K_d.cwiseProduct(u);
   EXPECT_LT(test::rel_err(tau, expected), 1e-15);
   EXPECT_EQ(c.name(), "pd");
 }

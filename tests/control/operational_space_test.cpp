@@ -102,8 +102,8 @@ CircleRun run_circle(bool posture_enabled) {
   const double rho = 0.1;
   const Vector3 e0(-1.0, 0.0, 0.0);
   const Vector3 start = T0.r + Vector3(0.0, 0.0, 0.005);
-  auto circle = std::make_shared<CirclePath>(start - rho * e0, Vector3::UnitZ(), e0, rho, 2.0,
-                                             T0.C, 2.0, 0.5);
+  auto circle = std::make_shared<CirclePath>(start - rho * e0, Vector3::UnitZ(), e0, rho, 2.0, T0.C,
+                                             2.0, 0.5);
   PostureTask posture;
   posture.enabled = posture_enabled;
   posture.q0 = q_init;
@@ -149,7 +149,7 @@ TEST(OperationalSpace, NullSpacePostureTaskDoesNotDisturbTheEndEffector) {
   RecordProperty("on_off_diff_m", sci(worst));
   RecordProperty("posture_err_on", sci(on.posture_error_end));
   RecordProperty("posture_err_off", sci(off.posture_error_end));
-  EXPECT_LT(worst, 1e-5);                                    // same task error, on or off
+  EXPECT_LT(worst, 1e-5);                                        // same task error, on or off
   EXPECT_LT(on.posture_error_end, 0.8 * off.posture_error_end);  // yet the posture moved
 }
 
@@ -157,8 +157,8 @@ TEST(OperationalSpace, ComputeDoesNotAllocate) {
   const Model& m = panda();
   OperationalSpaceController osc(m, "panda_hand_tcp", TaskGains::from_frequency(10.0));
   const Transform T0 = pose(m, panda_home(), m.frame_id("panda_hand_tcp"));
-  osc.reference().set_trajectory(std::make_shared<LinePath>(
-      T0, Transform(T0.C, T0.r + Vector3(0.1, 0.0, 0.0)), 1.0));
+  osc.reference().set_trajectory(
+      std::make_shared<LinePath>(T0, Transform(T0.C, T0.r + Vector3(0.1, 0.0, 0.0)), 1.0));
   RobotState x;
   x.q = panda_home();
   x.u = Eigen::VectorXd::Constant(m.nv, 0.1);

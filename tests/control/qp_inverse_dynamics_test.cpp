@@ -78,8 +78,8 @@ TEST(QpInverseDynamics, EqualsTheUnconstrainedInverseDynamicsWhenNoLimitIsActive
   // solve:  (JᵀWJ + w₀ I + ε M²) u̇ = JᵀW (ẇ* − J̇u) + w₀ ü₀ − ε M h,  τ = rnea(q, u, u̇).
   const Model& m = panda();
   QpInverseDynamicsSettings s;
-  QpInverseDynamicsController c(m, "panda_hand_tcp", TaskGains::from_frequency(10.0),
-                                PostureTask(), s);
+  QpInverseDynamicsController c(m, "panda_hand_tcp", TaskGains::from_frequency(10.0), PostureTask(),
+                                s);
   c.reference().set_point(Transform(tcp_pose(panda_home()).C,
                                     tcp_pose(panda_home()).r + Vector3(0.02, -0.01, 0.01)));
   std::mt19937_64 rng(3);
@@ -99,11 +99,10 @@ TEST(QpInverseDynamics, EqualsTheUnconstrainedInverseDynamicsWhenNoLimitIsActive
     const Eigen::VectorXd h = rnea(m, d, q, u, Eigen::VectorXd::Zero(m.nv));
     const Eigen::MatrixXd WJ = s.task_weight.asDiagonal() * tsd.J;
     const double eps = s.torque_regularization, w0 = s.posture_weight;
-    const Eigen::MatrixXd K =
-        tsd.J.transpose() * WJ + w0 * Eigen::MatrixXd::Identity(m.nv, m.nv) + eps * M * M;
-    const Eigen::VectorXd du = K.ldlt().solve(
-        WJ.transpose() * (c.task_acceleration() - tsd.dJu) + w0 * c.posture_acceleration() -
-        eps * M * h);
+    const Eigen::MatrixXd K = tsd.J.transpose() * WJ + w0 * Eigen::MatrixXd::Identity(m.nv, m.nv) +
+                              eps * M * M;
+    const Eigen::VectorXd du = K.ldlt().solve(WJ.transpose() * (c.task_acceleration() - tsd.dJu) +
+                                              w0 * c.posture_acceleration() - eps * M * h);
     worst = std::max(worst, test::rel_err(tau, rnea(m, d, q, u, du)));
   }
   RecordProperty("worst_rel_err", sci(worst));
@@ -114,8 +113,8 @@ TEST(QpInverseDynamics, NeverExceedsTheTorqueLimitsInAnAggressiveMove) {
   const Model& m = panda();
   QpInverseDynamicsSettings s;
   s.tau_max = 0.5 * m.effort_limit;  // above gravity (the arm can hold itself), below the move
-  QpInverseDynamicsController c(m, "panda_hand_tcp", TaskGains::from_frequency(30.0),
-                                PostureTask(), s);
+  QpInverseDynamicsController c(m, "panda_hand_tcp", TaskGains::from_frequency(30.0), PostureTask(),
+                                s);
   const Transform T0 = tcp_pose(panda_home());
   c.reference().set_point(Transform(T0.C, T0.r + Vector3(0.15, 0.15, -0.1)));
   int saturated = 0;
@@ -133,8 +132,8 @@ TEST(QpInverseDynamics, FallsBackWithinLimitsAndReportsWhenTheQpStopsEarly) {
   QpInverseDynamicsSettings s;
   s.tau_max = 0.05 * m.effort_limit;
   s.qp.max_iterations = 1;  // several limits must become active: 1 iteration is not enough
-  QpInverseDynamicsController c(m, "panda_hand_tcp", TaskGains::from_frequency(40.0),
-                                PostureTask(), s);
+  QpInverseDynamicsController c(m, "panda_hand_tcp", TaskGains::from_frequency(40.0), PostureTask(),
+                                s);
   const Transform T0 = tcp_pose(panda_home());
   c.reference().set_point(Transform(T0.C, T0.r + Vector3(0.2, 0.2, -0.2)));
   const Eigen::VectorXd tau = c.compute(state(0.0, panda_home(), Eigen::VectorXd::Zero(m.nv)));
@@ -177,15 +176,16 @@ TEST(HierarchicalInverseDynamics, MeetsTheFirstTaskExactlyAndThePostureOnlyAfter
     min_posture = std::min(min_posture, (c.acceleration() - c.posture_acceleration()).norm());
     weighted.compute(x);
     const TaskSpaceDynamics& tw = weighted.task_dynamics();
-    min_weighted = std::min(min_weighted, (tw.J * weighted.acceleration() + tw.dJu -
-                                           weighted.task_acceleration()).norm() /
-                                              weighted.task_acceleration().norm());
+    min_weighted =
+        std::min(min_weighted,
+                 (tw.J * weighted.acceleration() + tw.dJu - weighted.task_acceleration()).norm() /
+                     weighted.task_acceleration().norm());
   }
   RecordProperty("worst_task_residual_rel", sci(worst_task));
   RecordProperty("weighted_task_residual_rel_min", sci(min_weighted));
   EXPECT_LT(worst_task, 1e-9);
   EXPECT_LT(worst_dyn, 1e-9);
-  EXPECT_GT(min_posture, 1e-2);         // level 2 is not met: it only uses what is left
+  EXPECT_GT(min_posture, 1e-2);               // level 2 is not met: it only uses what is left
   EXPECT_GT(min_weighted, 1e3 * worst_task);  // a weighted QP trades the task for posture
 }
 

@@ -66,7 +66,8 @@ TEST(Aba, WithExternalWrenchesInvertsRneaWithExternalWrenches) {
     const test::State x = test::random_state(m, rng);
     std::vector<Force> f_ext(m.nbodies);
     for (int i = 1; i < m.nbodies; ++i)
-      f_ext[i] = Force(Vector3(uni(rng), uni(rng), uni(rng)), Vector3(uni(rng), uni(rng), uni(rng)));
+      f_ext[i] =
+          Force(Vector3(uni(rng), uni(rng), uni(rng)), Vector3(uni(rng), uni(rng), uni(rng)));
     const Eigen::VectorXd tau = rnea(m, d, x.q, x.u, x.du, f_ext);
     EXPECT_LT(rel_err(aba(m, d, x.q, x.u, tau, f_ext), x.du), 1e-10) << nm.name;
   }

@@ -90,10 +90,13 @@ TEST(Armature, RejectsBadValues) {
 // both joints; aba and compute_minverse say where, and armature makes it solvable.
 Model massless_chain() {
   ModelBuilder b("chain");
-  const SpatialInertia arm = SpatialInertia::from_com(1.0, Vector3(0.5, 0, 0), Vector3(0.01, 0.1, 0.1).asDiagonal());
-  const int b1 = b.add_joint(0, JointType::Revolute, "j0", Transform(), Vector3::UnitZ(), "arm", arm);
-  const int b2 = b.add_joint(b1, JointType::Revolute, "j1", Transform(Matrix3::Identity(), Vector3(1, 0, 0)),
-                             Vector3::UnitZ(), "finger1", SpatialInertia::Zero());
+  const SpatialInertia arm =
+      SpatialInertia::from_com(1.0, Vector3(0.5, 0, 0), Vector3(0.01, 0.1, 0.1).asDiagonal());
+  const int b1 =
+      b.add_joint(0, JointType::Revolute, "j0", Transform(), Vector3::UnitZ(), "arm", arm);
+  const int b2 = b.add_joint(b1, JointType::Revolute, "j1",
+                             Transform(Matrix3::Identity(), Vector3(1, 0, 0)), Vector3::UnitZ(),
+                             "finger1", SpatialInertia::Zero());
   b.add_joint(b2, JointType::Prismatic, "j2", Transform(), Vector3::UnitX(), "finger2",
               SpatialInertia::Zero());
   return b.build();
@@ -111,7 +114,8 @@ TEST(SingularInertia, AbaAndMinverseNameTheJoint) {
   } catch (const SingularInertiaError& e) {
     EXPECT_EQ(e.joint(), "j2");  // the leaf pivot fails first
     EXPECT_NE(std::string(e.what()).find("aba: singular articulated inertia at joint 'j2'"),
-              std::string::npos) << e.what();
+              std::string::npos)
+        << e.what();
   }
   EXPECT_THROW(compute_minverse(m, d, q), SingularInertiaError);
   EXPECT_THROW(compute_minverse_articulated(m, d, q), SingularInertiaError);

@@ -55,7 +55,8 @@ TEST(Energy, MatchesPinocchioReference) {
       // floating models: absolute values agree; fixed models: differences between samples
       // (bodies welded to the world carry a constant offset)
       if (ref.floating_base) {
-        EXPECT_LT(std::abs(U - s.potential_energy) / std::max(1.0, std::abs(s.potential_energy)), 1e-10)
+        EXPECT_LT(std::abs(U - s.potential_energy) / std::max(1.0, std::abs(s.potential_energy)),
+                  1e-10)
             << stem;
       }
       const double dU = U - U0, dU_ref = s.potential_energy - s0.potential_energy;
@@ -99,7 +100,8 @@ struct Passive {
   const Model& m;
   Data d;
   explicit Passive(const Model& model) : m(model), d(model) {}
-  void rate(const Eigen::VectorXd& q, const Eigen::VectorXd& u, Eigen::VectorXd& dq, Eigen::VectorXd& du) {
+  void rate(const Eigen::VectorXd& q, const Eigen::VectorXd& u, Eigen::VectorXd& dq,
+            Eigen::VectorXd& du) {
     const Eigen::VectorXd qn = normalize(m, q);
     dq = E_fb_inverse(m, qn) * u;
     du = aba(m, d, qn, u, Eigen::VectorXd::Zero(m.nv));
@@ -187,7 +189,8 @@ TEST(Energy, DoesNotAllocate) {
 TEST(Energy, RejectsBadInput) {
   const Model& m = test::shared_model("panda");
   Data d(m);
-  EXPECT_THROW(kinetic_energy(m, d, Eigen::VectorXd::Zero(m.nq + 1), Eigen::VectorXd::Zero(m.nv)), SizeError);
+  EXPECT_THROW(kinetic_energy(m, d, Eigen::VectorXd::Zero(m.nq + 1), Eigen::VectorXd::Zero(m.nv)),
+               SizeError);
   Eigen::VectorXd q = neutral(m);
   q[0] = std::nan("");
   EXPECT_THROW(potential_energy(m, d, q), DomainError);

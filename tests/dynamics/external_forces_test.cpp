@@ -29,7 +29,8 @@ std::vector<ForceApplication> random_applications(const Model& m, std::mt19937_6
   std::uniform_int_distribution<int> body(1, m.nbodies - 1);
   std::vector<ForceApplication> apps;
   for (int k = 0; k < n; ++k)
-    apps.push_back({body(rng), random_vector(rng, 0.3), random_vector(rng, 10.0), random_vector(rng, 2.0)});
+    apps.push_back({body(rng), random_vector(rng, 0.3), random_vector(rng, 10.0),
+                    random_vector(rng, 2.0)});
   return apps;
 }
 
@@ -72,7 +73,8 @@ TEST(GeneralizedForce, EqualsPointJacobianTransposeAndRneaWithExternalWrenches) 
       point_jacobian(m, d, a.body, a.B_r_BP, ReferenceFrame::World, J);
       tau_J += J.topRows<3>().transpose() * a.I_F + J.bottomRows<3>().transpose() * a.I_T;
       f_ext[a.body] += body_wrench(m, d, a);
-      const Force w = body_wrench_from_world(m, d, a.body, a.I_F, a.I_T, d.T_IB[a.body].act(a.B_r_BP));
+      const Force w =
+          body_wrench_from_world(m, d, a.body, a.I_F, a.I_T, d.T_IB[a.body].act(a.B_r_BP));
       EXPECT_LT(rel_err(body_wrench(m, d, a).vector(), w.vector()), 1e-14);
     }
     EXPECT_LT(rel_err(tau, tau_J), 1e-12) << nm.name;
@@ -91,11 +93,12 @@ TEST(ActuatorGeneralizedForce, RevoluteActuatorTorqueIsAxisComponent) {
     const test::State x = test::random_state(m, rng);
     compute_joint_jacobians(m, d, x.q);
     for (int b = 1; b < m.nbodies; ++b) {
-      if (m.joint_type[b] != JointType::Revolute && m.joint_type[b] != JointType::Continuous) continue;
+      if (m.joint_type[b] != JointType::Revolute && m.joint_type[b] != JointType::Continuous)
+        continue;
       const Vector3 T = random_vector(rng, 5.0);
       // the point is irrelevant for a pure torque; any two points
-      const std::vector<Actuation> act{{b, random_vector(rng), m.parent[b], random_vector(rng),
-                                        Vector3::Zero(), T}};
+      const std::vector<Actuation> act{
+          {b, random_vector(rng), m.parent[b], random_vector(rng), Vector3::Zero(), T}};
       Eigen::VectorXd tau(m.nv);
       actuator_generalized_force(m, d, act, tau);
       Eigen::VectorXd expected = Eigen::VectorXd::Zero(m.nv);
@@ -119,7 +122,8 @@ TEST(ActuatorGeneralizedForce, InternalForcePairHasNoBaseComponentAndConsistentP
     forward_kinematics(m, d, x.q, x.u);
     const Vector3 P = d.T_IB[A].act(pA), Q = d.T_IB[B].act(pB);
     const Vector3 F = 7.0 * (Q - P);  // on A, pulling towards Q
-    const Eigen::VectorXd tau = actuator_generalized_force(m, d, x.q, {{A, pA, B, pB, F, Vector3::Zero()}});
+    const Eigen::VectorXd tau =
+        actuator_generalized_force(m, d, x.q, {{A, pA, B, pB, F, Vector3::Zero()}});
     if (m.floating_base) {
       EXPECT_LT(tau.head<6>().norm(), 1e-12 * std::max(1.0, tau.norm())) << nm.name;
     }
@@ -148,7 +152,8 @@ TEST(GeneralizedForce, DoesNotAllocateAndNeedsJacobians) {
     Data d(m);
     const test::State x = test::random_state(m, rng);
     const std::vector<ForceApplication> apps = random_applications(m, rng, 3);
-    const std::vector<Actuation> acts{{1, Vector3::Zero(), 0, Vector3::Zero(), Vector3(1, 2, 3), Vector3(3, 2, 1)}};
+    const std::vector<Actuation> acts{
+        {1, Vector3::Zero(), 0, Vector3::Zero(), Vector3(1, 2, 3), Vector3(3, 2, 1)}};
     Eigen::VectorXd tau(m.nv);
     EXPECT_THROW(generalized_force(m, d, apps, tau), StateError);
     compute_joint_jacobians(m, d, x.q);
@@ -163,10 +168,13 @@ TEST(GeneralizedForce, RejectsBadInput) {
   Data d(m);
   compute_joint_jacobians(m, d, neutral(m));
   Eigen::VectorXd tau(m.nv), bad(m.nv + 1);
-  EXPECT_THROW(generalized_force(m, d, {{m.nbodies, Vector3::Zero(), Vector3::Zero(), Vector3::Zero()}}, tau),
+  EXPECT_THROW(generalized_force(m, d,
+                                 {{m.nbodies, Vector3::Zero(), Vector3::Zero(), Vector3::Zero()}},
+                                 tau),
                NameError);
   EXPECT_THROW(generalized_force(m, d, {}, bad), SizeError);
-  EXPECT_THROW(ForceApplication::at_frame(m, -1, Vector3::Zero(), Vector3::Zero(), Vector3::Zero()), NameError);
+  EXPECT_THROW(ForceApplication::at_frame(m, -1, Vector3::Zero(), Vector3::Zero(), Vector3::Zero()),
+               NameError);
 }
 
 }  // namespace

@@ -75,8 +75,7 @@ TEST(Minverse, PivotsEqualArticulatedBodyPivotsOfAba) {
     for (int i = 1; i < m.nbodies; ++i) {
       if (m.joint_type[i] == JointType::FreeFlyer) continue;
       const int k = m.idx_v[i];
-      const double e =
-          std::abs(d.minverse.D_inv[k] - d.aba.D_inv[k]) / std::abs(d.aba.D_inv[k]);
+      const double e = std::abs(d.minverse.D_inv[k] - d.aba.D_inv[k]) / std::abs(d.aba.D_inv[k]);
       worst = std::max(worst, e);
       EXPECT_LT(e, 1e-10) << nm.name << " joint " << m.joint_name[i];
     }
@@ -127,8 +126,9 @@ TEST(Minverse, BothAlgorithmsDoNotAllocateAndAreRepeatable) {
 TEST(Minverse, RejectsBadInputAndSingularArticulatedInertia) {
   // both algorithms: the LᵀDL and the direct articulated-body recursion
   ModelBuilder b("massless_leaf");
-  const int b1 = b.add_joint(0, JointType::Revolute, "j1", Transform(), Vector3::UnitZ(), "l1",
-                             SpatialInertia::from_com(1.0, Vector3(0.5, 0, 0), Matrix3::Identity()));
+  const int b1 =
+      b.add_joint(0, JointType::Revolute, "j1", Transform(), Vector3::UnitZ(), "l1",
+                  SpatialInertia::from_com(1.0, Vector3(0.5, 0, 0), Matrix3::Identity()));
   b.add_joint(b1, JointType::Prismatic, "j2", Transform(), Vector3::UnitX(), "l2",
               SpatialInertia::Zero());
   const Model ml = b.build();

@@ -19,8 +19,10 @@ Model two_joints() {
   JointDynamics dyn;
   dyn.damping = 0.3;
   dyn.friction = 0.7;
-  const SpatialInertia I = SpatialInertia::from_com(1.0, Vector3(0.5, 0, 0), Matrix3::Identity() * 0.01);
-  const int b1 = b.add_joint(0, JointType::Revolute, "a", Transform(), Vector3::UnitZ(), "l1", I, lim, dyn);
+  const SpatialInertia I =
+      SpatialInertia::from_com(1.0, Vector3(0.5, 0, 0), Matrix3::Identity() * 0.01);
+  const int b1 =
+      b.add_joint(0, JointType::Revolute, "a", Transform(), Vector3::UnitZ(), "l1", I, lim, dyn);
   b.add_joint(b1, JointType::Prismatic, "b", Transform(), Vector3::UnitX(), "l2", I, lim, dyn);
   return b.build();
 }

@@ -40,8 +40,9 @@ Model planar_2r(const Arm& a) {
   };
   const int b1 = b.add_joint(0, JointType::Revolute, "joint1", Transform(), Vector3::UnitZ(),
                              "link1", link(a.m1, a.l1, a.I1));
-  b.add_joint(b1, JointType::Revolute, "joint2", Transform(Matrix3::Identity(), Vector3(a.l1, 0, 0)),
-              Vector3::UnitZ(), "link2", link(a.m2, a.l2, a.I2));
+  b.add_joint(b1, JointType::Revolute, "joint2",
+              Transform(Matrix3::Identity(), Vector3(a.l1, 0, 0)), Vector3::UnitZ(), "link2",
+              link(a.m2, a.l2, a.I2));
   b.set_gravity(Vector3(0, -a.g0, 0));
   return b.build();
 }
@@ -99,8 +100,8 @@ TEST(Planar2R, AllAlgorithmsMatchClosedFormsAtRandomStates) {
     const Eigen::Vector2d g = g_closed(a, q);
     const Eigen::Vector2d tau = M * ddq + C * dq + g;
     worst = std::max({worst, rel_err(crba(m, d, q), M), rel_err(coriolis_matrix(m, d, q, dq), C),
-                      rel_err(generalized_gravity(m, d, q), g), rel_err(rnea(m, d, q, dq, ddq), tau),
-                      rel_err(aba(m, d, q, dq, tau), ddq),
+                      rel_err(generalized_gravity(m, d, q), g),
+                      rel_err(rnea(m, d, q, dq, ddq), tau), rel_err(aba(m, d, q, dq, tau), ddq),
                       rel_err(compute_minverse(m, d, q), Eigen::Matrix2d(M.inverse()))});
   }
   EXPECT_LT(worst, 1e-13);

@@ -32,7 +32,8 @@ TEST(Dual, DifferentiatesElementaryFunctionsExactly) {
   const D f = sin(x) * cos(x) / sqrt(x) + x * x - 3.0;
   // d/dx [sin x cos x / √x + x² − 3] = cos 2x / √x − sin x cos x / (2 x^{3/2}) + 2x
   const double a = 0.7;
-  const double df = std::cos(2 * a) / std::sqrt(a) - std::sin(a) * std::cos(a) / (2 * std::pow(a, 1.5)) + 2 * a;
+  const double df = std::cos(2 * a) / std::sqrt(a) -
+                    std::sin(a) * std::cos(a) / (2 * std::pow(a, 1.5)) + 2 * a;
   EXPECT_NEAR(f.b, df, 1e-15);
   // nested: ∂²/∂x∂y (x² y sin y) = 2x (sin y + y cos y)
   using DD = Dual<D>;
@@ -111,7 +112,8 @@ TEST(Lagrange, AgreesWithCrbaNonlinearEffectsAndGravity) {
       EXPECT_LT(rel_err(L.b, nle - g), 1e-10) << nm->name;
       EXPECT_LT(rel_err(L.g, g), 1e-10) << nm->name;
       EXPECT_NEAR(L.T, kinetic_energy(m, d, x.q, x.u), 1e-12 * std::max(1.0, L.T)) << nm->name;
-      EXPECT_NEAR(L.U, potential_energy(m, d, x.q), 1e-12 * std::max(1.0, std::abs(L.U))) << nm->name;
+      EXPECT_NEAR(L.U, potential_energy(m, d, x.q), 1e-12 * std::max(1.0, std::abs(L.U)))
+          << nm->name;
     }
   }
   RecordProperty("worst_rel_err", sci(worst));
@@ -185,7 +187,8 @@ TEST(Lagrange, RejectsFloatingBase) {
   const Model& m = test::shared_model("solo12");
   EXPECT_THROW(lagrange(m, neutral(m), Eigen::VectorXd::Zero(m.nv)), ModelError);
   const Model& p = test::shared_model("panda");
-  EXPECT_THROW(lagrange(p, Eigen::VectorXd::Zero(p.nq + 1), Eigen::VectorXd::Zero(p.nv)), SizeError);
+  EXPECT_THROW(lagrange(p, Eigen::VectorXd::Zero(p.nq + 1), Eigen::VectorXd::Zero(p.nv)),
+               SizeError);
 }
 
 }  // namespace

@@ -139,7 +139,8 @@ TEST_P(Identification, RecoversBaseParametersFromNoiseFreeData) {
   }
   EXPECT_LT(rel_err(r.theta_base, r.base_map * theta), 1e-8);
   double worst = 0.0;
-  for (int k = 0; k < 20; ++k) worst = std::max(worst, rel_err(r.predict(test_set.Y[k]), test_set.tau[k]));
+  for (int k = 0; k < 20; ++k)
+    worst = std::max(worst, rel_err(r.predict(test_set.Y[k]), test_set.tau[k]));
   EXPECT_LT(worst, 1e-9);
   EXPECT_LT(r.residual_rms, 1e-9);
   EXPECT_GT(r.condition_number, 1.0);
@@ -177,10 +178,10 @@ INSTANTIATE_TEST_SUITE_P(Arms, Identification, ::testing::Values("panda", "ur5_r
 TEST(IdentifyBaseParameters, BaseMapMergesDuplicatedColumns) {
   // columns 0 and 2 equal, column 3 = 2·column 1: rank 2, θ_B combinations as expected
   Eigen::MatrixXd W(5, 4);
-  W << 1, 2, 1, 4,  //
-      0, 1, 0, 2,   //
-      3, -1, 3, -2, //
-      2, 0.5, 2, 1, //
+  W << 1, 2, 1, 4,   //
+      0, 1, 0, 2,    //
+      3, -1, 3, -2,  //
+      2, 0.5, 2, 1,  //
       -1, 4, -1, 8;
   const Eigen::Vector4d theta(0.5, 1.5, 2.0, -0.25);
   const IdentificationResult r = identify_base_parameters(W, W * theta);
@@ -191,9 +192,13 @@ TEST(IdentifyBaseParameters, BaseMapMergesDuplicatedColumns) {
 }
 
 TEST(IdentifyBaseParameters, RejectsBadInput) {
-  EXPECT_THROW(identify_base_parameters(Eigen::MatrixXd::Zero(3, 2), Eigen::VectorXd::Zero(3)), DomainError);
-  EXPECT_THROW(identify_base_parameters(Eigen::MatrixXd::Ones(3, 2), Eigen::VectorXd::Zero(2)), SizeError);
-  EXPECT_THROW(identify_base_parameters(std::vector<Eigen::MatrixXd>{}, std::vector<Eigen::VectorXd>{}), SizeError);
+  EXPECT_THROW(identify_base_parameters(Eigen::MatrixXd::Zero(3, 2), Eigen::VectorXd::Zero(3)),
+               DomainError);
+  EXPECT_THROW(identify_base_parameters(Eigen::MatrixXd::Ones(3, 2), Eigen::VectorXd::Zero(2)),
+               SizeError);
+  EXPECT_THROW(identify_base_parameters(std::vector<Eigen::MatrixXd>{},
+                                        std::vector<Eigen::VectorXd>{}),
+               SizeError);
   Eigen::MatrixXd W = Eigen::MatrixXd::Ones(3, 2);
   W(1, 1) = std::nan("");
   EXPECT_THROW(identify_base_parameters(W, Eigen::VectorXd::Zero(3)), DomainError);

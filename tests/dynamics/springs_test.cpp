@@ -26,8 +26,10 @@ Vector3 random_vector(std::mt19937_64& rng, double scale) {
 std::vector<Spring> random_springs(const Model& m, std::mt19937_64& rng) {
   std::uniform_int_distribution<int> body(0, m.nbodies - 1);
   std::vector<Spring> s;
-  s.push_back(Spring::linear(body(rng), random_vector(rng, 0.3), body(rng), random_vector(rng, 0.3), 150.0, 0.2));
-  s.push_back(Spring::linear(0, Vector3(0.1, 0.2, 0.3), m.nbodies - 1, random_vector(rng, 0.3), 80.0, 0.0));
+  s.push_back(Spring::linear(body(rng), random_vector(rng, 0.3), body(rng), random_vector(rng, 0.3),
+                             150.0, 0.2));
+  s.push_back(Spring::linear(0, Vector3(0.1, 0.2, 0.3), m.nbodies - 1, random_vector(rng, 0.3),
+                             80.0, 0.0));
   for (int b = 1; b < m.nbodies; ++b)
     if (m.nv_joint[b] == 1) {
       s.push_back(Spring::on_joint(b, 12.0, 0.3));
@@ -52,7 +54,8 @@ TEST(SpringGeneralizedForce, IsMinusGradientOfSpringEnergy) {
       for (int k = 0; k < m.nv; ++k) {
         const Eigen::VectorXd e = h * Eigen::VectorXd::Unit(m.nv, k);
         grad[k] = (spring_potential_energy(m, d, integrate(m, x.q, e), springs) -
-                   spring_potential_energy(m, d, integrate(m, x.q, -e), springs)) / (2 * h);
+                   spring_potential_energy(m, d, integrate(m, x.q, -e), springs)) /
+                  (2 * h);
       }
       const double err = rel_err(tau, -grad);
       worst = std::max(worst, err);
@@ -83,10 +86,12 @@ TEST(SpringGeneralizedForce, CoincidentPointsWithPositiveRestLengthThrow) {
   // both ends at the same world point
   const Vector3 p = d.T_IB[2].act(Vector3(0.1, 0, 0));
   const Vector3 B_r = d.T_IB[4].act_inv(p);
-  EXPECT_THROW(spring_generalized_force(m, d, q, {Spring::linear(2, Vector3(0.1, 0, 0), 4, B_r, 10.0, 0.1)}),
+  EXPECT_THROW(spring_generalized_force(m, d, q,
+                                        {Spring::linear(2, Vector3(0.1, 0, 0), 4, B_r, 10.0, 0.1)}),
                DomainError);
   // d0 = 0: smooth, zero force
-  const Eigen::VectorXd tau = spring_generalized_force(m, d, q, {Spring::linear(2, Vector3(0.1, 0, 0), 4, B_r, 10.0, 0.0)});
+  const Eigen::VectorXd tau =
+      spring_generalized_force(m, d, q, {Spring::linear(2, Vector3(0.1, 0, 0), 4, B_r, 10.0, 0.0)});
   EXPECT_LT(tau.norm(), 1e-12);
 }
 
@@ -94,10 +99,13 @@ TEST(Springs, RejectBadDescriptions) {
   const Model& m = test::shared_model("solo12");
   Data d(m);
   const Eigen::VectorXd q = neutral(m);
-  EXPECT_THROW(spring_potential_energy(m, d, q, {Spring::on_joint(1, 1.0, 0.0)}), ModelError);  // free-flyer
-  EXPECT_THROW(spring_potential_energy(m, d, q, {Spring::linear(0, Vector3::Zero(), m.nbodies, Vector3::Zero(), 1, 0)}),
+  EXPECT_THROW(spring_potential_energy(m, d, q, {Spring::on_joint(1, 1.0, 0.0)}),
+               ModelError);  // free-flyer
+  EXPECT_THROW(spring_potential_energy(
+                   m, d, q, {Spring::linear(0, Vector3::Zero(), m.nbodies, Vector3::Zero(), 1, 0)}),
                NameError);
-  EXPECT_THROW(spring_potential_energy(m, d, q, {Spring::linear(0, Vector3::Zero(), 1, Vector3::Zero(), -1, 0)}),
+  EXPECT_THROW(spring_potential_energy(
+                   m, d, q, {Spring::linear(0, Vector3::Zero(), 1, Vector3::Zero(), -1, 0)}),
                ModelError);
   EXPECT_THROW(Spring::between_frames(m, -1, Vector3::Zero(), 0, Vector3::Zero(), 1, 0), NameError);
 }

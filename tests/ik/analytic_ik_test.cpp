@@ -23,7 +23,8 @@ namespace {
 // Planar chain of revolute z-joints with the given link lengths; frame "ee" at the tip.
 Model planar_chain(const std::vector<double>& l) {
   ModelBuilder b("planar");
-  const SpatialInertia I = SpatialInertia::from_com(1.0, Vector3::Zero(), Matrix3::Identity() * 0.01);
+  const SpatialInertia I =
+      SpatialInertia::from_com(1.0, Vector3::Zero(), Matrix3::Identity() * 0.01);
   int body = 0;
   double offset = 0.0;
   for (std::size_t i = 0; i < l.size(); ++i) {
@@ -75,7 +76,8 @@ TEST(Planar2rIk, WorkspaceBoundaryIsSingularAndOutsideIsUnreachable) {
   EXPECT_EQ(edge.status, AnalyticIkStatus::Singular);
   ASSERT_EQ(edge.solutions.size(), 1u);
   EXPECT_NEAR(edge.solutions[0][1], 0.0, 1e-7);
-  for (const auto& p : {Eigen::Vector2d(1.8, 0.0), Eigen::Vector2d(0.1, 0.1), Eigen::Vector2d(-5, 3)}) {
+  for (const auto& p :
+       {Eigen::Vector2d(1.8, 0.0), Eigen::Vector2d(0.1, 0.1), Eigen::Vector2d(-5, 3)}) {
     const AnalyticIkResult r = planar_2r_ik(1.0, 0.7, p.x(), p.y());
     EXPECT_EQ(r.status, AnalyticIkStatus::Unreachable);
     EXPECT_TRUE(r.solutions.empty());
@@ -167,7 +169,8 @@ TEST(SphericalWrist6rIk, WristSingularityAndOutOfReachAreReported) {
   // representative, the three others keep their two wrist flips
   EXPECT_EQ(r.solutions.size(), 7u);
   for (const auto& s : r.solutions) EXPECT_LT(pose_error(fk(m, s, "tool"), T), 1e-10);
-  const AnalyticIkResult far = spherical_wrist_6r_ik(rows, Transform(Matrix3::Identity(), Vector3(2, 0, 0)));
+  const AnalyticIkResult far =
+      spherical_wrist_6r_ik(rows, Transform(Matrix3::Identity(), Vector3(2, 0, 0)));
   EXPECT_EQ(far.status, AnalyticIkStatus::Unreachable);
   EXPECT_TRUE(far.solutions.empty());
   std::vector<DHRow> bad = rows;

@@ -122,8 +122,7 @@ TEST(StackedIk, WeightedStackMinimizesTheWeightedResidual) {
   // normal equations JᵀWJ u = JᵀW w
   EXPECT_LT(rel_err(u, (J.transpose() * W * J).inverse() * J.transpose() * W * w), 1e-10);
   // a heavier weight pulls the solution towards that task
-  const Eigen::VectorXd u_heavy =
-      stacked_differential_ik({{J1, w1, 1e6 * wt1}, {J2, w2, wt2}}, 4);
+  const Eigen::VectorXd u_heavy = stacked_differential_ik({{J1, w1, 1e6 * wt1}, {J2, w2, wt2}}, 4);
   EXPECT_LT((J1 * u_heavy - w1).norm(), (J1 * u - w1).norm());
 }
 
@@ -139,10 +138,12 @@ TEST(StackedIk, RejectsMismatchedSizesAndNonPositiveWeights) {
 // Planar 2R, l1 = 1, l2 = 0.8, joints about z; frame "ee" at the tip.
 Model planar_2r() {
   ModelBuilder b("planar_2r");
-  const SpatialInertia I = SpatialInertia::from_com(1.0, Vector3::Zero(), Matrix3::Identity() * 0.01);
+  const SpatialInertia I =
+      SpatialInertia::from_com(1.0, Vector3::Zero(), Matrix3::Identity() * 0.01);
   const int b1 = b.add_joint(0, JointType::Revolute, "j1", Transform(), Vector3::UnitZ(), "l1", I);
   const int b2 = b.add_joint(b1, JointType::Revolute, "j2",
-                             Transform(Matrix3::Identity(), Vector3(1.0, 0, 0)), Vector3::UnitZ(), "l2", I);
+                             Transform(Matrix3::Identity(), Vector3(1.0, 0, 0)), Vector3::UnitZ(),
+                             "l2", I);
   b.add_frame("ee", b2, Transform(Matrix3::Identity(), Vector3(0.8, 0, 0)));
   return b.build();
 }
@@ -154,7 +155,8 @@ TEST(DampedLeastSquares, VelocitiesStayBoundedThroughTheSingularityWhilePseudoIn
   const double lambda = 0.05;
   double pinv_max = 0.0, dls_max = 0.0;
   for (double q2 : {0.5, 0.1, 1e-2, 1e-3, 1e-4, 1e-5}) {
-    const Eigen::MatrixXd J = compute_frame_jacobian(m, d, Eigen::Vector2d(0.0, q2), m.frame_id("ee")).topRows<2>();
+    const Eigen::MatrixXd J =
+        compute_frame_jacobian(m, d, Eigen::Vector2d(0.0, q2), m.frame_id("ee")).topRows<2>();
     // analytic 2R Jacobian at q1 = 0 (independent check of the model Jacobian)
     Eigen::Matrix2d J_ref;
     J_ref << -0.8 * std::sin(q2), -0.8 * std::sin(q2), 1.0 + 0.8 * std::cos(q2), 0.8 * std::cos(q2);

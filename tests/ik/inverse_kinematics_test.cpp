@@ -75,8 +75,8 @@ TEST(SolveIk, PandaHandReachesAtLeast99PercentOfRandomPosesWithinLimits) {
 TEST(SolveIk, Ur5Tool0ReachesAtLeast99PercentOfRandomPosesWithinLimits) {
   const Model m = load_urdf(test::shared_model_path("ur5_robot"));
   for (bool random_seed : {false, true}) {
-    const Stats s = run_targets(m, "tool0", with_restarts(IkMethod::DampedLeastSquares), 100,
-                                random_seed, 32);
+    const Stats s =
+        run_targets(m, "tool0", with_restarts(IkMethod::DampedLeastSquares), 100, random_seed, 32);
     EXPECT_GE(s.ok, 99) << "random seed " << random_seed;
   }
 }
@@ -173,7 +173,8 @@ TEST(SolveIk, TargetOutsideTheWorkspaceIsUnreachableNotAnException) {
   IkOptions o;
   o.max_iterations = 500;
   o.max_restarts = 3;
-  const IkResult r = solve_ik(m, d, frame, IkTarget::position(Vector3(3.0, 0.0, 0.5)), neutral(m), o);
+  const IkResult r =
+      solve_ik(m, d, frame, IkTarget::position(Vector3(3.0, 0.0, 0.5)), neutral(m), o);
   EXPECT_EQ(r.status, IkStatus::Unreachable) << to_string(r.status);
   EXPECT_TRUE(r.q.allFinite());
   EXPECT_GT(r.position_error, 1.5);  // UR5 reach is below 1 m

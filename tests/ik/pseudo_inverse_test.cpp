@@ -42,8 +42,9 @@ TEST(PseudoInverse, SatisfiesThePenroseConditionsAndReportsRank) {
         PinvInfo info;
         const Eigen::MatrixXd X = pseudo_inverse(J, kPinvRankTolerance, &info);
         EXPECT_EQ(info.rank, r) << m << "x" << n;
-        worst = std::max({worst, rel_err(J * X * J, J), rel_err(X * J * X, X),
-                          rel_err((J * X).transpose(), J * X), rel_err((X * J).transpose(), X * J)});
+        worst =
+            std::max({worst, rel_err(J * X * J, J), rel_err(X * J * X, X),
+                      rel_err((J * X).transpose(), J * X), rel_err((X * J).transpose(), X * J)});
       }
   EXPECT_LT(worst, 1e-9);
 }
@@ -76,9 +77,11 @@ TEST(DampedPseudoInverse, EqualsJtTimesInverseOfJJtPlusLambdaSquared) {
     const Eigen::MatrixXd J = random_rank(3, 6, r, rng);
     const double lambda = 0.3;
     const Eigen::MatrixXd ref =
-        J.transpose() * (J * J.transpose() + lambda * lambda * Eigen::MatrixXd::Identity(3, 3)).inverse();
+        J.transpose() *
+        (J * J.transpose() + lambda * lambda * Eigen::MatrixXd::Identity(3, 3)).inverse();
     PinvInfo info;
-    EXPECT_LT(rel_err(damped_pseudo_inverse(J, Damping::fixed(lambda), kPinvRankTolerance, &info), ref),
+    EXPECT_LT(rel_err(damped_pseudo_inverse(J, Damping::fixed(lambda), kPinvRankTolerance, &info),
+                      ref),
               1e-12);
     EXPECT_DOUBLE_EQ(info.lambda, lambda);
   }
@@ -92,7 +95,9 @@ TEST(DampedPseudoInverse, MinimizesResidualPlusDampedNorm) {
   const double lambda = 0.2;
   const Eigen::VectorXd u = damped_pseudo_inverse(J, Damping::fixed(lambda)) * w;
   const Eigen::VectorXd ref =
-      (J.transpose() * J + lambda * lambda * Eigen::MatrixXd::Identity(4, 4)).ldlt().solve(J.transpose() * w);
+      (J.transpose() * J + lambda * lambda * Eigen::MatrixXd::Identity(4, 4))
+          .ldlt()
+          .solve(J.transpose() * w);
   EXPECT_LT(rel_err(u, ref), 1e-12);
 }
 

@@ -61,7 +61,8 @@ TEST(CenterOfMassTask, PrioritizedBelowFixedFeetMovesTheCoMOfAQuadruped) {
   }
   forward_kinematics(m, d, q);
   EXPECT_LT((center_of_mass(m, dc, q) - target).norm(), 1e-6);
-  for (const Task& f : feet) EXPECT_LT((frame_placement(m, d, f.frame).r - f.I_r_star).norm(), 1e-6);
+  for (const Task& f : feet)
+    EXPECT_LT((frame_placement(m, d, f.frame).r - f.I_r_star).norm(), 1e-6);
 }
 
 }  // namespace

@@ -48,8 +48,7 @@ TEST(TaskEquation, OrientationErrorIsWorldRotationVector) {
   const int f = m.frame_id("panda_link8");
   const Eigen::VectorXd q = random_configuration(m, rng);
   compute_joint_jacobians(m, d, q);
-  const Matrix3 C_star = frame_placement(m, d, f).C *
-                         exp_so3(Vector3(0.2, 0.4, -0.3));
+  const Matrix3 C_star = frame_placement(m, d, f).C * exp_so3(Vector3(0.2, 0.4, -0.3));
   const Eigen::VectorXd e = task_error(m, d, Task::frame_orientation(f, C_star), q);
   EXPECT_LT(rel_err(exp_so3(e) * frame_placement(m, d, f).C, C_star), 1e-12);
 }
@@ -135,8 +134,8 @@ TEST(PrioritizedTasks, PostureTaskBelowThePoseMovesOnlyTheSelfMotion) {
   std::vector<TaskEquation> eqs{task_equation(m, d, Task::frame_pose(f, T.r, T.C), q),
                                 task_equation(m, d, Task::joint_posture(q_rest), q)};
   const Eigen::VectorXd u = prioritized_differential_ik(eqs, m.nv);
-  EXPECT_LT((eqs[0].J * u).norm(), 1e-10);           // hand stays put
-  EXPECT_GT(u.dot(difference(m, q, q_rest)), 0.0);   // but the posture error decreases
+  EXPECT_LT((eqs[0].J * u).norm(), 1e-10);          // hand stays put
+  EXPECT_GT(u.dot(difference(m, q, q_rest)), 0.0);  // but the posture error decreases
 }
 
 }  // namespace

@@ -105,8 +105,7 @@ TEST(Tracking, WithoutFeedbackTheErrorDriftsAndAnInitialErrorStays) {
   EXPECT_GT(ff.position_error.back(), 10.0 * fb_late);
   EXPECT_GT(ff.max_position_error(4.0), ff.position_error[mid / 2]);
   // A perturbed start is never corrected without feedback.
-  const TrackingLog ff_pert =
-      track_trajectory(p.model, d, p.frame, path, p.perturbed(12, 0.05), o);
+  const TrackingLog ff_pert = track_trajectory(p.model, d, p.frame, path, p.perturbed(12, 0.05), o);
   EXPECT_GT(ff_pert.position_error.back(), 0.5 * ff_pert.position_error.front());
   test::record("feedback_max_position_error_m", fb_first);
   test::record("feedback_max_position_error_second_turn_m", fb_late);

@@ -93,8 +93,8 @@ TEST(JointTrajectory, QuinticMeetsBoundaryPositionsVelocitiesAccelerationsExactl
 TEST(JointTrajectory, SampleClampsTimeAndAllocatesNothing) {
   std::mt19937_64 rng(3);
   const Eigen::VectorXd q0 = uniform(rng, 4, -1, 1), q1 = uniform(rng, 4, -1, 1);
-  const JointTrajectory traj = JointTrajectory::via_points(
-      {q0, q1, q0, q1}, {0.0, 0.5, 1.0, 2.0}, ViaContinuity::QuinticAcceleration);
+  const JointTrajectory traj = JointTrajectory::via_points({q0, q1, q0, q1}, {0.0, 0.5, 1.0, 2.0},
+                                                           ViaContinuity::QuinticAcceleration);
   JointSample s(4);
   {
     test::NoAllocGuard guard;
@@ -114,8 +114,8 @@ TEST(JointTrajectory, SampleClampsTimeAndAllocatesNothing) {
 TEST(JointTrajectory, JerkIsTheDerivativeOfTheAccelerationAndOptional) {
   std::mt19937_64 rng(5);
   const Eigen::VectorXd q0 = uniform(rng, 3, -1, 1), q1 = uniform(rng, 3, -1, 1);
-  const JointTrajectory traj = JointTrajectory::via_points(
-      {q0, q1, q0}, {0.0, 0.8, 2.0}, ViaContinuity::QuinticAcceleration);
+  const JointTrajectory traj = JointTrajectory::via_points({q0, q1, q0}, {0.0, 0.8, 2.0},
+                                                           ViaContinuity::QuinticAcceleration);
   const double h = 1e-5;
   JointSample s(3), sp(3), sm(3);
   for (double t : {0.1, 0.5, 1.1, 1.9}) {
@@ -139,8 +139,8 @@ TEST(JointTrajectory, ViaPointsPassThroughPointsAndAreContinuous) {
   std::vector<Eigen::VectorXd> q;
   for (int k = 0; k < 6; ++k) q.push_back(uniform(rng, n, -2, 2));
   const std::vector<double> times = {0.0, 0.4, 1.1, 1.5, 2.6, 3.0};
-  for (ViaContinuity c : {ViaContinuity::Velocity, ViaContinuity::Acceleration,
-                          ViaContinuity::QuinticAcceleration}) {
+  for (ViaContinuity c :
+       {ViaContinuity::Velocity, ViaContinuity::Acceleration, ViaContinuity::QuinticAcceleration}) {
     const JointTrajectory traj = JointTrajectory::via_points(q, times, c);
     EXPECT_EQ(traj.segments(), 5);
     EXPECT_LT(traj(0.0).u.norm(), 1e-12);
@@ -296,7 +296,7 @@ TEST(CirclePath, FollowsTheCircleWithConsistentTwistAndAcceleration) {
     const PoseSample s = path.sample(0.1 * k);
     EXPECT_NEAR((s.T.r - c).norm(), 0.1, 1e-15);
     EXPECT_NEAR((s.T.r - c).dot(nn), 0.0, 1e-15);
-    EXPECT_NEAR(s.twist.head<3>().norm(), 0.1 * kPi, 1e-14);  // ρ Ω
+    EXPECT_NEAR(s.twist.head<3>().norm(), 0.1 * kPi, 1e-14);      // ρ Ω
     EXPECT_NEAR(s.acc.head<3>().norm(), 0.1 * kPi * kPi, 1e-13);  // ρ Ω²
     EXPECT_LT(test::rel_err(s.T.C, C), 1e-12);
     EXPECT_LT(s.twist.tail<3>().norm(), 1e-15);
@@ -309,8 +309,8 @@ TEST(CirclePath, FollowsTheCircleWithConsistentTwistAndAcceleration) {
 TEST(CirclePath, SmoothRampStartsAndStopsAtRestWithSlerpOrientation) {
   std::mt19937_64 rng(8);
   const Matrix3 C0 = random_rotation(rng), C1 = random_rotation(rng);
-  const CirclePath path(Vector3(0.3, 0.0, 0.6), Vector3::UnitX(), Vector3::UnitY(), 0.1, 1.5,
-                        C0, C1, 2.0, 0.8);
+  const CirclePath path(Vector3(0.3, 0.0, 0.6), Vector3::UnitX(), Vector3::UnitY(), 0.1, 1.5, C0,
+                        C1, 2.0, 0.8);
   EXPECT_DOUBLE_EQ(path.duration(), 2.0 * 1.5 + 0.8);
   for (double t : {0.0, path.duration()}) {
     const PoseSample s = path.sample(t);
@@ -342,12 +342,12 @@ TEST(CirclePath, SmoothRampStartsAndStopsAtRestWithSlerpOrientation) {
 TEST(CirclePath, RejectsDegenerateGeometry) {
   const Matrix3 I = Matrix3::Identity();
   const Vector3 z = Vector3::UnitZ(), x = Vector3::UnitX(), o = Vector3::Zero();
-  EXPECT_THROW(CirclePath(o, z, z, 0.1, 1.0, I), DomainError);      // e0 ∥ n
-  EXPECT_THROW(CirclePath(o, o, x, 0.1, 1.0, I), DomainError);      // n = 0
-  EXPECT_THROW(CirclePath(o, z, x, 0.0, 1.0, I), DomainError);      // ρ = 0
-  EXPECT_THROW(CirclePath(o, z, x, 0.1, 0.0, I), DomainError);      // P = 0
+  EXPECT_THROW(CirclePath(o, z, z, 0.1, 1.0, I), DomainError);            // e0 ∥ n
+  EXPECT_THROW(CirclePath(o, o, x, 0.1, 1.0, I), DomainError);            // n = 0
+  EXPECT_THROW(CirclePath(o, z, x, 0.0, 1.0, I), DomainError);            // ρ = 0
+  EXPECT_THROW(CirclePath(o, z, x, 0.1, 0.0, I), DomainError);            // P = 0
   EXPECT_THROW(CirclePath(o, z, x, 0.1, 1.0, I, 1.0, 2.0), DomainError);  // ramp > turns P
-  EXPECT_THROW(CirclePath(o, z, x, 0.1, 1.0, 2 * I), DomainError);  // not a rotation
+  EXPECT_THROW(CirclePath(o, z, x, 0.1, 1.0, 2 * I), DomainError);        // not a rotation
   EXPECT_THROW(LinePath(Transform(), Transform(), 0.0), DomainError);
 }
 

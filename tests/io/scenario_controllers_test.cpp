@@ -65,11 +65,13 @@ Outcome run(const Scenario& sc) {
   return r;
 }
 
-Outcome run_text(const std::string& text) { return run(parse_scenario(text, "test.yaml", kModelsDir)); }
+Outcome run_text(const std::string& text) {
+  return run(parse_scenario(text, "test.yaml", kModelsDir));
+}
 
 std::string panda(const std::string& body, double duration = 0.5) {
-  return std::string("model: panda.urdf\ninitial: {q: &q0 ") + kPandaQ0 + "}\nduration: " +
-         std::to_string(duration) + "\ndt: 0.001\nintegrator: rk4\n" + body;
+  return std::string("model: panda.urdf\ninitial: {q: &q0 ") + kPandaQ0 +
+         "}\nduration: " + std::to_string(duration) + "\ndt: 0.001\nintegrator: rk4\n" + body;
 }
 
 std::string error_of(const std::string& text) {
@@ -83,31 +85,34 @@ std::string error_of(const std::string& text) {
 }
 
 TEST(ScenarioControllers, AllControlModuleTypesAreRegistered) {
-  for (const char* n : {"none", "gravity_compensation", "pd", "pid", "pd_gravity", "computed_torque",
-                        "osc", "hybrid_force", "qp_inverse_dynamics", "hierarchical_inverse_dynamics"})
+  for (const char* n :
+       {"none", "gravity_compensation", "pd", "pid", "pd_gravity", "computed_torque", "osc",
+        "hybrid_force", "qp_inverse_dynamics", "hierarchical_inverse_dynamics"})
     EXPECT_TRUE(has_controller_type(n)) << n;
 }
 
 TEST(ScenarioControllers, PdSettlesWithGravityOffsetAndPidRemovesIt) {
   const std::string ref = "reference: {q: [0.1, -0.7, 0.1, -2.2, 0.1, 1.6, 0.7, 0.03, 0.03]}\n";
-  const std::string gains = "kp: [400, 400, 400, 400, 40, 40, 40, 20, 20], kd: [40, 40, 40, 40, 4, 4, 4, 1, 1]";
+  const std::string gains =
+      "kp: [400, 400, 400, 400, 40, 40, 40, 20, 20], kd: [40, 40, 40, 40, 4, 4, 4, 1, 1]";
   const Outcome pd = run_text(panda("controller: {type: pd, " + gains + "}\n" + ref, 4.0));
-  const Outcome pid = run_text(panda("controller: {type: pid, ki: 400, " + gains + "}\n" + ref, 4.0));
+  const Outcome pid =
+      run_text(panda("controller: {type: pid, ki: 400, " + gains + "}\n" + ref, 4.0));
   const double e0 = pd.at("ctrl:joint_error_norm", 0);
   const double e_pd = pd.value("joint_error_norm"), e_pid = pid.value("joint_error_norm");
   RecordProperty("pd_final_error", std::to_string(e_pd));
   RecordProperty("pid_final_error", std::to_string(e_pid));
-  EXPECT_LT(e_pd, e0);         // decreased, but PD settles where K_p e = g(q)
+  EXPECT_LT(e_pd, e0);  // decreased, but PD settles where K_p e = g(q)
   EXPECT_GT(e_pd, 1e-3);
   EXPECT_LT(e_pid, 0.1 * e_pd);  // the integral removes the gravity offset
 }
 
 TEST(ScenarioControllers, PdGravityErrorDecreasesToTheSetPoint) {
-  const Outcome r = run_text(panda(
-      "controller: {type: pd_gravity, kp: [400, 400, 400, 400, 40, 40, 40, 20, 20],\n"
-      "             kd: [40, 40, 40, 40, 4, 4, 4, 1, 1]}\n"
-      "reference: {q: [0.1, -0.7, 0.1, -2.2, 0.1, 1.6, 0.7, 0.03, 0.03]}\n",
-      3.0));
+  const Outcome r = run_text(
+      panda("controller: {type: pd_gravity, kp: [400, 400, 400, 400, 40, 40, 40, 20, 20],\n"
+            "             kd: [40, 40, 40, 40, 4, 4, 4, 1, 1]}\n"
+            "reference: {q: [0.1, -0.7, 0.1, -2.2, 0.1, 1.6, 0.7, 0.03, 0.03]}\n",
+            3.0));
   const double e0 = r.at("ctrl:joint_error_norm", 0), e1 = r.at("ctrl:joint_error_norm", -1);
   RecordProperty("error_ratio", std::to_string(e1 / e0));
   EXPECT_LT(e1, 1e-3 * e0);
@@ -121,12 +126,12 @@ TEST(ScenarioControllers, PdGravityErrorDecreasesToTheSetPoint) {
 }
 
 TEST(ScenarioControllers, ComputedTorqueTracksAQuinticExactlyWithoutUnmodelledDamping) {
-  const Outcome r = run_text(panda(
-      "controller: {type: computed_torque, omega: 20}\n"
-      "reference: {trajectory: {type: quintic, start: *q0, duration: 1.0,\n"
-      "            goal: [0.5, -0.5, 0.3, -2.0, 0.3, 1.8, 0.5, 0.03, 0.03]}}\n"
-      "options: {joint_damping: false}\n",
-      1.2));
+  const Outcome r =
+      run_text(panda("controller: {type: computed_torque, omega: 20}\n"
+                     "reference: {trajectory: {type: quintic, start: *q0, duration: 1.0,\n"
+                     "            goal: [0.5, -0.5, 0.3, -2.0, 0.3, 1.8, 0.5, 0.03, 0.03]}}\n"
+                     "options: {joint_damping: false}\n",
+                     1.2));
   const double e = r.result.tracking.empty() ? 1.0 : r.result.tracking[0].max_abs;
   RecordProperty("max_joint_error", std::to_string(e));
   // the simulator holds tau over each step (zero-order hold): O(h) tracking error
@@ -149,7 +154,8 @@ TEST(ScenarioControllers, JointViaPointsReferenceIsFollowed) {
 
 TEST(ScenarioControllers, OscCircleExampleTracksBelowOneMillimetreAfterTheTransient) {
   const Outcome r = run(load_scenario(kExamplesDir + "/panda_osc_circle.yaml"));
-  const double rms = r.tracking("position_error_norm").settled_rms, mx = r.tracking("position_error_norm").settled_max_abs;
+  const double rms = r.tracking("position_error_norm").settled_rms,
+               mx = r.tracking("position_error_norm").settled_max_abs;
   RecordProperty("settled_rms_m", std::to_string(rms));
   RecordProperty("settled_max_m", std::to_string(mx));
   EXPECT_LT(rms, 1e-3);
@@ -194,10 +200,10 @@ TEST(ScenarioControllers, HierarchicalInverseDynamicsReachesTheLineTarget) {
 }
 
 TEST(ScenarioControllers, TaskSetPointPoseHolds) {
-  const Outcome r = run_text(panda(
-      "controller: {type: osc, frame: panda_hand_tcp, settle_time: 1.0}\n"
-      "reference: {start_q: *q0, pose: {offset: [0.02, 0, -0.02]}}\n",
-      1.5));
+  const Outcome r =
+      run_text(panda("controller: {type: osc, frame: panda_hand_tcp, settle_time: 1.0}\n"
+                     "reference: {start_q: *q0, pose: {offset: [0.02, 0, -0.02]}}\n",
+                     1.5));
   EXPECT_LT(r.tracking("position_error_norm").settled_max_abs, 1e-3);
 }
 
@@ -207,19 +213,21 @@ TEST(ScenarioControllers, ErrorsNameTheFieldAndListKnownTypes) {
   EXPECT_NE(e1.find("got 3"), std::string::npos) << e1;
   const std::string e2 = error_of(panda("controller: {type: osc_typo}\n"));
   EXPECT_NE(e2.find("unknown controller type 'osc_typo'"), std::string::npos) << e2;
-  for (const char* n : {"pd_gravity", "computed_torque", "osc", "hybrid_force", "qp_inverse_dynamics"})
+  for (const char* n :
+       {"pd_gravity", "computed_torque", "osc", "hybrid_force", "qp_inverse_dynamics"})
     EXPECT_NE(e2.find(n), std::string::npos) << e2;
   const std::string e3 = error_of(panda("controller: {type: osc, frame: no_such_link}\n"));
   EXPECT_NE(e3.find("controller.frame: unknown frame 'no_such_link'"), std::string::npos) << e3;
   const std::string e4 = error_of(panda("controller: {type: osc}\n"));
   EXPECT_NE(e4.find("controller.frame"), std::string::npos) << e4;
-  const std::string e5 = error_of(panda("controller: {type: osc, frame: panda_hand_tcp, kp: [1, 2]}\n"));
+  const std::string e5 =
+      error_of(panda("controller: {type: osc, frame: panda_hand_tcp, kp: [1, 2]}\n"));
   EXPECT_NE(e5.find("controller.kp: expected 6 values"), std::string::npos) << e5;
   const std::string e6 = error_of(panda(
       "controller: {type: computed_torque}\nreference: {trajectory: {type: quintic, goal: [1, 2]}}\n"));
   EXPECT_NE(e6.find("reference.trajectory.goal: expected 9 values"), std::string::npos) << e6;
-  const std::string e7 = error_of(panda(
-      "controller: {type: osc, frame: panda_hand_tcp}\nreference: {path: {type: spiral}}\n"));
+  const std::string e7 = error_of(
+      panda("controller: {type: osc, frame: panda_hand_tcp}\nreference: {path: {type: spiral}}\n"));
   EXPECT_NE(e7.find("reference.path.type: unknown path 'spiral'"), std::string::npos) << e7;
   const std::string e8 = error_of(panda("controller: {type: pd, kp: 1, kpp: 2}\n"));
   EXPECT_NE(e8.find("kpp"), std::string::npos) << e8;

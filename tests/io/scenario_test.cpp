@@ -30,7 +30,9 @@ std::string error_of(const std::string& text) {
   return "";
 }
 
-bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+bool contains(const std::string& s, const std::string& part) {
+  return s.find(part) != std::string::npos;
+}
 
 // A test controller type whose gains must have nv entries.
 class TestPd : public Controller {
@@ -56,7 +58,8 @@ void register_test_pd() {
 }
 
 TEST(Scenario, ExampleDoublePendulumSwingLoadsAndRuns) {
-  Scenario sc = load_scenario(std::string(RODYN_SOURCE_DIR) + "/examples/sim/double_pendulum_swing.yaml");
+  Scenario sc =
+      load_scenario(std::string(RODYN_SOURCE_DIR) + "/examples/sim/double_pendulum_swing.yaml");
   EXPECT_EQ(sc.name, "double_pendulum_swing");
   EXPECT_EQ(sc.model->nv, 2);
   EXPECT_EQ(sc.options.integrator, IntegratorType::RK4);
@@ -86,13 +89,14 @@ environment:
   contacts:
     - {frame: link2, offset: [0, 0, 0.1], name: tip}
   sensor_frame: link2
-)"), "env.yaml", kModelsDir);
+)"),
+                                     "env.yaml", kModelsDir);
   ASSERT_EQ(sc.environment.planes.size(), 1u);
   const ContactPlane& p = sc.environment.planes[0];
   EXPECT_EQ(p.name, "wall");
   EXPECT_DOUBLE_EQ(p.I_n.x(), -1.0);  // normalized
   EXPECT_DOUBLE_EQ(p.stiffness, 1e5);
-  EXPECT_DOUBLE_EQ(p.mu, 0.3);        // environment-wide default
+  EXPECT_DOUBLE_EQ(p.mu, 0.3);  // environment-wide default
   EXPECT_EQ(p.friction, FrictionModel::StickSlip);
   ASSERT_EQ(sc.environment.points.size(), 1u);
   EXPECT_EQ(sc.environment.points[0].name, "tip");
@@ -124,7 +128,8 @@ TEST(Scenario, ErrorsNameTheField) {
       {"model: nowhere.urdf\nduration: 1\n", "test.yaml:1: model", "nowhere.urdf"},
       {"duration: 1\n", "'model' is missing", ""},
       {"model: double_pendulum.urdf\n", "'duration' is missing", ""},
-      {base_scenario("controller: {type: pid9}\n"), "controller.type", "known: computed_torque, gravity_compensation"},
+      {base_scenario("controller: {type: pid9}\n"), "controller.type",
+       "known: computed_torque, gravity_compensation"},
       {base_scenario("controller: {type: test_pd, kp: [1, 2, 3]}\n"), "controller.kp",
        "expected 2 values (nv), got 3"},
       {base_scenario("controller: {type: test_pd, kd: 1, kp: 1}\n"), "unknown field 'kd'", "kp"},
@@ -136,11 +141,11 @@ TEST(Scenario, ErrorsNameTheField) {
       {base_scenario("optoins: {}\n"), "unknown field 'optoins'", "options"},
       {base_scenario("environment: {contacts: [{frame: hand}]}\n"), "environment.contacts[0].frame",
        "hand"},
-      {base_scenario("environment: {planes: [{normal: [0, 0, 0]}]}\n"), "environment.planes[0].normal",
-       "non-zero"},
-      {base_scenario("environment: {planes: [{friction: sticky}]}\n"), "friction",
-       "stick_slip"},
-      {base_scenario("options: {joint_damping: maybe}\n"), "options.joint_damping", "true or false"},
+      {base_scenario("environment: {planes: [{normal: [0, 0, 0]}]}\n"),
+       "environment.planes[0].normal", "non-zero"},
+      {base_scenario("environment: {planes: [{friction: sticky}]}\n"), "friction", "stick_slip"},
+      {base_scenario("options: {joint_damping: maybe}\n"), "options.joint_damping",
+       "true or false"},
       {base_scenario("base: wobbly\n"), "base", "'fixed' or 'floating'"},
       {"model: [oops\n", "test.yaml", "malformed YAML"},
   };
@@ -188,8 +193,8 @@ TEST(Scenario, VariationalIntegratorIsNamedAndRefusedForAFloatingBase) {
   EXPECT_EQ(parse_scenario(base_scenario("integrator: symplectic\n"), "test.yaml", kModelsDir)
                 .options.integrator,
             IntegratorType::Variational);
-  const std::string e = error_of(
-      "model: solo12.urdf\nbase: floating\nduration: 0.01\nintegrator: variational\n");
+  const std::string e =
+      error_of("model: solo12.urdf\nbase: floating\nduration: 0.01\nintegrator: variational\n");
   EXPECT_TRUE(contains(e, "integrator")) << e;
   EXPECT_TRUE(contains(e, "fixed-base models only")) << e;
 }
@@ -204,8 +209,9 @@ namespace {
 // never with NaN; `options.armature` (a number or a per-joint map) makes it simulable.
 TEST(Scenario, SingularMassMatrixStopsTheRunAndArmatureFixesIt) {
   const std::string dir = std::string(RODYN_TEST_DATA_DIR) + "/models";
-  const std::string head = "model: massless_gripper.urdf\nduration: 0.2\ndt: 0.001\nintegrator: rk4\n"
-                           "initial: {q: [0.3, 0.2, 0.01]}\n";
+  const std::string head =
+      "model: massless_gripper.urdf\nduration: 0.2\ndt: 0.001\nintegrator: rk4\n"
+      "initial: {q: [0.3, 0.2, 0.01]}\n";
   {
     Scenario sc = parse_scenario(head, "singular.yaml", dir);
     EXPECT_EQ(sc.model->warnings.size(), 2u);
@@ -218,8 +224,8 @@ TEST(Scenario, SingularMassMatrixStopsTheRunAndArmatureFixesIt) {
         << r.message;
     EXPECT_NE(r.message.find("t = 0"), std::string::npos) << r.message;
   }
-  for (const char* armature : {"options: {armature: 0.001}\n",
-                               "options: {armature: {wrist: 0.001, grip: 0.001}}\n"}) {
+  for (const char* armature :
+       {"options: {armature: 0.001}\n", "options: {armature: {wrist: 0.001, grip: 0.001}}\n"}) {
     Scenario sc = parse_scenario(head + armature, "armature.yaml", dir);
     EXPECT_DOUBLE_EQ(sc.model->armature[sc.model->idx_v[sc.model->joint_id("grip")]], 0.001);
     auto ctrl = make_scenario_controller(sc);
@@ -231,11 +237,15 @@ TEST(Scenario, SingularMassMatrixStopsTheRunAndArmatureFixesIt) {
     // passive: energy (with the armature's ½ a u²) is conserved by RK4 to high accuracy
     EXPECT_LT(r.energy_max_drift, 1e-6 * std::max(1.0, std::abs(r.energy_initial))) << armature;
   }
-  EXPECT_NE(error_of("model: " + dir + "/massless_gripper.urdf\nduration: 1\n"
-                     "options: {armature: {nope: 0.1}}\n").find("unknown joint 'nope'"),
+  EXPECT_NE(error_of("model: " + dir +
+                     "/massless_gripper.urdf\nduration: 1\n"
+                     "options: {armature: {nope: 0.1}}\n")
+                .find("unknown joint 'nope'"),
             std::string::npos);
-  EXPECT_NE(error_of("model: " + dir + "/massless_gripper.urdf\nduration: 1\n"
-                     "options: {armature: -1}\n").find("armature"),
+  EXPECT_NE(error_of("model: " + dir +
+                     "/massless_gripper.urdf\nduration: 1\n"
+                     "options: {armature: -1}\n")
+                .find("armature"),
             std::string::npos);
 }
 
@@ -248,7 +258,8 @@ namespace {
 // One Model per run: the simulator and the scenario's controller read the scenario's model
 // (same object, one gravity), and a null model is a typed error.
 TEST(Scenario, SimulatorAndControllerShareOneModel) {
-  Scenario sc = load_scenario(std::string(RODYN_SOURCE_DIR) + "/examples/sim/panda_pd_gravity.yaml");
+  Scenario sc =
+      load_scenario(std::string(RODYN_SOURCE_DIR) + "/examples/sim/panda_pd_gravity.yaml");
   const long before = sc.model.use_count();
   std::unique_ptr<Controller> ctrl = make_scenario_controller(sc);
   Simulator sim(sc.model, *ctrl, sc.environment, sc.options);

@@ -22,8 +22,8 @@ using test::sci;
 using test::rel_err;
 
 // x(t) = [I_r_IF; χ(C_IF)] at q(t) = integrate(q, u, t).
-Eigen::VectorXd pose_at(const Model& m, Data& d, const Eigen::VectorXd& q,
-                        const Eigen::VectorXd& u, double t, int f, RotationParametrization p) {
+Eigen::VectorXd pose_at(const Model& m, Data& d, const Eigen::VectorXd& q, const Eigen::VectorXd& u,
+                        double t, int f, RotationParametrization p) {
   forward_kinematics(m, d, integrate(m, q, u, t));
   return frame_pose_parameters(m, d, f, p);
 }
@@ -38,7 +38,8 @@ bool well_inside(RotationParametrization p, const Eigen::VectorXd& chi) {
 }
 
 // x(+h) − x(−h) with Euler angles wrapped to (−π, π] and the quaternion sign aligned.
-Eigen::VectorXd difference(RotationParametrization p, Eigen::VectorXd xp, const Eigen::VectorXd& xm) {
+Eigen::VectorXd difference(RotationParametrization p, Eigen::VectorXd xp,
+                           const Eigen::VectorXd& xm) {
   if (p == RotationParametrization::Quaternion && xp.tail<4>().dot(xm.tail<4>()) < 0)
     xp.tail<4>() = -xp.tail<4>();
   Eigen::VectorXd dx = xp - xm;
@@ -110,7 +111,8 @@ TEST(AnalyticalJacobian, EveryParametrizationMatchesFiniteDifferencesOnPanda) {
       if (!well_inside(p, x0.tail(x0.size() - 3))) continue;
       const double h = 1e-6;
       const Eigen::VectorXd fd =
-          difference(p, pose_at(m, dt, x.q, x.u, h, f, p), pose_at(m, dt, x.q, x.u, -h, f, p)) / (2 * h);
+          difference(p, pose_at(m, dt, x.q, x.u, h, f, p), pose_at(m, dt, x.q, x.u, -h, f, p)) /
+          (2 * h);
       const double e = rel_err(analytical_velocity(m, d, f, p, x.u), fd);
       worst = std::max(worst, e);
       EXPECT_LT(e, 1e-6) << to_string(p);

@@ -17,7 +17,7 @@ using test::rel_err;
 // Rotation-vector of C1 C0ᵀ (small), for finite differences of orientation.
 Vector3 small_rotation(const Matrix3& C0, const Matrix3& C1) {
   const Matrix3 D = C1 * C0.transpose();
-  return unskew(D - D.transpose()) ;  // = 2 sin θ n ≈ 2 θ n for small θ
+  return unskew(D - D.transpose());  // = 2 sin θ n ≈ 2 θ n for small θ
 }
 
 // Frames to check per model: every 3rd frame plus the last one (all bodies in practice).
@@ -118,7 +118,8 @@ TEST(FrameAcceleration, EqualsJduPlusJdotU) {
     for (int f : some_frames(m)) {
       frame_jacobian(m, dk, f, ReferenceFrame::World, J);
       frame_jacobian_rate(m, dk, f, ReferenceFrame::World, dJ);
-      EXPECT_LT(rel_err(frame_acceleration(m, d, f, ReferenceFrame::World), J * x.du + dJ * x.u), 1e-12)
+      EXPECT_LT(rel_err(frame_acceleration(m, d, f, ReferenceFrame::World), J * x.du + dJ * x.u),
+                1e-12)
           << nm.name << " " << m.frames[f].name;
     }
   }
@@ -139,9 +140,11 @@ TEST(PointKinematics, PointVelocityAndAccelerationMatchFiniteDifferences) {
     const Eigen::VectorXd qm = integrate(m, x.q, -h * x.u + 0.5 * h * h * x.du);
     forward_kinematics(m, dp, qp, x.u + h * x.du);
     forward_kinematics(m, dm, qm, x.u - h * x.du);
-    const Vector3 v_fd = (point_position(m, dp, body, r) - point_position(m, dm, body, r)) / (2 * h);
+    const Vector3 v_fd = (point_position(m, dp, body, r) - point_position(m, dm, body, r)) /
+                         (2 * h);
     EXPECT_LT(rel_err(point_velocity(m, d, body, r), v_fd), 1e-8) << nm.name;
-    const Vector3 a_fd = (point_velocity(m, dp, body, r) - point_velocity(m, dm, body, r)) / (2 * h);
+    const Vector3 a_fd = (point_velocity(m, dp, body, r) - point_velocity(m, dm, body, r)) /
+                         (2 * h);
     EXPECT_LT(rel_err(point_acceleration(m, d, body, r), a_fd), 1e-6) << nm.name;
   }
 }

@@ -26,10 +26,12 @@ using test::rel_err;
 // end-effector frame "ee" at (l2, 0, 0) on link 2.
 Model planar_2r(double l1, double l2) {
   ModelBuilder b("planar_2r");
-  const SpatialInertia I = SpatialInertia::from_com(1.0, Vector3::Zero(), Matrix3::Identity() * 0.01);
+  const SpatialInertia I =
+      SpatialInertia::from_com(1.0, Vector3::Zero(), Matrix3::Identity() * 0.01);
   const int b1 = b.add_joint(0, JointType::Revolute, "j1", Transform(), Vector3::UnitZ(), "l1", I);
-  const int b2 = b.add_joint(b1, JointType::Revolute, "j2", Transform(Matrix3::Identity(), Vector3(l1, 0, 0)),
-                             Vector3::UnitZ(), "l2", I);
+  const int b2 = b.add_joint(b1, JointType::Revolute, "j2",
+                             Transform(Matrix3::Identity(), Vector3(l1, 0, 0)), Vector3::UnitZ(),
+                             "l2", I);
   b.add_frame("ee", b2, Transform(Matrix3::Identity(), Vector3(l2, 0, 0)));
   return b.build();
 }
@@ -83,7 +85,8 @@ TEST(Manipulability, Planar2RIsSingularAtStretchedElbowWithRankOne) {
     EXPECT_NEAR(std::abs(r.U.col(1).dot(radial.head<2>())), 1.0, 1e-12);
   }
   // a user tolerance turns a near-singularity into a reported singularity
-  const ManipulabilityReport near = manipulability(jacobian_xy(m, Eigen::Vector2d(0.0, 1e-4)), 1e-3);
+  const ManipulabilityReport near =
+      manipulability(jacobian_xy(m, Eigen::Vector2d(0.0, 1e-4)), 1e-3);
   EXPECT_TRUE(near.singular);
   EXPECT_EQ(near.rank, 1);
 }
@@ -132,7 +135,7 @@ TEST(Manipulability, MoreTaskRowsThanJointsIsSingularWithZeroManipulability) {
   const ManipulabilityReport r = frame_manipulability(m, d, m.frame_id("ee"));
   EXPECT_EQ(r.m, 6);
   EXPECT_EQ(r.n, 2);
-  EXPECT_EQ(r.rank, 2);  // J has rank 2 ...
+  EXPECT_EQ(r.rank, 2);     // J has rank 2 ...
   EXPECT_TRUE(r.singular);  // ... but cannot span the 6-D twist space
   EXPECT_EQ(r.sigma.size(), 6);
   EXPECT_EQ(r.manipulability, 0.0);
@@ -155,10 +158,14 @@ TEST(Manipulability, PandaValuesAreInvariantUnderBaseRotation) {
     Data d0(panda), d1(turned);
     compute_joint_jacobians(panda, d0, q);
     compute_joint_jacobians(turned, d1, q);
-    for (JacobianRows rows : {JacobianRows::All, JacobianRows::Translational, JacobianRows::Rotational}) {
-      const ManipulabilityReport a = frame_manipulability(panda, d0, hand, ReferenceFrame::World, rows);
-      const ManipulabilityReport b = frame_manipulability(turned, d1, hand, ReferenceFrame::World, rows);
-      worst = std::max({worst, rel_err(b.sigma, a.sigma), std::abs(b.manipulability - a.manipulability)});
+    for (JacobianRows rows :
+         {JacobianRows::All, JacobianRows::Translational, JacobianRows::Rotational}) {
+      const ManipulabilityReport a =
+          frame_manipulability(panda, d0, hand, ReferenceFrame::World, rows);
+      const ManipulabilityReport b =
+          frame_manipulability(turned, d1, hand, ReferenceFrame::World, rows);
+      worst = std::max({worst, rel_err(b.sigma, a.sigma),
+                        std::abs(b.manipulability - a.manipulability)});
       EXPECT_LT(rel_err(b.sigma, a.sigma), 1e-12);
       EXPECT_NEAR(b.manipulability, a.manipulability, 1e-12);
       EXPECT_NEAR(b.condition_number, a.condition_number, 1e-10 * a.condition_number);
@@ -169,7 +176,8 @@ TEST(Manipulability, PandaValuesAreInvariantUnderBaseRotation) {
                              (a.m == 6 ? b.U.col(i).tail<3>().dot(R * a.U.col(i).tail<3>()) : 0.0)),
                     1.0, 1e-8);
       // and the body-axes analysis has the same singular values
-      const ManipulabilityReport c = frame_manipulability(panda, d0, hand, ReferenceFrame::Body, rows);
+      const ManipulabilityReport c =
+          frame_manipulability(panda, d0, hand, ReferenceFrame::Body, rows);
       EXPECT_LT(rel_err(c.sigma, a.sigma), 1e-12);
     }
   }
@@ -183,9 +191,11 @@ TEST(Manipulability, RowSelectionPicksTheTranslationalOrRotationalBlock) {
   for (int i = 0; i < 6; ++i)
     for (int j = 0; j < 5; ++j) J(i, j) = U(rng);
   EXPECT_LT(rel_err(manipulability(J, JacobianRows::Translational).sigma,
-                    manipulability(Eigen::MatrixXd(J.topRows(3))).sigma), 1e-15);
+                    manipulability(Eigen::MatrixXd(J.topRows(3))).sigma),
+            1e-15);
   EXPECT_LT(rel_err(manipulability(J, JacobianRows::Rotational).sigma,
-                    manipulability(Eigen::MatrixXd(J.bottomRows(3))).sigma), 1e-15);
+                    manipulability(Eigen::MatrixXd(J.bottomRows(3))).sigma),
+            1e-15);
   EXPECT_THROW(manipulability(Eigen::MatrixXd(J.topRows(3)), JacobianRows::All), SizeError);
 }
 

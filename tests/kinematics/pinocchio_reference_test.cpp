@@ -11,8 +11,10 @@ namespace {
 
 TEST(PinocchioReference, BodyPlacementsAndJacobiansAgreeTo1e12) {
   for (const std::string& stem : test::reference_stems()) {
-    const bool ff = stem == "solo12" || stem == "anymal" || stem == "talos_reduced" || stem == "iris_simple";
-    const Model m = load_urdf(test::shared_model_path(stem), ff ? RootJoint::FreeFlyer : RootJoint::Fixed);
+    const bool ff = stem == "solo12" || stem == "anymal" || stem == "talos_reduced" ||
+                    stem == "iris_simple";
+    const Model m =
+        load_urdf(test::shared_model_path(stem), ff ? RootJoint::FreeFlyer : RootJoint::Fixed);
     const test::RefModel ref = test::load_reference(stem, m);
     Data d(m);
     Matrix6X J(6, m.nv);
@@ -22,7 +24,8 @@ TEST(PinocchioReference, BodyPlacementsAndJacobiansAgreeTo1e12) {
       update_frame_placements(m, d);
       for (const auto& kv : s.body_placements) {
         const Transform& T = d.T_IF[m.frame_id(kv.first)];
-        worst_p = std::max({worst_p, test::rel_err(T.r, kv.second.r), test::rel_err(T.C, kv.second.C)});
+        worst_p =
+            std::max({worst_p, test::rel_err(T.r, kv.second.r), test::rel_err(T.C, kv.second.C)});
       }
       ASSERT_FALSE(s.jacobian_link.empty());
       frame_jacobian(m, d, m.frame_id(s.jacobian_link), ReferenceFrame::World, J);

@@ -23,10 +23,12 @@ constexpr double l1 = 1.0, l2 = 0.6;
 // Planar 2R in the x-y plane (l1 = 1, l2 = 0.6), end-effector frame "ee"; optional limits on q2.
 Model planar_2r(const JointLimits& limits2 = {}) {
   ModelBuilder b("planar_2r");
-  const SpatialInertia I = SpatialInertia::from_com(1.0, Vector3::Zero(), Matrix3::Identity() * 0.01);
+  const SpatialInertia I =
+      SpatialInertia::from_com(1.0, Vector3::Zero(), Matrix3::Identity() * 0.01);
   const int b1 = b.add_joint(0, JointType::Revolute, "j1", Transform(), Vector3::UnitZ(), "l1", I);
-  const int b2 = b.add_joint(b1, JointType::Revolute, "j2", Transform(Matrix3::Identity(), Vector3(l1, 0, 0)),
-                             Vector3::UnitZ(), "l2", I, limits2);
+  const int b2 = b.add_joint(b1, JointType::Revolute, "j2",
+                             Transform(Matrix3::Identity(), Vector3(l1, 0, 0)), Vector3::UnitZ(),
+                             "l2", I, limits2);
   b.add_frame("ee", b2, Transform(Matrix3::Identity(), Vector3(l2, 0, 0)));
   return b.build();
 }
@@ -82,7 +84,7 @@ TEST(Workspace, Planar2RRecoversTheAnnulus) {
           EXPECT_FALSE(g.occupied(ix, iy, jz));
         }
     }
-  EXPECT_GT(hole, 150);     // π (0.4 − 0.035)² / 0.05² ≈ 167 voxels
+  EXPECT_GT(hole, 150);  // π (0.4 − 0.035)² / 0.05² ≈ 167 voxels
   EXPECT_GT(annulus, 2500);
 
   // the hole is an enclosed void of the plane, but not of 3-D space (open along z)
@@ -183,7 +185,7 @@ TEST(Workspace, EnclosedVoidOfAHollowShellIsFound) {
         if (!inner) g.counts[x + 7 * (y + 7 * z)] = 1;
       }
   EXPECT_EQ(enclosed_voids(g).size(), 27u);  // the 3×3×3 interior
-  g.counts[3 + 7 * (3 + 7 * 5)] = 0;  // punch a hole through the top face
+  g.counts[3 + 7 * (3 + 7 * 5)] = 0;         // punch a hole through the top face
   EXPECT_TRUE(enclosed_voids(g).empty());
   EXPECT_EQ(enclosed_voids_in_plane(g, 2, 3).size(), 9u);  // the slice z = 3 is still a ring
 }

@@ -173,10 +173,12 @@ TEST(EulerAngles, NotesFormulasForZyxZyzZxzAgree) {
                       std::atan2(-c(2, 0), std::hypot(c(2, 1), c(2, 2))),
                       std::atan2(c(2, 1), c(2, 2)));
     EXPECT_TRUE(is_close(euler_from_rotation(EulerSequence::ZYX, c), zyx, 0, 1e-12));
-    const Vector3 zyz(std::atan2(c(1, 2), c(0, 2)), std::atan2(std::hypot(c(0, 2), c(1, 2)), c(2, 2)),
+    const Vector3 zyz(std::atan2(c(1, 2), c(0, 2)),
+                      std::atan2(std::hypot(c(0, 2), c(1, 2)), c(2, 2)),
                       std::atan2(c(2, 1), -c(2, 0)));
     EXPECT_TRUE(is_close(euler_from_rotation(EulerSequence::ZYZ, c), zyz, 0, 1e-12));
-    const Vector3 zxz(std::atan2(c(0, 2), -c(1, 2)), std::atan2(std::hypot(c(0, 2), c(1, 2)), c(2, 2)),
+    const Vector3 zxz(std::atan2(c(0, 2), -c(1, 2)),
+                      std::atan2(std::hypot(c(0, 2), c(1, 2)), c(2, 2)),
                       std::atan2(c(2, 0), c(2, 1)));
     EXPECT_TRUE(is_close(euler_from_rotation(EulerSequence::ZXZ, c), zxz, 0, 1e-12));
   }

@@ -42,8 +42,8 @@ Quaternion random_quat() {
   const double e = std::min((a.wxyz() - b.wxyz()).cwiseAbs().maxCoeff(),
                             (a.wxyz() + b.wxyz()).cwiseAbs().maxCoeff());
   if (e <= tol) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << "error " << e << ": " << a.wxyz().transpose() << " vs "
-                                       << b.wxyz().transpose();
+  return ::testing::AssertionFailure()
+         << "error " << e << ": " << a.wxyz().transpose() << " vs " << b.wxyz().transpose();
 }
 
 }  // namespace
@@ -52,7 +52,8 @@ TEST(Quaternion, ProductComposesRotationsAndRotateMatchesTheMatrix) {
   for (int k = 0; k < 1000; ++k) {
     const Quaternion a = random_quat(), b = random_quat();
     const Vector3 v = random_vector();
-    EXPECT_TRUE(is_close((a * b).rotation_matrix(), a.rotation_matrix() * b.rotation_matrix(), 0, 3e-15));
+    EXPECT_TRUE(is_close((a * b).rotation_matrix(), a.rotation_matrix() * b.rotation_matrix(), 0,
+                         3e-15));
     EXPECT_TRUE(is_close(a.rotate(v), a.rotation_matrix() * v, 0, 1e-15));
     EXPECT_TRUE(is_close((a * Quaternion(0.0, v) * a.conjugate()).vec(), a.rotate(v), 0, 1e-15));
     EXPECT_TRUE(is_close((a * a.inverse()).wxyz(), Quaternion().wxyz(), 0, 1e-15));
@@ -84,8 +85,9 @@ TEST(Quaternion, MatrixRoundTripForThousandRandomRotations) {
     EXPECT_GE(q2.w(), 0.0);
     EXPECT_TRUE(same_rotation(q2, q, 1e-15));
     const Matrix3 C = random_rotation();
-    worst = std::max(worst, (Quaternion::from_rotation_matrix(C).rotation_matrix() - C)
-                                .cwiseAbs().maxCoeff());
+    worst =
+        std::max(worst,
+                 (Quaternion::from_rotation_matrix(C).rotation_matrix() - C).cwiseAbs().maxCoeff());
   }
   EXPECT_LT(worst, 2e-15);
 }
@@ -105,7 +107,8 @@ TEST(Quaternion, ShepperdIsAccurateForTracesNearMinusOne) {
     }
   }
   for (int ax = 0; ax < 3; ++ax) {  // exact half turns about the coordinate axes
-    const Quaternion q2 = Quaternion::from_rotation_matrix(elementary_rotation(static_cast<Axis>(ax), kPi));
+    const Quaternion q2 =
+        Quaternion::from_rotation_matrix(elementary_rotation(static_cast<Axis>(ax), kPi));
     EXPECT_TRUE(same_rotation(q2, Quaternion(0.0, Vector3::Unit(ax)), 1e-16));
   }
   EXPECT_LT(worst, 2e-15);
@@ -145,7 +148,8 @@ TEST(Slerp, EndpointsAreTheInputsAndMidpointIsHalfTheRelativeRotation) {
     const double Om = std::acos(std::min(1.0, a.wxyz().dot(bb.wxyz())));
     if (Om > 1e-3) {
       const double t = uniform(0, 1);
-      const Vector4 ref = (std::sin((1 - t) * Om) * a.wxyz() + std::sin(t * Om) * bb.wxyz()) / std::sin(Om);
+      const Vector4 ref = (std::sin((1 - t) * Om) * a.wxyz() + std::sin(t * Om) * bb.wxyz()) /
+                          std::sin(Om);
       EXPECT_TRUE(same_rotation(slerp(a, b, t), Quaternion(ref), 1e-12));
     }
   }
@@ -205,9 +209,11 @@ TEST(QuaternionRate, MatchesFiniteDifferenceOfTheClosedFormInBothFrames) {
     const Quaternion q = random_quat();
     const Vector3 w = random_vector(-3, 3);
     for (ReferenceFrame f : {ReferenceFrame::Body, ReferenceFrame::World}) {
-      const Vector4 fd = (quat_integrate(q, w, h, f).wxyz() - quat_integrate(q, w, -h, f).wxyz()) / (2 * h);
+      const Vector4 fd = (quat_integrate(q, w, h, f).wxyz() - quat_integrate(q, w, -h, f).wxyz()) /
+                         (2 * h);
       EXPECT_TRUE(is_close(quaternion_rate(q, w, f), fd, 1e-8, 1e-9));
-      EXPECT_TRUE(is_close(angular_velocity_from_quaternion_rate(q, quaternion_rate(q, w, f), f), w, 0, 1e-14));
+      EXPECT_TRUE(is_close(angular_velocity_from_quaternion_rate(q, quaternion_rate(q, w, f), f), w,
+                           0, 1e-14));
     }
     // body and inertial are related by I_ω = C B_ω
     EXPECT_TRUE(is_close(quaternion_rate(q, w, ReferenceFrame::Body),
@@ -254,7 +260,8 @@ TEST(NormalizeChecked, NormalizesWithinToleranceAndThrowsBeyondNamingTheArgument
   EXPECT_NO_THROW(normalize_checked(Quaternion(Vector4(1.01 * q.wxyz())), 0.02));
   EXPECT_THROW(normalize_checked(Quaternion(0, 0, 0, 0)), DomainError);
   EXPECT_THROW(normalize_checked(Quaternion(std::nan(""), 0, 0, 0)), DomainError);
-  EXPECT_THROW(normalize_checked(Quaternion(1, std::numeric_limits<double>::infinity(), 0, 0)), DomainError);
+  EXPECT_THROW(normalize_checked(Quaternion(1, std::numeric_limits<double>::infinity(), 0, 0)),
+               DomainError);
   try {
     normalize_checked(Quaternion(2, 0, 0, 0), 1e-6, "xi_IB");
     FAIL();
@@ -269,7 +276,8 @@ TEST(NormalizeChecked, NormalizesWithinToleranceAndThrowsBeyondNamingTheArgument
   EXPECT_THROW(slerp(bad, q, 0.5), DomainError);
   EXPECT_THROW(slerp(q, bad, 0.5), DomainError);
   EXPECT_THROW(quaternion_rate(bad, Vector3::Zero(), ReferenceFrame::Body), DomainError);
-  EXPECT_THROW(angular_velocity_from_quaternion_rate(bad, Vector4::Zero(), ReferenceFrame::Body), DomainError);
+  EXPECT_THROW(angular_velocity_from_quaternion_rate(bad, Vector4::Zero(), ReferenceFrame::Body),
+               DomainError);
   EXPECT_THROW(euler_from_quat(EulerSequence::ZYX, bad), DomainError);
   EXPECT_THROW(quat_integrate(bad, Vector3::Zero(), 0.1, ReferenceFrame::Body), DomainError);
   EXPECT_THROW(quat_exp(Vector3(std::nan(""), 0, 0)), DomainError);

@@ -33,20 +33,16 @@ using namespace rodyn;
 
 namespace {
 
-constexpr ReferenceFrame kFrames[2] = {ReferenceFrame::World,
-                                             ReferenceFrame::Body};
+constexpr ReferenceFrame kFrames[2] = {ReferenceFrame::World, ReferenceFrame::Body};
 
-const char* name(ReferenceFrame f) {
-  return f == ReferenceFrame::World ? "inertial" : "body";
-}
+const char* name(ReferenceFrame f) { return f == ReferenceFrame::World ? "inertial" : "body"; }
 
 // Angular velocity of the rotation path s ↦ C(s) at s = 0 by central differences:
 //   S(I_ω) = Ċ Cᵀ,  S(B_ω) = Cᵀ Ċ.
 Vector3 fd_omega(const std::function<Matrix3(double)>& C, ReferenceFrame f, double h = 1e-5) {
   const Matrix3 dC = (C(h) - C(-h)) / (2 * h);
   const Matrix3 C0 = C(0.0);
-  return f == ReferenceFrame::World ? unskew(dC * C0.transpose())
-                                             : unskew(C0.transpose() * dC);
+  return f == ReferenceFrame::World ? unskew(dC * C0.transpose()) : unskew(C0.transpose() * dC);
 }
 
 Vector3 random_euler_angles(EulerSequence seq, double margin = 0.05) {
@@ -110,8 +106,8 @@ TEST(EulerRates, TaitBryanBodyJrHasCosPhiCosThetaNotTheNotesSinPhiCosTheta) {
   Matrix3 J;
   J << E.col(2), E.col(1), E.col(0);
   Matrix3 correct;
-  correct << 1, 0, -std::sin(theta),                            //
-      0, std::cos(phi), std::sin(phi) * std::cos(theta),         //
+  correct << 1, 0, -std::sin(theta),                      //
+      0, std::cos(phi), std::sin(phi) * std::cos(theta),  //
       0, -std::sin(phi), std::cos(phi) * std::cos(theta);
   EXPECT_TRUE(is_close(J, correct, 0, 1e-15));
   EXPECT_GT(std::abs(J(2, 2) - std::sin(phi) * std::cos(theta)), 0.5);  // the notes' value
@@ -167,16 +163,21 @@ TEST(QuaternionRates, ThreeByFourMapMatchesFiniteDifferencesAndInverseIsRightInv
   for (ReferenceFrame f : kFrames)
     for (int k = 0; k < 500; ++k) {
       const Eigen::Vector4d q = random_unit_quat();
-      Eigen::Vector4d dq = Eigen::Vector4d(uniform(-1, 1), uniform(-1, 1), uniform(-1, 1), uniform(-1, 1));
+      Eigen::Vector4d dq =
+          Eigen::Vector4d(uniform(-1, 1), uniform(-1, 1), uniform(-1, 1), uniform(-1, 1));
       const Eigen::Vector4d dq_t = dq - q.dot(dq) * q;
       const Vector3 w_fd = fd_omega(
-          [&](double s) { return Quaternion(Vector4((q + s * dq_t).normalized())).rotation_matrix(); }, f);
+          [&](double s) {
+            return Quaternion(Vector4((q + s * dq_t).normalized())).rotation_matrix();
+          },
+          f);
       const Vector3 w = E_R_quaternion(Quaternion(q), f) * dq_t;
       ASSERT_TRUE(is_close(w, w_fd, 1e-8, 1e-9)) << name(f);
       worst = std::max(worst, (w - w_fd).cwiseAbs().maxCoeff() / std::max(1.0, w.norm()));
       // a radial ξ̇ does not rotate; E_R E_R⁻¹ = I; E_R⁻¹ ω = quaternion_rate
       EXPECT_TRUE(is_close(E_R_quaternion(Quaternion(q), f) * q, Vector3::Zero(), 0, 1e-15));
-      EXPECT_TRUE(is_close(E_R_quaternion(Quaternion(q), f) * E_R_quaternion_inverse(Quaternion(q), f),
+      EXPECT_TRUE(is_close(E_R_quaternion(Quaternion(q), f) *
+                               E_R_quaternion_inverse(Quaternion(q), f),
                            Matrix3::Identity(), 0, 1e-15));
       EXPECT_TRUE(is_close(E_R_quaternion_inverse(Quaternion(q), f) * w,
                            quaternion_rate(Quaternion(q), w, f), 0, 1e-15));
@@ -194,7 +195,10 @@ TEST(AngleAxisRates, FourParameterMapMatchesFiniteDifferencesAndInverseRecoversR
       dn -= n.dot(dn) * n;  // tangent to the unit sphere
       const double dt = uniform(-2, 2);
       const Vector3 w_fd = fd_omega(
-          [&](double s) { return rotation_from_angle_axis({t + s * dt, (n + s * dn).normalized()}); }, f);
+          [&](double s) {
+            return rotation_from_angle_axis({t + s * dt, (n + s * dn).normalized()});
+          },
+          f);
       Eigen::Vector4d dchi;
       dchi << dt, dn;
       const Vector3 w = E_R_angle_axis({t, n}, f) * dchi;
@@ -202,7 +206,8 @@ TEST(AngleAxisRates, FourParameterMapMatchesFiniteDifferencesAndInverseRecoversR
       EXPECT_TRUE(is_close(E_R_angle_axis_inverse({t, n}, f) * w, dchi, 1e-9, 1e-10));
     }
   EXPECT_THROW(E_R_angle_axis_inverse({0.0, Vector3::UnitZ()}, ReferenceFrame::Body), DomainError);
-  EXPECT_THROW(E_R_angle_axis_inverse({2 * kPi, Vector3::UnitZ()}, ReferenceFrame::World), DomainError);
+  EXPECT_THROW(E_R_angle_axis_inverse({2 * kPi, Vector3::UnitZ()}, ReferenceFrame::World),
+               DomainError);
 }
 
 TEST(UniformInterface, EveryParametrizationAndFrameMatchesFiniteDifferences) {
@@ -244,7 +249,10 @@ TEST(UniformInterface, ParametrizeRoundTripsForThousandRandomRotations) {
       ASSERT_TRUE(is_close(rotation_from_parameters(p, chi), C, 0, 2e-15));
     }
     // edge cases: identity, half turns about coordinate and random axes
-    std::vector<Matrix3> edge = {Matrix3::Identity(), C_x(kPi), C_y(kPi), C_z(kPi),
+    std::vector<Matrix3> edge = {Matrix3::Identity(),
+                                 C_x(kPi),
+                                 C_y(kPi),
+                                 C_z(kPi),
                                  exp_so3(kPi * random_unit_vector()),
                                  exp_so3((kPi - 1e-9) * random_unit_vector())};
     for (const Matrix3& C : edge)
@@ -272,8 +280,10 @@ TEST(UniformInterface, NamesRoundTripAndBadInputThrowsTypedErrors) {
     EXPECT_EQ(rotation_parametrization_from_string(to_string(p)), p);
   EXPECT_EQ(rotation_parametrization_from_string("ZYX"), RotationParametrization::EulerZYX);
   EXPECT_EQ(rotation_parametrization_from_string("EulerZYZ"), RotationParametrization::EulerZYZ);
-  EXPECT_EQ(rotation_parametrization_from_string("rotation_vector"), RotationParametrization::RotationVector);
-  EXPECT_EQ(rotation_parametrization_from_string("quaternion"), RotationParametrization::Quaternion);
+  EXPECT_EQ(rotation_parametrization_from_string("rotation_vector"),
+            RotationParametrization::RotationVector);
+  EXPECT_EQ(rotation_parametrization_from_string("quaternion"),
+            RotationParametrization::Quaternion);
   EXPECT_THROW(rotation_parametrization_from_string("rpy"), NameError);
   EXPECT_EQ(parametrization_size(RotationParametrization::Quaternion), 4);
   EXPECT_EQ(parametrization_size(RotationParametrization::EulerXYX), 3);
@@ -289,5 +299,6 @@ TEST(UniformInterface, NamesRoundTripAndBadInputThrowsTypedErrors) {
   Eigen::VectorXd nan3 = three;
   nan3[1] = std::nan("");
   EXPECT_THROW(E_R(RotationParametrization::EulerZYX, nan3, ReferenceFrame::Body), DomainError);
-  EXPECT_THROW(parametrize(RotationParametrization::Quaternion, 2 * Matrix3::Identity()), DomainError);
+  EXPECT_THROW(parametrize(RotationParametrization::Quaternion, 2 * Matrix3::Identity()),
+               DomainError);
 }

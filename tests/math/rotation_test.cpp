@@ -105,8 +105,10 @@ TEST(ProjectToRotation, IsTheNearestRotationInFrobeniusNorm) {
     ASSERT_TRUE(is_rotation_matrix(P, 1e-13));
     const double d = (M - P).norm();
     for (int j = 0; j < 20; ++j)  // no nearby or random rotation is closer
-      EXPECT_LE(d, (M - P * rodyn::Quaternion(1, 1e-3 * random_vector()).normalized()
-                             .rotation_matrix()).norm() + 1e-12);
+      EXPECT_LE(d, (M -
+                    P * rodyn::Quaternion(1, 1e-3 * random_vector()).normalized().rotation_matrix())
+                           .norm() +
+                       1e-12);
   }
 }
 
@@ -136,7 +138,8 @@ TEST(Skew, CrossProductAndUnskewRoundTrip) {
 
 TEST(Transform, InverseAndCompositionAgreeWithHomogeneousMatrices) {
   for (int k = 0; k < 100; ++k) {
-    const Transform T_AB(random_rotation(), random_vector()), T_BC(random_rotation(), random_vector());
+    const Transform T_AB(random_rotation(), random_vector()),
+        T_BC(random_rotation(), random_vector());
     const Vector3 B_r = random_vector();
     EXPECT_TRUE(is_close((T_AB * T_BC).matrix(), T_AB.matrix() * T_BC.matrix(), 0, 1e-14));
     EXPECT_TRUE(is_close(T_AB.inverse().matrix(), T_AB.matrix().inverse(), 0, 1e-13));

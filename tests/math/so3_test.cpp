@@ -64,13 +64,15 @@ TEST(BoxPlusMinus, QuaternionVersionsAgreeWithMatrixVersionsForEitherSign) {
     const Quaternion qs = Quaternion::from_rotation_matrix(random_rotation());
     const Quaternion nq(Vector4(-q.wxyz()));
     const Vector3 phi = random_vector(-2, 2);
-    EXPECT_TRUE(is_close(boxplus(q, phi).rotation_matrix(), boxplus(q.rotation_matrix(), phi), 0, 2e-15));
+    EXPECT_TRUE(is_close(boxplus(q, phi).rotation_matrix(), boxplus(q.rotation_matrix(), phi), 0,
+                         2e-15));
     EXPECT_TRUE(is_close(boxplus_body(q, phi).rotation_matrix(),
                          boxplus_body(q.rotation_matrix(), phi), 0, 2e-15));
     const Vector3 e = boxminus(qs.rotation_matrix(), q.rotation_matrix());
     EXPECT_TRUE(is_close(boxminus(qs, q), e, 0, 1e-13));
     EXPECT_TRUE(is_close(boxminus(qs, nq), e, 0, 1e-13));
-    EXPECT_TRUE(is_close(boxminus_body(qs, q), boxminus_body(qs.rotation_matrix(), q.rotation_matrix()), 0, 1e-13));
+    EXPECT_TRUE(is_close(boxminus_body(qs, q),
+                         boxminus_body(qs.rotation_matrix(), q.rotation_matrix()), 0, 1e-13));
   }
 }
 

@@ -16,10 +16,12 @@ namespace {
 
 Model planar_2r(double l1, double l2) {
   ModelBuilder b("2r");
-  const SpatialInertia I = SpatialInertia::from_com(1.0, Vector3(0.5, 0, 0), Matrix3::Identity() * 0.01);
+  const SpatialInertia I =
+      SpatialInertia::from_com(1.0, Vector3(0.5, 0, 0), Matrix3::Identity() * 0.01);
   const int b1 = b.add_joint(0, JointType::Revolute, "j1", Transform(), Vector3::UnitZ(), "l1", I);
-  const int b2 = b.add_joint(b1, JointType::Revolute, "j2", Transform(Matrix3::Identity(), Vector3(l1, 0, 0)),
-                             Vector3::UnitZ(), "l2", I);
+  const int b2 = b.add_joint(b1, JointType::Revolute, "j2",
+                             Transform(Matrix3::Identity(), Vector3(l1, 0, 0)), Vector3::UnitZ(),
+                             "l2", I);
   b.add_frame("tip", b2, Transform(Matrix3::Identity(), Vector3(l2, 0, 0)));
   return b.build();
 }
@@ -43,7 +45,8 @@ TEST(ModelBuilder, Planar2RTipMatchesClosedForm) {
 TEST(ModelBuilder, PrismaticAlongAnyAxisAndFixedLinksMerge) {
   ModelBuilder b("p");
   const Vector3 axis = Vector3(1, 2, 2) / 3.0;
-  const SpatialInertia I = SpatialInertia::from_com(2.0, Vector3::Zero(), Matrix3::Identity() * 0.1);
+  const SpatialInertia I =
+      SpatialInertia::from_com(2.0, Vector3::Zero(), Matrix3::Identity() * 0.1);
   const int s = b.add_joint(0, JointType::Prismatic, "slide", Transform(), axis, "carriage", I);
   b.add_fixed_link(s, "weld", "payload", Transform(Matrix3::Identity(), Vector3(0, 0, 1)), I);
   const Model m = b.build();
@@ -53,27 +56,34 @@ TEST(ModelBuilder, PrismaticAlongAnyAxisAndFixedLinksMerge) {
   Eigen::VectorXd q(1);
   q << 0.3;
   forward_kinematics(m, d, q);
-  EXPECT_LT((frame_placement(m, d, m.frame_id("payload")).r - (0.3 * axis + Vector3(0, 0, 1))).norm(), 1e-15);
+  EXPECT_LT(
+      (frame_placement(m, d, m.frame_id("payload")).r - (0.3 * axis + Vector3(0, 0, 1))).norm(),
+      1e-15);
 }
 
 TEST(ModelBuilder, RejectsBadDefinitions) {
   ModelBuilder b("bad");
   const SpatialInertia I = SpatialInertia::from_com(1.0, Vector3::Zero(), Matrix3::Identity());
-  EXPECT_THROW(b.add_joint(5, JointType::Revolute, "j", Transform(), Vector3::UnitZ(), "l", I), ModelError);
-  EXPECT_THROW(b.add_joint(0, JointType::Revolute, "j", Transform(), Vector3::Zero(), "l", I), ModelError);
+  EXPECT_THROW(b.add_joint(5, JointType::Revolute, "j", Transform(), Vector3::UnitZ(), "l", I),
+               ModelError);
+  EXPECT_THROW(b.add_joint(0, JointType::Revolute, "j", Transform(), Vector3::Zero(), "l", I),
+               ModelError);
   // a negative mass is a warning (docs/model.md), an error only for a strict builder
   ModelBuilder strict("strict");
   strict.set_strict(true);
   EXPECT_THROW(strict.add_joint(0, JointType::Revolute, "j", Transform(), Vector3::UnitZ(), "l",
-                                SpatialInertia::from_com(-1.0, Vector3::Zero(), Matrix3::Identity())),
+                                SpatialInertia::from_com(-1.0, Vector3::Zero(),
+                                                         Matrix3::Identity())),
                ModelError);
   EXPECT_THROW(b.add_joint(0, JointType::Revolute, "j", Transform(), Vector3::UnitZ(), "l",
-                           SpatialInertia::from_com(std::nan(""), Vector3::Zero(), Matrix3::Identity())),
+                           SpatialInertia::from_com(std::nan(""), Vector3::Zero(),
+                                                    Matrix3::Identity())),
                ModelError);
   JointLimits lim;
   lim.lower = 1.0;
   lim.upper = -1.0;
-  EXPECT_THROW(b.add_joint(0, JointType::Revolute, "j", Transform(), Vector3::UnitZ(), "l", I, lim), ModelError);
+  EXPECT_THROW(b.add_joint(0, JointType::Revolute, "j", Transform(), Vector3::UnitZ(), "l", I, lim),
+               ModelError);
   b.add_joint(0, JointType::Revolute, "j", Transform(), Vector3::UnitZ(), "l", I);
   b.add_joint(1, JointType::Revolute, "j", Transform(), Vector3::UnitZ(), "l2", I);
   EXPECT_THROW(b.build(), ModelError);  // duplicate joint name
@@ -81,7 +91,8 @@ TEST(ModelBuilder, RejectsBadDefinitions) {
 
 TEST(ModelBuilder, UserFramesAtAnOffset) {
   Model m = planar_2r(1.0, 0.5);
-  const int f = add_frame(m, "tool_point", "tip", Transform(Matrix3::Identity(), Vector3(0.1, 0, 0)));
+  const int f =
+      add_frame(m, "tool_point", "tip", Transform(Matrix3::Identity(), Vector3(0.1, 0, 0)));
   EXPECT_EQ(m.frames[f].type, FrameType::User);
   EXPECT_THROW(add_frame(m, "tool_point", "tip", Transform()), ModelError);
   EXPECT_THROW(add_frame(m, "x", "no_such_frame", Transform()), NameError);

@@ -21,7 +21,8 @@ TEST(Configuration, RandomConfigurationIsWithinLimitsAndDeterministic) {
         const int iq = m.idx_q[i];
         if (m.joint_type[i] == JointType::FreeFlyer) {
           EXPECT_NEAR(q.segment<4>(iq + 3).norm(), 1.0, 1e-15);
-        } else if (std::isfinite(m.lower_position_limit[iq]) && m.lower_position_limit[iq] < m.upper_position_limit[iq]) {
+        } else if (std::isfinite(m.lower_position_limit[iq]) &&
+                   m.lower_position_limit[iq] < m.upper_position_limit[iq]) {
           EXPECT_GE(q[iq], m.lower_position_limit[iq]) << nm.name;
           EXPECT_LE(q[iq], m.upper_position_limit[iq]) << nm.name;
         } else {
@@ -52,7 +53,9 @@ TEST(Configuration, IntegrateIsExactForConstantVelocity) {
   for (const auto& nm : test::test_models()) {
     const Model& m = nm.model;
     const test::State x = test::random_state(m, rng);
-    EXPECT_LT(rel_err(integrate(m, integrate(m, x.q, x.u, 0.3), x.u, 0.5), integrate(m, x.q, x.u, 0.8)), 1e-13);
+    EXPECT_LT(rel_err(integrate(m, integrate(m, x.q, x.u, 0.3), x.u, 0.5),
+                      integrate(m, x.q, x.u, 0.8)),
+              1e-13);
   }
 }
 
@@ -66,7 +69,8 @@ TEST(Configuration, EfbMapsQdotToU) {
     const Eigen::VectorXd qdot = (integrate(m, x.q, x.u, h) - integrate(m, x.q, x.u, -h)) / (2 * h);
     EXPECT_LT(rel_err(E_fb(m, x.q) * qdot, x.u), 1e-8) << nm.name;
     EXPECT_LT(rel_err(E_fb_inverse(m, x.q) * x.u, qdot), 1e-8) << nm.name;
-    EXPECT_LT(rel_err(E_fb(m, x.q) * E_fb_inverse(m, x.q), Eigen::MatrixXd::Identity(m.nv, m.nv)), 1e-14);
+    EXPECT_LT(rel_err(E_fb(m, x.q) * E_fb_inverse(m, x.q), Eigen::MatrixXd::Identity(m.nv, m.nv)),
+              1e-14);
   }
 }
 

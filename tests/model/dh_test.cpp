@@ -25,7 +25,8 @@ using test::rel_err;
 // ---- independent oracle: the textbook closed-form 4×4 DH matrices ---------------------------
 // Standard [Siciliano (2.52)]:  Rot_z(θ) Trans_z(d) Trans_x(a) Rot_x(α)
 Matrix4 standard_matrix(double a, double alpha, double d, double theta) {
-  const double ct = std::cos(theta), st = std::sin(theta), ca = std::cos(alpha), sa = std::sin(alpha);
+  const double ct = std::cos(theta), st = std::sin(theta), ca = std::cos(alpha),
+               sa = std::sin(alpha);
   Matrix4 A;
   A << ct, -st * ca, st * sa, a * ct,  //
       st, ct * ca, -ct * sa, a * st,   //
@@ -35,11 +36,12 @@ Matrix4 standard_matrix(double a, double alpha, double d, double theta) {
 }
 // Modified [Craig (3.6)]:  Rot_x(α) Trans_x(a) Rot_z(θ) Trans_z(d)
 Matrix4 modified_matrix(double a, double alpha, double d, double theta) {
-  const double ct = std::cos(theta), st = std::sin(theta), ca = std::cos(alpha), sa = std::sin(alpha);
+  const double ct = std::cos(theta), st = std::sin(theta), ca = std::cos(alpha),
+               sa = std::sin(alpha);
   Matrix4 A;
-  A << ct, -st, 0, a,                      //
-      st * ca, ct * ca, -sa, -sa * d,      //
-      st * sa, ct * sa, ca, ca * d,        //
+  A << ct, -st, 0, a,                  //
+      st * ca, ct * ca, -sa, -sa * d,  //
+      st * sa, ct * sa, ca, ca * d,    //
       0, 0, 0, 1;
   return A;
 }
@@ -79,8 +81,8 @@ DHRow pris(double a, double alpha, double theta, double d = 0.0) {
 
 // PUMA 560, standard DH (Corke's mdl_puma560, from Armstrong et al. 1986), lengths in m.
 std::vector<DHRow> puma560() {
-  return {rev(0, kPi / 2, 0),       rev(0.4318, 0, 0),       rev(0.0203, -kPi / 2, 0.15005),
-          rev(0, kPi / 2, 0.4318),  rev(0, -kPi / 2, 0),     rev(0, 0, 0)};
+  return {rev(0, kPi / 2, 0),      rev(0.4318, 0, 0),   rev(0.0203, -kPi / 2, 0.15005),
+          rev(0, kPi / 2, 0.4318), rev(0, -kPi / 2, 0), rev(0, 0, 0)};
 }
 
 // Standard table -> modified table of the same chain:

@@ -21,17 +21,17 @@ std::string one_link(const std::string& inertial, const std::string& extra = "")
          extra + "</robot>";
 }
 
-std::string inertial(double m, double ixx, double iyy, double izz, double ixy = 0,
-                     double ixz = 0, double iyz = 0) {
+std::string inertial(double m, double ixx, double iyy, double izz, double ixy = 0, double ixz = 0,
+                     double iyz = 0) {
   auto s = [](double x) {
     std::ostringstream o;
     o.precision(17);
     o << x;
     return o.str();
   };
-  return "<inertial><mass value=\"" + s(m) + "\"/><inertia ixx=\"" + s(ixx) + "\" ixy=\"" +
-         s(ixy) + "\" ixz=\"" + s(ixz) + "\" iyy=\"" + s(iyy) + "\" iyz=\"" + s(iyz) +
-         "\" izz=\"" + s(izz) + "\"/></inertial>";
+  return "<inertial><mass value=\"" + s(m) + "\"/><inertia ixx=\"" + s(ixx) + "\" ixy=\"" + s(ixy) +
+         "\" ixz=\"" + s(ixz) + "\" iyy=\"" + s(iyy) + "\" iyz=\"" + s(iyz) + "\" izz=\"" + s(izz) +
+         "\"/></inertial>";
 }
 
 Model strict_load(const std::string& xml) {
@@ -51,7 +51,8 @@ void expect_one(const Model& m, ModelWarningKind kind, const std::string& part) 
 TEST(ModelWarning, PhysicalInertiaGivesNoWarning) {
   EXPECT_TRUE(load_urdf_string(one_link(inertial(1.0, 0.1, 0.2, 0.25))).warnings.empty());
   // a thin disk A + B = C printed with 7 digits is rounding, not a violation
-  EXPECT_TRUE(load_urdf_string(one_link(inertial(1.0, 0.1234568, 0.1234568, 0.2469136))).warnings.empty());
+  EXPECT_TRUE(
+      load_urdf_string(one_link(inertial(1.0, 0.1234568, 0.1234568, 0.2469136))).warnings.empty());
   EXPECT_NO_THROW(strict_load(one_link(inertial(1.0, 0.1, 0.2, 0.25))));
 }
 
@@ -68,8 +69,8 @@ TEST(ModelWarning, NegativeAndZeroPrincipalMoments) {
              ModelWarningKind::NonPositiveMoment, "negative principal moment");
   expect_one(load_urdf_string(one_link(inertial(1.0, 0.0, 0.2, 0.2))),
              ModelWarningKind::NonPositiveMoment, "zero principal moment");
-  expect_one(load_urdf_string(one_link(inertial(2.0, 0, 0, 0))), ModelWarningKind::NonPositiveMoment,
-             "point mass");
+  expect_one(load_urdf_string(one_link(inertial(2.0, 0, 0, 0))),
+             ModelWarningKind::NonPositiveMoment, "point mass");
   // icub's l_ankle_2: zero but for ixz = 1.35525e-20 (rounding noise): a point mass, not an
   // asymmetric or non-physical tensor
   expect_one(load_urdf_string(one_link(inertial(0.2675, 0, 0, 0, 0, 1.35525e-20))),
@@ -130,7 +131,8 @@ TEST(ModelWarning, StrictRefusesWithTheClassicMessages) {
 }
 
 TEST(ModelWarning, BuilderFollowsTheSamePolicy) {
-  const SpatialInertia bad = SpatialInertia::from_com(1.0, Vector3::Zero(), Vector3(0.1, 0.1, 0.3).asDiagonal());
+  const SpatialInertia bad =
+      SpatialInertia::from_com(1.0, Vector3::Zero(), Vector3(0.1, 0.1, 0.3).asDiagonal());
   ModelBuilder b("m");
   b.add_joint(0, JointType::Revolute, "j", Transform(), Vector3::UnitZ(), "l", bad);
   const Model m = b.build();
@@ -138,7 +140,8 @@ TEST(ModelWarning, BuilderFollowsTheSamePolicy) {
   EXPECT_EQ(m.warnings[0].kind, ModelWarningKind::TriangleInequality);
   ModelBuilder s("m");
   s.set_strict(true);
-  EXPECT_THROW(s.add_joint(0, JointType::Revolute, "j", Transform(), Vector3::UnitZ(), "l", bad), ModelError);
+  EXPECT_THROW(s.add_joint(0, JointType::Revolute, "j", Transform(), Vector3::UnitZ(), "l", bad),
+               ModelError);
   EXPECT_STREQ(to_string(ModelWarningKind::MasslessBody), "massless_body");
 }
 
@@ -172,7 +175,9 @@ TEST(ModelShapes, MeshNamesAreKeptAndResolved) {
   EXPECT_EQ(m.shapes[4].type, ShapeType::Box);
   EXPECT_DOUBLE_EQ(m.shapes[4].size.z(), 3.0);
   // a search path named after the package itself
-  EXPECT_FALSE(resolve_resource("package://mypkg/meshes/a.stl", "", {(dir / "pkgroot/mypkg").string()}).empty());
+  EXPECT_FALSE(resolve_resource("package://mypkg/meshes/a.stl", "",
+                                {(dir / "pkgroot/mypkg").string()})
+                   .empty());
   EXPECT_TRUE(resolve_resource("package://mypkg/meshes/a.stl", "", {}).empty());
   fs::remove_all(dir);
 }

@@ -14,8 +14,10 @@ namespace {
 
 TEST(Urdf, JointOrderAndLayoutMatchPinocchio) {
   for (const std::string& stem : test::reference_stems()) {
-    const bool ff = stem == "solo12" || stem == "anymal" || stem == "talos_reduced" || stem == "iris_simple";
-    const Model m = load_urdf(test::shared_model_path(stem), ff ? RootJoint::FreeFlyer : RootJoint::Fixed);
+    const bool ff = stem == "solo12" || stem == "anymal" || stem == "talos_reduced" ||
+                    stem == "iris_simple";
+    const Model m =
+        load_urdf(test::shared_model_path(stem), ff ? RootJoint::FreeFlyer : RootJoint::Fixed);
     const test::RefModel ref = test::load_reference(stem, m);
     ASSERT_EQ(static_cast<int>(ref.joint_order.size()), m.nbodies - 1) << stem;
     for (size_t k = 0; k < ref.joint_order.size(); ++k)
@@ -74,8 +76,8 @@ TEST(Urdf, MissingInertialMeansMasslessAndMissingMeshesAreIgnored) {
 
 // Table-driven bad input: every file in tests/data/bad has an entry (error type, message part).
 struct BadCase {
-  const char* kind;      // "parse" or "model"
-  const char* message;   // substring of what()
+  const char* kind;     // "parse" or "model"
+  const char* message;  // substring of what()
 };
 
 TEST(Urdf, BadInputsGiveTypedErrorsNamingTheProblem) {
@@ -102,11 +104,14 @@ TEST(Urdf, BadInputsGiveTypedErrorsNamingTheProblem) {
       ADD_FAILURE() << name << ": loaded without error";
     } catch (const ParseError& e) {
       EXPECT_STREQ(it->second.kind, "parse") << name << ": " << e.what();
-      EXPECT_NE(std::string(e.what()).find(it->second.message), std::string::npos) << name << ": " << e.what();
+      EXPECT_NE(std::string(e.what()).find(it->second.message), std::string::npos)
+          << name << ": " << e.what();
     } catch (const ModelError& e) {
       EXPECT_STREQ(it->second.kind, "model") << name << ": " << e.what();
-      EXPECT_NE(std::string(e.what()).find(it->second.message), std::string::npos) << name << ": " << e.what();
-      EXPECT_NE(std::string(e.what()).find(name), std::string::npos) << "file not named: " << e.what();
+      EXPECT_NE(std::string(e.what()).find(it->second.message), std::string::npos)
+          << name << ": " << e.what();
+      EXPECT_NE(std::string(e.what()).find(name), std::string::npos)
+          << "file not named: " << e.what();
     }
   }
   EXPECT_EQ(seen, static_cast<int>(table.size()));

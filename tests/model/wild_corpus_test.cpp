@@ -97,8 +97,8 @@ void check_model(const std::string& label, const Model& m, std::mt19937_64& rng)
       const Transform Tm = frame_placement(m, d2, f);
       J_fd.block<3, 1>(0, k) = (Tp.r - Tm.r) / (2 * h);
       const Matrix3 dC = (Tp.C - Tm.C) / (2 * h) * ((Tp.C + Tm.C) / 2).transpose();
-      J_fd.block<3, 1>(3, k) = 0.5 * Vector3(dC(2, 1) - dC(1, 2), dC(0, 2) - dC(2, 0),
-                                             dC(1, 0) - dC(0, 1));
+      J_fd.block<3, 1>(3, k) =
+          0.5 * Vector3(dC(2, 1) - dC(1, 2), dC(0, 2) - dC(2, 0), dC(1, 0) - dC(0, 1));
     }
     EXPECT_LT((J - J_fd).cwiseAbs().maxCoeff(), 1e-6 * std::max(1.0, J.cwiseAbs().maxCoeff()))
         << label << " frame " << m.frames[f].name;

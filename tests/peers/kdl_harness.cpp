@@ -31,8 +31,8 @@ KdlModel make_kdl(const Model& model, const std::string& urdf_xml, const std::st
   if (robot == std::string::npos) throw std::runtime_error("no <robot> element");
   xml.insert(xml.find('>', robot) + 1,
              "\n  <link name=\"kdl_root_anchor\"/>\n  <joint name=\"kdl_root_anchor_joint\" "
-             "type=\"fixed\"><parent link=\"kdl_root_anchor\"/><child link=\"" + urdf_root +
-             "\"/></joint>\n");
+             "type=\"fixed\"><parent link=\"kdl_root_anchor\"/><child link=\"" +
+                 urdf_root + "\"/></joint>\n");
   if (!kdl_parser::treeFromString(xml, k.tree))
     throw std::runtime_error("kdl_parser failed on " + model.name);
   if (!k.tree.getChain(root_link, tip_link, k.chain))
@@ -72,7 +72,8 @@ Transform to_transform(const KDL::Frame& F) {
 Eigen::MatrixXd to_rodyn_columns(const KDL::Jacobian& J, const std::vector<int>& map, int nv) {
   Eigen::MatrixXd out = Eigen::MatrixXd::Zero(6, nv);
   for (std::size_t j = 0; j < map.size(); ++j)
-    for (int r = 0; r < 6; ++r) out(r, map[j]) = J(static_cast<unsigned>(r), static_cast<unsigned>(j));
+    for (int r = 0; r < 6; ++r)
+      out(r, map[j]) = J(static_cast<unsigned>(r), static_cast<unsigned>(j));
   return out;
 }
 

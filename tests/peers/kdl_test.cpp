@@ -28,8 +28,9 @@
 #include "support/record.hpp"
 #include "support/test_models.hpp"
 
-#if __has_include("rodyn/dynamics/rnea.hpp") && __has_include("rodyn/dynamics/crba.hpp") && \
-    __has_include("rodyn/dynamics/nonlinear_effects.hpp")
+#if __has_include("rodyn/dynamics/rnea.hpp") &&               \
+                  __has_include("rodyn/dynamics/crba.hpp") && \
+                                __has_include("rodyn/dynamics/nonlinear_effects.hpp")
 #define RODYN_PEERS_HAVE_DYNAMICS 1
 #include "rodyn/dynamics/crba.hpp"
 #include "rodyn/dynamics/nonlinear_effects.hpp"
@@ -49,10 +50,8 @@ struct ChainCase {
 
 const std::vector<ChainCase>& chain_cases() {
   static const std::vector<ChainCase> cases = {
-      {"panda", "panda_link0", "panda_link8"},
-      {"panda", "panda_link0", "panda_hand"},
-      {"panda", "panda_link0", "panda_hand_tcp"},
-      {"ur5_robot", "world", "tool0"},
+      {"panda", "panda_link0", "panda_link8"},    {"panda", "panda_link0", "panda_hand"},
+      {"panda", "panda_link0", "panda_hand_tcp"}, {"ur5_robot", "world", "tool0"},
       {"ur5_robot", "world", "ee_link"},
   };
   return cases;
@@ -220,8 +219,8 @@ TEST(KdlOracle, TreeIdSolverRneMatchesRneaOnTheWholePandaWithFingers) {
   std::mt19937_64 rng(15);
   const Model m = load_fixed("panda");
   Data d(m);
-  const peers::KdlModel k =
-      peers::make_kdl(m, peers::read_text(test::shared_model_path("panda")), "panda_link0", "panda_hand");
+  const peers::KdlModel k = peers::make_kdl(m, peers::read_text(test::shared_model_path("panda")),
+                                            "panda_link0", "panda_hand");
   KDL::TreeIdSolver_RNE id(k.tree, k.gravity);
   KDL::JntArray q, qd, qdd, tau(k.tree.getNrOfJoints());
   const KDL::WrenchMap f_ext;

@@ -108,9 +108,11 @@ MjPeer make_mujoco(const Model& model, const std::string& urdf_path) {
     m->body_simple[b] = 0;
   }
   for (int i = 1; i < model.nbodies; ++i)
-    if (p.body_of[i] < 0) throw std::runtime_error("rodyn body " + model.body_name[i] + " not in MuJoCo");
+    if (p.body_of[i] < 0)
+      throw std::runtime_error("rodyn body " + model.body_name[i] + " not in MuJoCo");
   for (int b = 0; b < m->nbody; ++b) m->body_subtreemass[b] = m->body_mass[b];
-  for (int b = m->nbody - 1; b > 0; --b) m->body_subtreemass[m->body_parentid[b]] += m->body_subtreemass[b];
+  for (int b = m->nbody - 1; b > 0; --b)
+    m->body_subtreemass[m->body_parentid[b]] += m->body_subtreemass[b];
 
   // ---- pure rigid-body dynamics --------------------------------------------------------------
   for (int k = 0; k < m->nv; ++k) {
@@ -138,12 +140,14 @@ void set_state(const Model& model, MjPeer& p, const Eigen::Ref<const Eigen::Vect
 }
 
 void to_dofs(const MjPeer& p, const Eigen::Ref<const Eigen::VectorXd>& x, mjtNum* out) {
-  for (std::size_t k = 0; k < p.dof_of_v.size(); ++k) out[p.dof_of_v[k]] = x[static_cast<Eigen::Index>(k)];
+  for (std::size_t k = 0; k < p.dof_of_v.size(); ++k)
+    out[p.dof_of_v[k]] = x[static_cast<Eigen::Index>(k)];
 }
 
 Eigen::VectorXd from_dofs(const MjPeer& p, const mjtNum* x) {
   Eigen::VectorXd out(static_cast<Eigen::Index>(p.dof_of_v.size()));
-  for (std::size_t k = 0; k < p.dof_of_v.size(); ++k) out[static_cast<Eigen::Index>(k)] = x[p.dof_of_v[k]];
+  for (std::size_t k = 0; k < p.dof_of_v.size(); ++k)
+    out[static_cast<Eigen::Index>(k)] = x[p.dof_of_v[k]];
   return out;
 }
 

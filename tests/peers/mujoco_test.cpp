@@ -16,8 +16,10 @@
 #include "support/record.hpp"
 #include "support/test_models.hpp"
 
-#if __has_include("rodyn/dynamics/rnea.hpp") && __has_include("rodyn/dynamics/crba.hpp") && \
-    __has_include("rodyn/dynamics/nonlinear_effects.hpp") && __has_include("rodyn/dynamics/aba.hpp")
+#if __has_include("rodyn/dynamics/rnea.hpp") &&                                          \
+                  __has_include("rodyn/dynamics/crba.hpp") &&                            \
+                                __has_include("rodyn/dynamics/nonlinear_effects.hpp") && \
+                                              __has_include("rodyn/dynamics/aba.hpp")
 #define RODYN_PEERS_HAVE_DYNAMICS 1
 #include "rodyn/dynamics/aba.hpp"
 #include "rodyn/dynamics/crba.hpp"

@@ -110,8 +110,10 @@ std::string add_floating_root(std::string xml, const std::string& root_link) {
   const std::size_t robot = xml.find("<robot");
   if (robot == std::string::npos) throw std::runtime_error("no <robot> element");
   const std::size_t gt = xml.find('>', robot);
-  xml.insert(gt + 1, "\n  <link name=\"world\"/>\n  <joint name=\"root_joint\" type=\"floating\">"
-                     "<parent link=\"world\"/><child link=\"" + root_link + "\"/></joint>\n");
+  xml.insert(gt + 1,
+             "\n  <link name=\"world\"/>\n  <joint name=\"root_joint\" type=\"floating\">"
+             "<parent link=\"world\"/><child link=\"" +
+                 root_link + "\"/></joint>\n");
   return xml;
 }
 

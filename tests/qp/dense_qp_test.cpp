@@ -59,9 +59,9 @@ QpProblem random_problem(std::mt19937_64& rng, int n, int m_e, int m_i, bool box
 }
 
 struct Kkt {
-  double stationarity = 0.0;   // ‖Hx + g + Aᵀy + Cᵀz + z_box‖∞ / (1 + ‖g‖∞ + ‖Hx‖∞)
-  double primal = 0.0;         // max equality error and bound violation
-  double dual = 0.0;           // wrong-signed multiplier magnitude
+  double stationarity = 0.0;  // ‖Hx + g + Aᵀy + Cᵀz + z_box‖∞ / (1 + ‖g‖∞ + ‖Hx‖∞)
+  double primal = 0.0;        // max equality error and bound violation
+  double dual = 0.0;          // wrong-signed multiplier magnitude
   double complementarity = 0.0;  // max |z_i| · distance of C_i x to the bound z_i points at
 };
 

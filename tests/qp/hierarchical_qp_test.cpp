@@ -114,10 +114,10 @@ TEST(HierarchicalQp, ConflictingLowerLevelDoesNotDisturbHigherLevel) {
     const HqpResult alone = solve(n, hard, {equality_level(A1, b1)});
     ASSERT_EQ(alone.status, QpStatus::Optimal);
     // level 2 pulls every variable elsewhere
-    const HqpResult both = solve(
-        n, hard,
-        {equality_level(A1, b1), equality_level(Eigen::MatrixXd::Identity(n, n),
-                                                5.0 * gaussian(rng, n, 1))});
+    const HqpResult both =
+        solve(n, hard,
+              {equality_level(A1, b1),
+               equality_level(Eigen::MatrixXd::Identity(n, n), 5.0 * gaussian(rng, n, 1))});
     ASSERT_EQ(both.status, QpStatus::Optimal) << both.message;
     EXPECT_GT(both.equality_residual(1), 1e-3);  // level 2 is not met
     EXPECT_NEAR(both.equality_residual(0), alone.equality_residual(0), 1e-9);
@@ -182,7 +182,8 @@ TEST(HierarchicalQp, InfeasibleInequalityTaskIsRelaxedBySlackAndKept) {
       1, 0, 0;
   l1.l = Eigen::Vector2d(1.0, -kInf);
   l1.u = Eigen::Vector2d(kInf, 0.0);
-  const HqpLevel l2 = equality_level(Eigen::RowVector3d(1, 0, 0), Eigen::VectorXd::Constant(1, 3.0));
+  const HqpLevel l2 =
+      equality_level(Eigen::RowVector3d(1, 0, 0), Eigen::VectorXd::Constant(1, 3.0));
   const HqpResult r = solve(n, HqpLevel(), {l1, l2});
   ASSERT_EQ(r.status, QpStatus::Optimal) << r.message;
   EXPECT_NEAR(r.x(0), 0.5, 1e-10);
@@ -199,8 +200,8 @@ TEST(HierarchicalQp, InfeasibleHardConstraintsReportLevelZero) {
   hard.C = Eigen::MatrixXd::Identity(2, 2);
   hard.l = Eigen::Vector2d::Constant(-1.0);
   hard.u = Eigen::Vector2d::Constant(1.0);
-  const HqpResult r = solve(n, hard, {equality_level(Eigen::MatrixXd::Identity(2, 2),
-                                                     Eigen::VectorXd::Zero(2))});
+  const HqpResult r =
+      solve(n, hard, {equality_level(Eigen::MatrixXd::Identity(2, 2), Eigen::VectorXd::Zero(2))});
   EXPECT_EQ(r.status, QpStatus::Infeasible);
   EXPECT_EQ(r.failed_level, 0);
 }
@@ -237,13 +238,11 @@ TEST(HierarchicalQp, BadDimensionsThrowSizeErrorNamingLevelAndField) {
   l.u = Eigen::VectorXd::Ones(2);
   HierarchicalQp hqp;
   try {
-    hqp.setup(n, HqpLevel(), {equality_level(Eigen::MatrixXd::Identity(n, n),
-                                             Eigen::VectorXd::Zero(n)),
-                              l});
+    hqp.setup(n, HqpLevel(),
+              {equality_level(Eigen::MatrixXd::Identity(n, n), Eigen::VectorXd::Zero(n)), l});
     ADD_FAILURE() << "no SizeError";
   } catch (const SizeError& e) {
-    EXPECT_NE(std::string(e.what()).find("level 2 C: expected 7 columns, got 6"),
-              std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("level 2 C: expected 7 columns, got 6"), std::string::npos)
         << e.what();
   }
   l.C = Eigen::MatrixXd::Zero(2, n);

@@ -97,8 +97,8 @@ HqpResult baseline_solve(int n_, const HqpLevel& hard_, const std::vector<HqpLev
   }
   Eigen::MatrixXd Z;
   {
-    const LevelSvd s0 = level_svd(hard_.A, Eigen::VectorXd::Zero(hard_.A.rows()),
-                                  settings_.rank_tolerance);
+    const LevelSvd s0 =
+        level_svd(hard_.A, Eigen::VectorXd::Zero(hard_.A.rows()), settings_.rank_tolerance);
     Z = s0.V.rightCols(n - s0.rank);
   }
 
@@ -275,8 +275,7 @@ TEST(HierarchicalQpWorkspace, ResultsAreBitIdenticalToThePreviousImplementation)
     for (const HqpLevel& L : h.levels) lv.push_back(normalized(h.n, L));
     const HqpResult ref = baseline_solve(h.n, normalized(h.n, h.hard), lv, HqpSettings());
     expect_identical(r, ref, trial);
-    if (r.status == QpStatus::Optimal &&
-        (r.x.tail(7).cwiseAbs().array() >= 3.0 - 1e-9).any())
+    if (r.status == QpStatus::Optimal && (r.x.tail(7).cwiseAbs().array() >= 3.0 - 1e-9).any())
       ++with_active_limits;
   }
   EXPECT_GT(with_active_limits, 5);  // the inequality paths are exercised

@@ -129,16 +129,16 @@ TEST(Integrator, StepsDoNotAllocate) {
   IntegratorWorkspace ws(m);
   Eigen::VectorXd q = Eigen::VectorXd::Ones(1), u = Eigen::VectorXd::Zero(1);
   const test::NoAllocGuard guard;
-  for (IntegratorType type : {IntegratorType::ExplicitEuler, IntegratorType::SemiImplicitEuler,
-                              IntegratorType::RK4, IntegratorType::ImplicitEuler,
-                              IntegratorType::Variational})
+  for (IntegratorType type :
+       {IntegratorType::ExplicitEuler, IntegratorType::SemiImplicitEuler, IntegratorType::RK4,
+        IntegratorType::ImplicitEuler, IntegratorType::Variational})
     integrator_step(type, m, sys, ws, 1e-3, q, u);
 }
 
 TEST(Integrator, NamesRoundTripAndUnknownNameListsKnownOnes) {
-  for (IntegratorType type : {IntegratorType::ExplicitEuler, IntegratorType::SemiImplicitEuler,
-                              IntegratorType::RK4, IntegratorType::ImplicitEuler,
-                              IntegratorType::Variational})
+  for (IntegratorType type :
+       {IntegratorType::ExplicitEuler, IntegratorType::SemiImplicitEuler, IntegratorType::RK4,
+        IntegratorType::ImplicitEuler, IntegratorType::Variational})
     EXPECT_EQ(parse_integrator(to_string(type)), type);
   EXPECT_EQ(parse_integrator("symplectic"), IntegratorType::Variational);
   EXPECT_EQ(parse_integrator("symplectic_euler"), IntegratorType::Variational);
@@ -171,7 +171,8 @@ TEST(Integrator, VariationalNeedsTheSystemsMassMatrixAndForce) {
   // a system without the variational hooks is refused with a StateError naming them
   class NoHooks : public SecondOrderSystem {
    public:
-    void acceleration(const Eigen::VectorXd&, const Eigen::VectorXd&, Eigen::VectorXd& du) override {
+    void acceleration(const Eigen::VectorXd&, const Eigen::VectorXd&,
+                      Eigen::VectorXd& du) override {
       du.setZero();
     }
     void implicit_system(const Eigen::VectorXd&, const Eigen::VectorXd&, double, Eigen::MatrixXd& A,

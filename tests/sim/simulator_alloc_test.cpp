@@ -60,7 +60,9 @@ class PreallocatedLogger final : public Logger {
     const auto it = std::find(columns_.begin(), columns_.end(), name);
     return it == columns_.end() ? -1 : static_cast<int>(it - columns_.begin());
   }
-  double at(std::size_t row, int col) const { return data_[row * ncols_ + static_cast<std::size_t>(col)]; }
+  double at(std::size_t row, int col) const {
+    return data_[row * ncols_ + static_cast<std::size_t>(col)];
+  }
 
  private:
   std::size_t max_rows_;
@@ -125,9 +127,16 @@ bool config_of(const std::string& type, const Arm& arm, std::string& controller,
   return true;
 }
 
-const std::vector<std::string> kStandardTypes = {
-    "none", "gravity_compensation", "pd", "pid", "pd_gravity", "computed_torque", "osc",
-    "hybrid_force", "qp_inverse_dynamics", "hierarchical_inverse_dynamics"};
+const std::vector<std::string> kStandardTypes = {"none",
+                                                 "gravity_compensation",
+                                                 "pd",
+                                                 "pid",
+                                                 "pd_gravity",
+                                                 "computed_torque",
+                                                 "osc",
+                                                 "hybrid_force",
+                                                 "qp_inverse_dynamics",
+                                                 "hierarchical_inverse_dynamics"};
 
 bool is_qp(const std::string& type) {
   return type == "qp_inverse_dynamics" || type == "hierarchical_inverse_dynamics";
@@ -219,12 +228,15 @@ TEST(SimulatorAlloc, DeclaredDiagnosticsAndTheirStatistics) {
       {"pid", {"joint_error_norm", "integral_norm"}},
       {"pd_gravity", {"lyapunov_V", "joint_error_norm"}},
       {"computed_torque", {"joint_error_norm", "joint_error_rate_norm"}},
-      {"osc", {"position_error_norm", "orientation_error_norm", "lambda_inv_sigma_min",
-               "posture_error_norm"}},
-      {"hybrid_force", {"position_error_norm", "orientation_error_norm", "lambda_inv_sigma_min",
-                        "force_error_norm"}},
-      {"qp_inverse_dynamics", {"qp_status", "qp_iterations", "fallback", "active_torque_limits",
-                               "position_error_norm", "orientation_error_norm"}},
+      {"osc",
+       {"position_error_norm", "orientation_error_norm", "lambda_inv_sigma_min",
+        "posture_error_norm"}},
+      {"hybrid_force",
+       {"position_error_norm", "orientation_error_norm", "lambda_inv_sigma_min",
+        "force_error_norm"}},
+      {"qp_inverse_dynamics",
+       {"qp_status", "qp_iterations", "fallback", "active_torque_limits", "position_error_norm",
+        "orientation_error_norm"}},
       {"hierarchical_inverse_dynamics",
        {"qp_status", "failed_level", "fallback", "task_residual", "posture_residual",
         "position_error_norm", "orientation_error_norm"}},

@@ -186,7 +186,8 @@ TEST(Simulator, SymplecticEulerEnergyErrorBoundedNotGrowing) {
   const auto se = half_drifts(model, IntegratorType::SemiImplicitEuler, q0, E0);
   EXPECT_LT(se.first / std::abs(E0), 1e-2);
   EXPECT_LT(se.second, 1.05 * se.first) << "[0,5] s " << se.first << " J, [5,10] s " << se.second;
-  RecordProperty("symplectic_euler_relative_energy_error", std::to_string(se.second / std::abs(E0)));
+  RecordProperty("symplectic_euler_relative_energy_error",
+                 std::to_string(se.second / std::abs(E0)));
   // explicit Euler with the same step: the error grows steadily
   const auto ee = half_drifts(model, IntegratorType::ExplicitEuler, q0, E0);
   EXPECT_GT(ee.second, 1.5 * ee.first);
@@ -264,7 +265,8 @@ TEST(Simulator, MassOnPlaneSettlesToSpringEquilibrium) {
   o.dt = 1e-3;
   o.duration = 3.0;
   o.integrator = IntegratorType::SemiImplicitEuler;
-  Simulator sim(model, ctrl, ground(k, 2.0 * std::sqrt(k * m), 0.5, FrictionModel::Regularized, "body"), o);
+  Simulator sim(model, ctrl,
+                ground(k, 2.0 * std::sqrt(k * m), 0.5, FrictionModel::Regularized, "body"), o);
   Eigen::VectorXd q0 = neutral(model);
   q0[2] = 0.05;  // 5 cm above the ground
   sim.reset(q0, Eigen::VectorXd::Zero(6));
@@ -351,11 +353,11 @@ TEST(Simulator, PushedBlockSlidesWithCoulombForceMuFn) {
 TEST(Simulator, BlockBelowFrictionConeSticks) {
   const double F = 2.0;  // < μ m g = 3.92 N
   const PushResult ss = push_block(F, FrictionModel::StickSlip, IntegratorType::SemiImplicitEuler);
-  EXPECT_LT(std::abs(ss.x_end), 1e-3);            // anchor spring: F / k_t = 0.2 mm
+  EXPECT_LT(std::abs(ss.x_end), 1e-3);  // anchor spring: F / k_t = 0.2 mm
   EXPECT_NEAR(ss.friction_x, -F, 1e-6);
   const PushResult rg = push_block(F, FrictionModel::Regularized, IntegratorType::ImplicitEuler);
-  EXPECT_NEAR(rg.friction_x, -F, 1e-6);           // static balance
-  EXPECT_LT(std::abs(rg.accel), 1e-6);            // creeping at constant small speed only
+  EXPECT_NEAR(rg.friction_x, -F, 1e-6);  // static balance
+  EXPECT_LT(std::abs(rg.accel), 1e-6);   // creeping at constant small speed only
 }
 
 TEST(Simulator, ContactWrenchIsReportedToTheController) {
@@ -372,7 +374,8 @@ TEST(Simulator, ContactWrenchIsReportedToTheController) {
   } probe;
   SimulationOptions o;
   o.duration = 2.0;
-  Simulator sim(model, probe, ground(k, 2.0 * std::sqrt(k * m), 0.5, FrictionModel::Regularized, "body"), o);
+  Simulator sim(model, probe,
+                ground(k, 2.0 * std::sqrt(k * m), 0.5, FrictionModel::Regularized, "body"), o);
   Eigen::VectorXd q0 = neutral(model);
   q0[0] = 0.5;  // moment arm about the world origin: (0.5, 0, ·) × (0, 0, F)
   q0[2] = -m * 9.81 / k;
@@ -432,7 +435,7 @@ TEST(Simulator, JointLimitSpringsKeepQWithinLimitPlusSmallOvershoot) {
   const int i1 = log.column("q:joint1"), i2 = log.column("q:joint2");
   for (const auto& row : log.rows)
     for (int i : {i1, i2}) overshoot = std::max(overshoot, std::abs(row[i]) - 0.5);
-  EXPECT_GT(overshoot, 0.0);   // it did hit the limit
+  EXPECT_GT(overshoot, 0.0);  // it did hit the limit
   EXPECT_LT(overshoot, 0.05);  // auto k_l = m ω², ω = 0.3/dt: measured 0.030 rad at 3 rad/s impact
   EXPECT_LT(r.energy_max_gain, 1e-6);
   RecordProperty("limit_overshoot_rad", std::to_string(overshoot));

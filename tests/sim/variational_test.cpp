@@ -166,9 +166,9 @@ TEST(Variational, EnergyErrorOnFreeDoublePendulumStaysBoundedOver100s) {
   RecordProperty("semi_implicit_drift_90_100", sci(s_late));
   RecordProperty("rk4_drift_0_10", sci(r_early));
   RecordProperty("rk4_drift_90_100", sci(r_late));
-  EXPECT_LT(v_early / E0, 0.1);        // O(h) error band of a first-order scheme
-  EXPECT_LT(v_early, 0.2 * s_early);   // semi-implicit Euler: ~15× larger at the same step
-  EXPECT_GT(r_late, 3.0 * r_early);    // RK4: tiny, but secular
+  EXPECT_LT(v_early / E0, 0.1);       // O(h) error band of a first-order scheme
+  EXPECT_LT(v_early, 0.2 * s_early);  // semi-implicit Euler: ~15× larger at the same step
+  EXPECT_GT(r_late, 3.0 * r_early);   // RK4: tiny, but secular
   EXPECT_LT(v_late, 1.5 * v_early) << "[0,10] s " << v_early << " J, [90,100] s " << v_late;
 }
 
@@ -250,11 +250,13 @@ TEST(Variational, IsFirstOrderOnTheDoublePendulum) {
 // Three prismatic joints along x, (x + y)/√2 and z: M is constant but not diagonal.
 Model prismatic_chain() {
   ModelBuilder b("prismatic_chain");
-  const int b1 = b.add_joint(0, JointType::Prismatic, "p1", Transform::Identity(), Vector3::UnitX(),
-                             "c1", SpatialInertia::from_com(0.7, Vector3::Zero(), 0.01 * Matrix3::Identity()));
-  const int b2 = b.add_joint(b1, JointType::Prismatic, "p2", Transform::Identity(),
-                             Vector3(1, 1, 0).normalized(), "c2",
-                             SpatialInertia::from_com(1.3, Vector3(0.1, 0, 0), 0.02 * Matrix3::Identity()));
+  const int b1 =
+      b.add_joint(0, JointType::Prismatic, "p1", Transform::Identity(), Vector3::UnitX(), "c1",
+                  SpatialInertia::from_com(0.7, Vector3::Zero(), 0.01 * Matrix3::Identity()));
+  const int b2 =
+      b.add_joint(b1, JointType::Prismatic, "p2", Transform::Identity(),
+                  Vector3(1, 1, 0).normalized(), "c2",
+                  SpatialInertia::from_com(1.3, Vector3(0.1, 0, 0), 0.02 * Matrix3::Identity()));
   b.add_joint(b2, JointType::Prismatic, "p3", Transform::Identity(), Vector3::UnitZ(), "c3",
               SpatialInertia::from_com(0.4, Vector3(0, 0.2, 0), 0.01 * Matrix3::Identity()));
   return b.build();

@@ -20,15 +20,22 @@ struct Rng {
   std::uniform_real_distribution<double> u{-1.0, 1.0};
   double operator()() { return u(g); }
   Vector3 v3() { return Vector3((*this)(), (*this)(), (*this)()); }
-  Vector6 v6() { Vector6 x; x << v3(), v3(); return x; }
+  Vector6 v6() {
+    Vector6 x;
+    x << v3(), v3();
+    return x;
+  }
   Transform T() {
-    return {Quaternion((*this)(), (*this)(), (*this)(), (*this)()).normalized().rotation_matrix(), v3()};
+    return {Quaternion((*this)(), (*this)(), (*this)(), (*this)()).normalized().rotation_matrix(),
+            v3()};
   }
   SpatialInertia I() {
-    const Vector3 d(0.2 + std::abs((*this)()), 0.2 + std::abs((*this)()), 0.2 + std::abs((*this)()));
+    const Vector3 d(0.2 + std::abs((*this)()), 0.2 + std::abs((*this)()),
+                    0.2 + std::abs((*this)()));
     const Matrix3 R = T().C;
     const Vector3 l(d.y() + d.z(), d.x() + d.z(), d.x() + d.y());  // box-like: triangle holds
-    return SpatialInertia::from_com(1.0 + std::abs((*this)()), v3(), R * l.asDiagonal() * R.transpose());
+    return SpatialInertia::from_com(1.0 + std::abs((*this)()), v3(),
+                                    R * l.asDiagonal() * R.transpose());
   }
 };
 
@@ -92,7 +99,8 @@ TEST(SpatialInertia, TransformEqualsCongruenceWithDualAdjoint) {
     const Matrix6 Ainv = adjoint(T).inverse();
     EXPECT_LT(rel_err(I.transformed(T).matrix(), Ainv.transpose() * I.matrix() * Ainv), 1e-13);
     EXPECT_LT(rel_err(I.transformed(T).com(), T.act(I.com())), 1e-14);
-    EXPECT_LT(rel_err(I.transformed(T).inertia_com(), T.C * I.inertia_com() * T.C.transpose()), 1e-13);
+    EXPECT_LT(rel_err(I.transformed(T).inertia_com(), T.C * I.inertia_com() * T.C.transpose()),
+              1e-13);
   }
 }
 
@@ -118,7 +126,9 @@ TEST(SpatialInertia, AdditionAndParametersRoundTrip) {
   EXPECT_LT(rel_err((a + b).matrix(), a.matrix() + b.matrix()), 1e-15);
   EXPECT_LT(rel_err(SpatialInertia::from_parameters(a.parameters()).matrix(), a.matrix()), 1e-15);
   // CoM of the sum is the mass-weighted mean
-  EXPECT_LT(rel_err((a + b).com(), (a.mass() * a.com() + b.mass() * b.com()) / (a.mass() + b.mass())), 1e-14);
+  EXPECT_LT(rel_err((a + b).com(),
+                    (a.mass() * a.com() + b.mass() * b.com()) / (a.mass() + b.mass())),
+            1e-14);
 }
 
 }  // namespace

@@ -43,11 +43,11 @@ Matrix3 random_rotation() {
   return Quaternion(q).rotation_matrix();
 }
 
-::testing::AssertionResult is_close(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
-                                    double rtol, double atol) {
+::testing::AssertionResult is_close(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, double rtol,
+                                    double atol) {
   if (a.rows() != b.rows() || a.cols() != b.cols())
-    return ::testing::AssertionFailure() << "shape " << a.rows() << "x" << a.cols() << " vs "
-                                         << b.rows() << "x" << b.cols();
+    return ::testing::AssertionFailure()
+           << "shape " << a.rows() << "x" << a.cols() << " vs " << b.rows() << "x" << b.cols();
   double worst = 0.0;
   Eigen::Index wi = 0, wj = 0;
   bool ok = true;
@@ -63,8 +63,10 @@ Matrix3 random_rotation() {
       }
     }
   if (ok) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << "max error " << worst << " at (" << wi << "," << wj
-                                       << ")\n a =\n" << a << "\n b =\n" << b;
+  return ::testing::AssertionFailure()
+         << "max error " << worst << " at (" << wi << "," << wj << ")\n a =\n"
+         << a << "\n b =\n"
+         << b;
 }
 
 }  // namespace math

@@ -21,8 +21,8 @@ Vector3 random_unit_vector();
 Matrix3 random_rotation();
 
 /// Elementwise |a − b| ≤ atol + rtol·max(|a|, |b|) (RBDL IsClose), reporting the worst entry.
-::testing::AssertionResult is_close(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
-                                    double rtol, double atol);
+::testing::AssertionResult is_close(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, double rtol,
+                                    double atol);
 
 }  // namespace math
 }  // namespace test

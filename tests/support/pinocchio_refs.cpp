@@ -32,7 +32,8 @@ Transform placement(const nlohmann::json& p) {
 }  // namespace
 
 std::vector<std::string> reference_stems() {
-  return {"double_pendulum", "panda", "ur5_robot", "solo12", "anymal", "talos_reduced", "iris_simple"};
+  return {"double_pendulum", "panda",         "ur5_robot",  "solo12",
+          "anymal",          "talos_reduced", "iris_simple"};
 }
 
 RefModel load_reference(const std::string& stem, const Model& model) {

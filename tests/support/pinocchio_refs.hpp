@@ -13,7 +13,7 @@ namespace rodyn {
 namespace test {
 
 struct RefSample {
-  Eigen::VectorXd q, u, du, tau_in;       ///< inputs in rodyn's convention
+  Eigen::VectorXd q, u, du, tau_in;                  ///< inputs in rodyn's convention
   std::map<std::string, Transform> body_placements;  ///< link frames, world
   std::string jacobian_link;              ///< link whose frame is the reference joint frame
   Eigen::MatrixXd jacobian;               ///< 6×nv world-aligned Jacobian at that frame
@@ -21,14 +21,14 @@ struct RefSample {
   Eigen::VectorXd tau_rnea, nle, g, ddq;  ///< ID(q,u,du), b+g, g, FD(q,u,tau_in)
   double kinetic_energy = 0, potential_energy = 0;
   Vector3 com = Vector3::Zero();
-  Eigen::MatrixXd Ag;                     ///< 6×nv
+  Eigen::MatrixXd Ag;  ///< 6×nv
 };
 
 struct RefModel {
   std::string stem;
   bool floating_base = false;
   double total_mass = 0;
-  std::vector<std::string> joint_order;   ///< Pinocchio joint names (no universe)
+  std::vector<std::string> joint_order;  ///< Pinocchio joint names (no universe)
   std::vector<RefSample> samples;
 };
 

@@ -22,7 +22,8 @@ const std::vector<NamedModel>& shared_models() {
     for (const char* s : {"double_pendulum", "panda", "ur5_robot"})
       out.push_back({s, load_urdf(shared_model_path(s), RootJoint::Fixed)});
     for (const char* s : {"solo12", "anymal", "talos_reduced", "iris_simple"})
-      out.push_back({std::string(s) + "(ff)", load_urdf(shared_model_path(s), RootJoint::FreeFlyer)});
+      out.push_back({std::string(s) + "(ff)",
+                     load_urdf(shared_model_path(s), RootJoint::FreeFlyer)});
     return out;
   }();
   return models;
@@ -61,14 +62,15 @@ Model random_tree(int n, std::uint64_t seed, bool floating_base) {
   ModelBuilder b("random_tree_" + std::to_string(seed));
   int first = 0;
   if (floating_base)
-    first = b.add_joint(0, JointType::FreeFlyer, "root_joint", Transform(), Vector3::Zero(),
-                        "base", random_inertia(rng));
+    first = b.add_joint(0, JointType::FreeFlyer, "root_joint", Transform(), Vector3::Zero(), "base",
+                        random_inertia(rng));
   for (int i = 0; i < n; ++i) {
     std::uniform_int_distribution<int> pick(first, b.nbodies() - 1);
     const int parent = (i % 3 == 2) ? pick(rng) : b.nbodies() - 1;  // some branching
     const Transform T(random_rotation(rng), 0.3 * Vector3(u(rng), u(rng), u(rng)));
     const int k = kind(rng);
-    const JointType type = k < 6 ? JointType::Revolute : (k < 8 ? JointType::Prismatic : JointType::Continuous);
+    const JointType type = k < 6 ? JointType::Revolute
+                                 : (k < 8 ? JointType::Prismatic : JointType::Continuous);
     JointLimits lim;
     if (type != JointType::Continuous) {
       lim.lower = -2.0;
@@ -118,14 +120,15 @@ State random_state(const Model& model, std::mt19937_64& rng) {
   return s;
 }
 
-double rel_err(const Eigen::Ref<const Eigen::MatrixXd>& a, const Eigen::Ref<const Eigen::MatrixXd>& b) {
+double rel_err(const Eigen::Ref<const Eigen::MatrixXd>& a,
+               const Eigen::Ref<const Eigen::MatrixXd>& b) {
   if (a.rows() != b.rows() || a.cols() != b.cols()) return std::numeric_limits<double>::infinity();
   if (a.size() == 0) return 0.0;
   return (a - b).cwiseAbs().maxCoeff() / std::max(1.0, b.cwiseAbs().maxCoeff());
 }
 
-Eigen::MatrixXd mass_matrix_rate(const Model& m, const Eigen::VectorXd& q,
-                                 const Eigen::VectorXd& u, double h) {
+Eigen::MatrixXd mass_matrix_rate(const Model& m, const Eigen::VectorXd& q, const Eigen::VectorXd& u,
+                                 double h) {
   Data d(m);
   auto M_at = [&](double t) { return Eigen::MatrixXd(crba(m, d, integrate(m, q, u, t))); };
   return (8.0 * (M_at(h) - M_at(-h)) - (M_at(2 * h) - M_at(-2 * h))) / (12.0 * h);

@@ -44,13 +44,14 @@ const Model& shared_model(const std::string& stem);
 Eigen::MatrixXd gaussian(std::mt19937_64& rng, int rows, int cols);
 
 /// Max |a − b| / max(1, max|b|): the relative error measure used throughout.
-double rel_err(const Eigen::Ref<const Eigen::MatrixXd>& a, const Eigen::Ref<const Eigen::MatrixXd>& b);
+double rel_err(const Eigen::Ref<const Eigen::MatrixXd>& a,
+               const Eigen::Ref<const Eigen::MatrixXd>& b);
 
 /// d/dt M(q(t)) at t = 0 along q(t) = integrate(q, u, t), by the 4-point central stencil
 /// (error O(h⁴)): [8(M(h) − M(−h)) − (M(2h) − M(−2h))] / (12 h). With u = e_k on a fixed base,
 /// ∂M/∂q_k.
-Eigen::MatrixXd mass_matrix_rate(const Model& m, const Eigen::VectorXd& q,
-                                 const Eigen::VectorXd& u, double h);
+Eigen::MatrixXd mass_matrix_rate(const Model& m, const Eigen::VectorXd& q, const Eigen::VectorXd& u,
+                                 double h);
 
 }  // namespace test
 }  // namespace rodyn

@@ -36,15 +36,15 @@ FrictionModel parse_friction_model(const std::string& name);
 /// plus the friction force of `friction` in the plane; I_F = F_n n + F_t on the robot.
 struct ContactPlane {
   std::string name = "plane";
-  Vector3 I_r_IO = Vector3::Zero();     ///< a point of the plane, world
-  Vector3 I_n = Vector3::UnitZ();       ///< unit normal into free space, world
-  double stiffness = 1e4;               ///< k, N/m
-  double damping = 1e2;                 ///< d, N·s/m
-  double mu = 0.5;                      ///< Coulomb friction coefficient μ ≥ 0
+  Vector3 I_r_IO = Vector3::Zero();  ///< a point of the plane, world
+  Vector3 I_n = Vector3::UnitZ();    ///< unit normal into free space, world
+  double stiffness = 1e4;            ///< k, N/m
+  double damping = 1e2;              ///< d, N·s/m
+  double mu = 0.5;                   ///< Coulomb friction coefficient μ ≥ 0
   FrictionModel friction = FrictionModel::Regularized;
-  double slip_velocity = 1e-3;          ///< v_ε of the regularized model, m/s
-  double tangential_stiffness = 1e4;    ///< k_t of the stick-slip anchor spring, N/m
-  double tangential_damping = 1e2;      ///< d_t of the stick-slip anchor spring, N·s/m
+  double slip_velocity = 1e-3;        ///< v_ε of the regularized model, m/s
+  double tangential_stiffness = 1e4;  ///< k_t of the stick-slip anchor spring, N/m
+  double tangential_damping = 1e2;    ///< d_t of the stick-slip anchor spring, N·s/m
 };
 
 /// A robot point that can touch every plane: given either by a frame name (`frame`, the
@@ -69,12 +69,12 @@ struct Environment {
 
 /// One (point, plane) pair's state after a force evaluation (world axes, on the robot).
 struct ContactForce {
-  std::string name;               ///< "point@plane"
-  int point = 0, plane = 0;       ///< indices into Environment::points / planes
-  bool active = false;            ///< pen > 0 and F_n > 0
-  bool sticking = false;          ///< stick-slip model: anchor holds
-  double penetration = 0.0;       ///< pen, m (negative: distance to the plane)
-  double normal_force = 0.0;      ///< F_n ≥ 0, N
+  std::string name;                  ///< "point@plane"
+  int point = 0, plane = 0;          ///< indices into Environment::points / planes
+  bool active = false;               ///< pen > 0 and F_n > 0
+  bool sticking = false;             ///< stick-slip model: anchor holds
+  double penetration = 0.0;          ///< pen, m (negative: distance to the plane)
+  double normal_force = 0.0;         ///< F_n ≥ 0, N
   Vector3 I_r_IP = Vector3::Zero();  ///< point position
   Vector3 I_v_P = Vector3::Zero();   ///< point velocity
   Vector3 I_F = Vector3::Zero();     ///< total force on the robot F_n n + F_t

@@ -13,8 +13,8 @@ namespace rodyn {
 /// environment, the measured contact wrench at the controlled frame.
 struct RobotState {
   double t = 0.0;
-  Eigen::VectorXd q;                    ///< (nq) generalized positions
-  Eigen::VectorXd u;                    ///< (nv) generalized velocities
+  Eigen::VectorXd q;                      ///< (nq) generalized positions
+  Eigen::VectorXd u;                      ///< (nv) generalized velocities
   Vector6 I_F_contact = Vector6::Zero();  ///< [F; T] measured contact wrench, world axes
 };
 

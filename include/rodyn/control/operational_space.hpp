@@ -101,11 +101,11 @@ class OperationalSpaceController final : public Controller {
 
 /// Hybrid motion/force gains.
 struct HybridGains {
-  TaskGains motion;                       ///< gains of ẇ* (motion directions)
-  Vector6 K_f = Vector6::Constant(1.0);   ///< proportional force feedback (dimensionless)
-  Vector6 K_fi = Vector6::Zero();         ///< integral force feedback, 1/s
-  Vector6 D_f = Vector6::Zero();          ///< active damping in force directions, N·s/m, N·m·s
-  double integral_limit = 1e3;            ///< clamp of each entry of ∫(F_d − F_meas) dt, N·s
+  TaskGains motion;                      ///< gains of ẇ* (motion directions)
+  Vector6 K_f = Vector6::Constant(1.0);  ///< proportional force feedback (dimensionless)
+  Vector6 K_fi = Vector6::Zero();        ///< integral force feedback, 1/s
+  Vector6 D_f = Vector6::Zero();         ///< active damping in force directions, N·s/m, N·m·s
+  double integral_limit = 1e3;           ///< clamp of each entry of ∫(F_d − F_meas) dt, N·s
 };
 
 /// Hybrid motion/force control with selection matrices in a contact frame C (C = C_IC, the
@@ -128,18 +128,19 @@ class HybridForceMotionController final : public Controller {
   /// @param C_F_d      desired wrench in contact axes
   /// @throws ModelError, NameError (frame), DomainError (Σ outside [0,1], C not a rotation,
   ///         non-finite), SizeError
-  HybridForceMotionController(SharedModel control_model, const std::string& frame,
-                              const Matrix3& C_IC, const Vector3& sigma_p, const Vector3& sigma_r,
-                              const Vector6& C_F_d, const HybridGains& gains,
-                              const PostureTask& posture = PostureTask(),
-                              const OperationalSpaceSettings& settings = OperationalSpaceSettings());
+  HybridForceMotionController(
+      SharedModel control_model, const std::string& frame, const Matrix3& C_IC,
+      const Vector3& sigma_p, const Vector3& sigma_r, const Vector6& C_F_d,
+      const HybridGains& gains, const PostureTask& posture = PostureTask(),
+      const OperationalSpaceSettings& settings = OperationalSpaceSettings());
   /// Same, on a private copy of the model.
   HybridForceMotionController(const Model& control_model, const std::string& frame,
                               const Matrix3& C_IC, const Vector3& sigma_p, const Vector3& sigma_r,
                               const Vector6& C_F_d, const HybridGains& gains,
                               const PostureTask& posture = PostureTask(),
                               const OperationalSpaceSettings& settings = OperationalSpaceSettings())
-      : HybridForceMotionController(share(control_model), frame, C_IC, sigma_p, sigma_r, C_F_d, gains, posture, settings) {}
+      : HybridForceMotionController(share(control_model), frame, C_IC, sigma_p, sigma_r, C_F_d,
+                                    gains, posture, settings) {}
 
   const Eigen::VectorXd& compute(const RobotState& x) override;
   std::string name() const override { return "hybrid_force_motion"; }

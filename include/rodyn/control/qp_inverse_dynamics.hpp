@@ -29,8 +29,8 @@ struct QpInverseDynamicsSettings {
   double torque_regularization = 1e-8;
   /// |τ_i| ≤ tau_max_i; empty = model.effort_limit (∞ where the URDF gives none).
   Eigen::VectorXd tau_max;
-  QpSettings qp;     ///< dense QP settings (weighted controller)
-  HqpSettings hqp;   ///< hierarchical QP settings (hierarchical controller)
+  QpSettings qp;    ///< dense QP settings (weighted controller)
+  HqpSettings hqp;  ///< hierarchical QP settings (hierarchical controller)
 };
 
 /// Inverse dynamics as one weighted QP over x = [u̇; τ] (2 nv):
@@ -51,15 +51,15 @@ struct QpInverseDynamicsSettings {
 class QpInverseDynamicsController final : public Controller {
  public:
   /// @throws ModelError (floating base), NameError (frame), SizeError/DomainError (settings)
-  QpInverseDynamicsController(SharedModel control_model, const std::string& frame,
-                              const TaskGains& gains, const PostureTask& posture = PostureTask(),
-                              const QpInverseDynamicsSettings& settings =
-                                  QpInverseDynamicsSettings());
+  QpInverseDynamicsController(
+      SharedModel control_model, const std::string& frame, const TaskGains& gains,
+      const PostureTask& posture = PostureTask(),
+      const QpInverseDynamicsSettings& settings = QpInverseDynamicsSettings());
   /// Same, on a private copy of the model.
-  QpInverseDynamicsController(const Model& control_model, const std::string& frame,
-                              const TaskGains& gains, const PostureTask& posture = PostureTask(),
-                              const QpInverseDynamicsSettings& settings =
-                                  QpInverseDynamicsSettings())
+  QpInverseDynamicsController(
+      const Model& control_model, const std::string& frame, const TaskGains& gains,
+      const PostureTask& posture = PostureTask(),
+      const QpInverseDynamicsSettings& settings = QpInverseDynamicsSettings())
       : QpInverseDynamicsController(share(control_model), frame, gains, posture, settings) {}
 
   const Eigen::VectorXd& compute(const RobotState& x) override;
@@ -120,18 +120,17 @@ class QpInverseDynamicsController final : public Controller {
 class HierarchicalInverseDynamicsController final : public Controller {
  public:
   /// @throws ModelError (floating base), NameError (frame), SizeError/DomainError
-  HierarchicalInverseDynamicsController(SharedModel control_model, const std::string& frame,
-                                        const TaskGains& gains,
-                                        const PostureTask& posture = PostureTask(),
-                                        const QpInverseDynamicsSettings& settings =
-                                            QpInverseDynamicsSettings());
+  HierarchicalInverseDynamicsController(
+      SharedModel control_model, const std::string& frame, const TaskGains& gains,
+      const PostureTask& posture = PostureTask(),
+      const QpInverseDynamicsSettings& settings = QpInverseDynamicsSettings());
   /// Same, on a private copy of the model.
-  HierarchicalInverseDynamicsController(const Model& control_model, const std::string& frame,
-                                        const TaskGains& gains,
-                                        const PostureTask& posture = PostureTask(),
-                                        const QpInverseDynamicsSettings& settings =
-                                            QpInverseDynamicsSettings())
-      : HierarchicalInverseDynamicsController(share(control_model), frame, gains, posture, settings) {}
+  HierarchicalInverseDynamicsController(
+      const Model& control_model, const std::string& frame, const TaskGains& gains,
+      const PostureTask& posture = PostureTask(),
+      const QpInverseDynamicsSettings& settings = QpInverseDynamicsSettings())
+      : HierarchicalInverseDynamicsController(share(control_model), frame, gains, posture,
+                                              settings) {}
 
   const Eigen::VectorXd& compute(const RobotState& x) override;
   std::string name() const override { return "hierarchical_inverse_dynamics"; }

@@ -18,20 +18,20 @@ struct TaskSpaceDynamics {
   TaskSpaceDynamics() = default;
   explicit TaskSpaceDynamics(const Model& model);
 
-  Transform T_IF;            ///< pose of the frame
-  Vector6 I_w_F;             ///< twist w = J u
-  Matrix6X J;                ///< (6×nv) geometric Jacobian, world axes at F
-  Vector6 dJu;               ///< J̇ u (classical acceleration of F at u̇ = 0)
-  Eigen::MatrixXd Minv;      ///< (nv×nv) M⁻¹
-  Eigen::VectorXd b, g;      ///< (nv) Coriolis/centrifugal and gravity terms
-  Matrix6X JMinv;            ///< (6×nv) J M⁻¹
-  Matrix6 Lambda_inv;        ///< J M⁻¹ Jᵀ
-  Matrix6 Lambda;            ///< (damped) inverse of Lambda_inv
-  Matrix6X Jbar_T;           ///< (6×nv) J̄ᵀ = Λ J M⁻¹  (J̄ = M⁻¹ Jᵀ Λ)
-  Vector6 mu;                ///< Λ J M⁻¹ b − Λ J̇ u
-  Vector6 p;                 ///< Λ J M⁻¹ g
-  double sigma_min = 0.0;    ///< smallest eigenvalue of Λ⁻¹ (→ 0 at a singularity)
-  double sigma_max = 0.0;    ///< largest eigenvalue of Λ⁻¹
+  Transform T_IF;          ///< pose of the frame
+  Vector6 I_w_F;           ///< twist w = J u
+  Matrix6X J;              ///< (6×nv) geometric Jacobian, world axes at F
+  Vector6 dJu;             ///< J̇ u (classical acceleration of F at u̇ = 0)
+  Eigen::MatrixXd Minv;    ///< (nv×nv) M⁻¹
+  Eigen::VectorXd b, g;    ///< (nv) Coriolis/centrifugal and gravity terms
+  Matrix6X JMinv;          ///< (6×nv) J M⁻¹
+  Matrix6 Lambda_inv;      ///< J M⁻¹ Jᵀ
+  Matrix6 Lambda;          ///< (damped) inverse of Lambda_inv
+  Matrix6X Jbar_T;         ///< (6×nv) J̄ᵀ = Λ J M⁻¹  (J̄ = M⁻¹ Jᵀ Λ)
+  Vector6 mu;              ///< Λ J M⁻¹ b − Λ J̇ u
+  Vector6 p;               ///< Λ J M⁻¹ g
+  double sigma_min = 0.0;  ///< smallest eigenvalue of Λ⁻¹ (→ 0 at a singularity)
+  double sigma_max = 0.0;  ///< largest eigenvalue of Λ⁻¹
   Eigen::SelfAdjointEigenSolver<Matrix6> eig;  ///< decomposition of Λ⁻¹ (fixed size)
 };
 

@@ -27,9 +27,9 @@ inline void check_vector(const char* what, const Eigen::Ref<const Eigen::VectorX
 }  // namespace rodyn
 
 /// Internal invariant: throws rodyn::InternalError naming the condition and location.
-#define RODYN_DEMAND(cond)                                                                   \
-  do {                                                                                       \
-    if (!(cond))                                                                             \
-      throw ::rodyn::InternalError(std::string("internal invariant failed: ") + #cond +    \
-                                   " (" + __FILE__ + ":" + std::to_string(__LINE__) + ")"); \
+#define RODYN_DEMAND(cond)                                                                     \
+  do {                                                                                         \
+    if (!(cond))                                                                               \
+      throw ::rodyn::InternalError(std::string("internal invariant failed: ") + #cond + " (" + \
+                                   __FILE__ + ":" + std::to_string(__LINE__) + ")");           \
   } while (0)

@@ -61,8 +61,8 @@ const Vector6& centroidal_momentum(const Model& model, Data& data,
 /// @return data.dA_G_u (6); also sets data.h_G, data.com, data.vcom; overwrites data.a with
 ///         the accelerations at u̇ = 0 (data.stage keeps positions and velocities only)
 const Vector6& centroidal_momentum_matrix_rate_times_u(const Model& model, Data& data,
-                                                  const Eigen::Ref<const Eigen::VectorXd>& q,
-                                                  const Eigen::Ref<const Eigen::VectorXd>& u);
+                                                       const Eigen::Ref<const Eigen::VectorXd>& q,
+                                                       const Eigen::Ref<const Eigen::VectorXd>& u);
 
 /// Linear and angular momentum about a point P fixed in the world, world axes:
 ///   h_P = [L; k_P],  k_P = k_G + (I_r_IC − I_r_IP) × L

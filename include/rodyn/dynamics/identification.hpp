@@ -20,14 +20,14 @@ struct IdentificationSettings {
 ///   θ_B = K θ,   K = [1  R11⁻¹ R12] Pᵀ   (r × p)
 /// so that W θ = W_B θ_B for every θ, with W_B = the r independent columns of W.
 struct IdentificationResult {
-  int rank = 0;                     ///< r, number of base parameters
-  int num_parameters = 0;           ///< p, standard parameters (10 per body)
-  std::vector<int> base_columns;    ///< r indices into θ of the independent columns (pivot order)
-  Eigen::MatrixXd base_map;         ///< K (r × p): θ_B = K θ (entries below 1e-12 set to 0)
-  Eigen::VectorXd theta_base;       ///< identified θ_B (r)
-  double residual_norm = 0.0;       ///< ‖W_B θ_B − τ‖₂
-  double residual_rms = 0.0;        ///< ‖W_B θ_B − τ‖₂ / √(N·nv)
-  double condition_number = 0.0;    ///< σ_max / σ_min of W_B
+  int rank = 0;                   ///< r, number of base parameters
+  int num_parameters = 0;         ///< p, standard parameters (10 per body)
+  std::vector<int> base_columns;  ///< r indices into θ of the independent columns (pivot order)
+  Eigen::MatrixXd base_map;       ///< K (r × p): θ_B = K θ (entries below 1e-12 set to 0)
+  Eigen::VectorXd theta_base;     ///< identified θ_B (r)
+  double residual_norm = 0.0;     ///< ‖W_B θ_B − τ‖₂
+  double residual_rms = 0.0;      ///< ‖W_B θ_B − τ‖₂ / √(N·nv)
+  double condition_number = 0.0;  ///< σ_max / σ_min of W_B
 
   /// Predicted torques τ = Y_B θ_B = Y.cols(base_columns) θ_B for a new regressor Y (m × p).
   Eigen::VectorXd predict(const Eigen::Ref<const Eigen::MatrixXd>& Y) const;

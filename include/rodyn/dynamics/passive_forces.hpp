@@ -11,11 +11,11 @@ namespace rodyn {
 /// d = Model::damping, f = Model::friction (URDF <dynamics>); per 1-dof joint beyond a limit,
 ///   pen = q − q_max (or q_min − q) > 0:  τ_lim = ∓max(0, k_l pen ± d_l q̇)   (never pulls).
 struct JointPassiveForces {
-  bool damping = true;               ///< the viscous term
-  bool friction = false;             ///< the regularized Coulomb term
-  double friction_velocity = 1e-2;   ///< u_ε, rad/s or m/s (> 0)
-  Eigen::VectorXd limit_stiffness;   ///< (nv) k_l ≥ 0; empty or 0: no limit spring on that dof
-  Eigen::VectorXd limit_damping;     ///< (nv) d_l ≥ 0
+  bool damping = true;              ///< the viscous term
+  bool friction = false;            ///< the regularized Coulomb term
+  double friction_velocity = 1e-2;  ///< u_ε, rad/s or m/s (> 0)
+  Eigen::VectorXd limit_stiffness;  ///< (nv) k_l ≥ 0; empty or 0: no limit spring on that dof
+  Eigen::VectorXd limit_damping;    ///< (nv) d_l ≥ 0
 };
 
 /// Adds τ_p(q, u) to `tau` (nv) and, when given, its Jacobians to K += ∂τ_p/∂q and

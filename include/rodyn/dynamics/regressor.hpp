@@ -28,7 +28,8 @@ Eigen::VectorXd inertial_parameters(const Model& model);
 void joint_torque_regressor(const Model& model, Data& data,
                             const Eigen::Ref<const Eigen::VectorXd>& q,
                             const Eigen::Ref<const Eigen::VectorXd>& u,
-                            const Eigen::Ref<const Eigen::VectorXd>& du, Eigen::Ref<Eigen::MatrixXd> Y);
+                            const Eigen::Ref<const Eigen::VectorXd>& du,
+                            Eigen::Ref<Eigen::MatrixXd> Y);
 
 /// Convenience returning Y (allocates the result).
 Eigen::MatrixXd joint_torque_regressor(const Model& model, Data& data,

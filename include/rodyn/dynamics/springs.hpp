@@ -30,8 +30,8 @@ struct Spring {
                        double k, double d0);
   /// Linear spring between points given in two frames' axes (F_r_FP, G_r_GQ).
   /// @throws NameError for an unknown frame index
-  static Spring between_frames(const Model& model, int frame_F, const Vector3& F_r_FP,
-                               int frame_G, const Vector3& G_r_GQ, double k, double d0);
+  static Spring between_frames(const Model& model, int frame_F, const Vector3& F_r_FP, int frame_G,
+                               const Vector3& G_r_GQ, double k, double d0);
   /// Joint spring on the 1-dof joint moving body `joint`.
   static Spring on_joint(int joint, double k, double q0);
 };
@@ -57,7 +57,8 @@ double spring_potential_energy(const Model& model, Data& data,
 /// @throws SizeError, DomainError, NameError/ModelError (as spring_potential_energy)
 void spring_generalized_force(const Model& model, Data& data,
                               const Eigen::Ref<const Eigen::VectorXd>& q,
-                              const std::vector<Spring>& springs, Eigen::Ref<Eigen::VectorXd> tau_s);
+                              const std::vector<Spring>& springs,
+                              Eigen::Ref<Eigen::VectorXd> tau_s);
 
 /// Convenience returning τ_s (allocates the result).
 Eigen::VectorXd spring_generalized_force(const Model& model, Data& data,

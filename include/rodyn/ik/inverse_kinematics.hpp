@@ -57,16 +57,16 @@ struct IkOptions {
   double step_scale = 1.0;              ///< k ∈ (0, 1] (NewtonRaphson, DampedLeastSquares)
   double alpha = 0.0;                   ///< fixed Jᵀ gain α > 0, or 0 for the Buss step length
   Damping damping = Damping::adaptive(0.1, 0.05);  ///< λ rule (DampedLeastSquares)
-  double error_scale = 0.1;             ///< ‖Δχ‖ at and above which the full λ applies; 0 = off
-  double rank_tol = 1e-8;               ///< relative rank tolerance (NewtonRaphson pseudo-inverse)
-  double singular_tol = 1e-6;           ///< σ_min(J) below this counts as singular (status)
-  double max_step = 0.5;                ///< bound on ‖Δu‖∞ per iteration (rad or m); 0 = none
-  double min_step = 1e-12;              ///< ‖Δu‖∞ below this (not converged) = stalled
-  int stall_iterations = 20;            ///< no decrease of ‖Δχ‖ by a relative 1e-9 over this
-                                        ///< many iterations = stalled
-  bool respect_joint_limits = true;     ///< active set + clamping (see above)
-  int max_restarts = 0;                 ///< extra attempts from random in-limit configurations
-  std::uint64_t seed = 0;               ///< seed of the restart configurations
+  double error_scale = 0.1;          ///< ‖Δχ‖ at and above which the full λ applies; 0 = off
+  double rank_tol = 1e-8;            ///< relative rank tolerance (NewtonRaphson pseudo-inverse)
+  double singular_tol = 1e-6;        ///< σ_min(J) below this counts as singular (status)
+  double max_step = 0.5;             ///< bound on ‖Δu‖∞ per iteration (rad or m); 0 = none
+  double min_step = 1e-12;           ///< ‖Δu‖∞ below this (not converged) = stalled
+  int stall_iterations = 20;         ///< no decrease of ‖Δχ‖ by a relative 1e-9 over this
+                                     ///< many iterations = stalled
+  bool respect_joint_limits = true;  ///< active set + clamping (see above)
+  int max_restarts = 0;              ///< extra attempts from random in-limit configurations
+  std::uint64_t seed = 0;            ///< seed of the restart configurations
 };
 
 /// Outcome of solve_ik.

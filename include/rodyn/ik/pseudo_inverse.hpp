@@ -21,11 +21,11 @@ constexpr double kPinvRankTolerance = 1e-10;
 
 /// What a generalized inverse saw in J's singular values σ₁ ≥ … ≥ σ_p (p = min(m, n)).
 struct PinvInfo {
-  int rank = 0;            ///< number of σᵢ > tol (numerical rank)
-  double sigma_max = 0.0;  ///< σ₁ (0 for an empty or zero matrix)
-  double sigma_min = 0.0;  ///< σ_p, the smallest singular value (0 when rank-deficient)
+  int rank = 0;                    ///< number of σᵢ > tol (numerical rank)
+  double sigma_max = 0.0;          ///< σ₁ (0 for an empty or zero matrix)
+  double sigma_min = 0.0;          ///< σ_p, the smallest singular value (0 when rank-deficient)
   double sigma_min_nonzero = 0.0;  ///< smallest σᵢ above the rank cutoff (0 if rank = 0)
-  double lambda = 0.0;     ///< damping λ actually used (0 for the undamped inverses)
+  double lambda = 0.0;             ///< damping λ actually used (0 for the undamped inverses)
 };
 
 /// Moore–Penrose pseudo-inverse by SVD, J = U Σ Vᵀ:
@@ -71,8 +71,7 @@ double damping_lambda(const Damping& damping, double sigma_min);
 /// @param J m×n finite   @param info optional: rank, σ's and the λ used
 /// @throws DomainError if J is not finite or a damping parameter is negative/non-finite
 Eigen::MatrixXd damped_pseudo_inverse(const Eigen::Ref<const Eigen::MatrixXd>& J,
-                                      const Damping& damping,
-                                      double rank_tol = kPinvRankTolerance,
+                                      const Damping& damping, double rank_tol = kPinvRankTolerance,
                                       PinvInfo* info = nullptr);
 
 /// Joint-space weighted pseudo-inverse; J⁺_W w is the solution of J u = w of least

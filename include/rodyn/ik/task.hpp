@@ -34,14 +34,14 @@ enum class TaskType {
 /// A task and its set point. Build with the named constructors.
 struct Task {
   TaskType type = TaskType::FramePose;
-  int frame = -1;                         ///< frame index (frame tasks)
-  Vector3 I_r_star = Vector3::Zero();     ///< desired position of F's origin (or of the CoM), world
-  Matrix3 C_star = Matrix3::Identity();   ///< desired C_IF
-  Vector6 I_w_ff = Vector6::Zero();       ///< feed-forward twist [v*; ω*] (world axes); the
-                                          ///< position or orientation part for 3-row tasks
-  Eigen::VectorXd q_star;                 ///< (nq) desired posture (JointPosture)
-  double gain = 1.0;                      ///< k_p (1/s)
-  Eigen::VectorXd weight;                 ///< optional row weights (see TaskEquation)
+  int frame = -1;                        ///< frame index (frame tasks)
+  Vector3 I_r_star = Vector3::Zero();    ///< desired position of F's origin (or of the CoM), world
+  Matrix3 C_star = Matrix3::Identity();  ///< desired C_IF
+  Vector6 I_w_ff = Vector6::Zero();      ///< feed-forward twist [v*; ω*] (world axes); the
+                                         ///< position or orientation part for 3-row tasks
+  Eigen::VectorXd q_star;                ///< (nq) desired posture (JointPosture)
+  double gain = 1.0;                     ///< k_p (1/s)
+  Eigen::VectorXd weight;                ///< optional row weights (see TaskEquation)
 
   static Task frame_position(int frame, const Vector3& I_r_star, double gain = 1.0);
   static Task frame_orientation(int frame, const Matrix3& C_star, double gain = 1.0);
@@ -69,6 +69,7 @@ Eigen::VectorXd task_error(const Model& model, const Data& data, const Task& tas
 
 /// ∇H(q) of the joint-limit-avoidance criterion, in velocity coordinates (nv); zero for
 /// unlimited and multi-dof (free-flyer) coordinates.
-Eigen::VectorXd joint_limit_gradient(const Model& model, const Eigen::Ref<const Eigen::VectorXd>& q);
+Eigen::VectorXd joint_limit_gradient(const Model& model,
+                                     const Eigen::Ref<const Eigen::VectorXd>& q);
 
 }  // namespace rodyn

@@ -31,19 +31,19 @@ enum class TrackingIntegrator { Euler, RungeKutta4 };
 
 struct TrackingOptions {
   IkTargetMode mode = IkTargetMode::Pose;  ///< Pose (6 rows) or Position (3 rows); not Orientation
-  double dt = 1e-3;                  ///< fixed step (s)
-  double duration = -1.0;            ///< simulated time; < 0 = the trajectory's duration
-  double kp_position = 10.0;         ///< k_p (1/s); 0 = feed-forward only
-  double kp_orientation = 10.0;      ///< k_o (1/s); 0 = feed-forward only
-  bool feedforward = true;           ///< include w*(t)
+  double dt = 1e-3;                        ///< fixed step (s)
+  double duration = -1.0;                  ///< simulated time; < 0 = the trajectory's duration
+  double kp_position = 10.0;               ///< k_p (1/s); 0 = feed-forward only
+  double kp_orientation = 10.0;            ///< k_o (1/s); 0 = feed-forward only
+  bool feedforward = true;                 ///< include w*(t)
   TrackingIntegrator integrator = TrackingIntegrator::RungeKutta4;
   /// Inverse of the tracked task (first priority): Fixed(0) = the pseudo-inverse J⁺.
   Damping damping = Damping::fixed(0.0);
   /// Lower-priority tasks, in order, each acting in the null space of the ones above
   /// (e.g. Task::joint_posture, Task::frame_position of the elbow, joint_limit_avoidance).
   std::vector<Task> secondary;
-  int log_every = 1;                 ///< log every N steps (the first and last step always)
-  bool log_configurations = false;   ///< also store q at each logged time
+  int log_every = 1;                ///< log every N steps (the first and last step always)
+  bool log_configurations = false;  ///< also store q at each logged time
 };
 
 /// Time series of the tracking error (logged at t = 0, every log_every steps, and the end).
@@ -55,9 +55,9 @@ struct TrackingLog {
   /// secondary_error[i][k] = ‖Δχᵢ‖ of secondary task i at t[k] (task_error; ‖∇H‖ for
   /// JointLimitAvoidance).
   std::vector<std::vector<double>> secondary_error;
-  std::vector<Eigen::VectorXd> q;         ///< configurations (log_configurations)
-  Eigen::VectorXd q_final;                ///< (nq) configuration at the end
-  int steps = 0;                          ///< integration steps taken
+  std::vector<Eigen::VectorXd> q;  ///< configurations (log_configurations)
+  Eigen::VectorXd q_final;         ///< (nq) configuration at the end
+  int steps = 0;                   ///< integration steps taken
 
   /// max ‖Δr‖ over the logged times t ≥ t_from (0 if none).
   double max_position_error(double t_from = 0.0) const;
@@ -74,9 +74,8 @@ struct TrackingLog {
 /// @param frame frame index   @param q0 (nq) initial configuration
 /// @throws SizeError (frame, q0), DomainError (dt ≤ 0, negative gains, Orientation mode,
 ///         log_every < 1, non-finite q0 or a non-finite joint velocity)
-TrackingLog track_trajectory(const Model& model, Data& data, int frame,
-                             const TaskTrajectory& path, const Eigen::VectorXd& q0,
-                             const TrackingOptions& options = {});
+TrackingLog track_trajectory(const Model& model, Data& data, int frame, const TaskTrajectory& path,
+                             const Eigen::VectorXd& q0, const TrackingOptions& options = {});
 
 /// One resolved-rate evaluation u* = f(t, q) of the law above (the integrand of
 /// track_trajectory); leaves FK and the Jacobians at q in data. Allocates.

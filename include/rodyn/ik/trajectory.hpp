@@ -29,8 +29,11 @@ struct JointSample {
   Eigen::VectorXd ddu;
   JointSample() = default;
   /// All four vectors sized n (zero).
-  explicit JointSample(int n) : q(Eigen::VectorXd::Zero(n)), u(Eigen::VectorXd::Zero(n)),
-                                du(Eigen::VectorXd::Zero(n)), ddu(Eigen::VectorXd::Zero(n)) {}
+  explicit JointSample(int n)
+      : q(Eigen::VectorXd::Zero(n)),
+        u(Eigen::VectorXd::Zero(n)),
+        du(Eigen::VectorXd::Zero(n)),
+        ddu(Eigen::VectorXd::Zero(n)) {}
 };
 
 /// How via_points joins its segments (way points q_k at times t_k, k = 0…K).
@@ -118,8 +121,8 @@ class JointTrajectory {
 
  private:
   int dim_ = 0;
-  std::vector<double> breaks_;              ///< segments()+1 times
-  std::vector<Eigen::MatrixXd> coeffs_;     ///< per segment n×6, column j = coefficient of τʲ
+  std::vector<double> breaks_;           ///< segments()+1 times
+  std::vector<Eigen::MatrixXd> coeffs_;  ///< per segment n×6, column j = coefficient of τʲ
 };
 
 /// Task-space reference of a frame at time t: pose T_IF*, twist [v; ω] and acceleration

@@ -53,7 +53,7 @@ class ConfigNode {
   const std::string& as_string() const;
   double as_double() const;  ///< finite numbers only ("inf"/".inf" accepted, NaN rejected)
   int as_int() const;
-  bool as_bool() const;      ///< true/false/yes/no/on/off
+  bool as_bool() const;  ///< true/false/yes/no/on/off
   /// A sequence of numbers (or one number broadcast when `expected` ≥ 0). With expected ≥ 0
   /// the length must match: "PATH: expected 7 values (nv), got 6" (`what` names the size).
   Eigen::VectorXd as_vector(Eigen::Index expected = -1, const std::string& what = "") const;

@@ -36,14 +36,14 @@ struct FlightScenario {
 
   // fixed wing
   FixedWing fixed_wing;
-  double trim_airspeed = 25.0, trim_gamma = 0.0;                   ///< m/s, rad
-  double trim_radius = std::numeric_limits<double>::infinity();    ///< m (signed; ∞ straight)
-  FixedWingTrim trim;                                              ///< solved at load time
+  double trim_airspeed = 25.0, trim_gamma = 0.0;                 ///< m/s, rad
+  double trim_radius = std::numeric_limits<double>::infinity();  ///< m (signed; ∞ straight)
+  FixedWingTrim trim;                                            ///< solved at load time
   FixedWingControlMode fixed_wing_mode = FixedWingControlMode::Autopilot;
   AutopilotGains autopilot_gains;
   std::vector<AutopilotStep> commands;
-  double initial_altitude = 100.0, initial_heading = 0.0;          ///< m, rad
-  FixedWingFlightOptions fixed_wing_options;                       ///< wind, min_altitude (+ the above)
+  double initial_altitude = 100.0, initial_heading = 0.0;  ///< m, rad
+  FixedWingFlightOptions fixed_wing_options;               ///< wind, min_altitude (+ the above)
 
   ScenarioOutputs outputs;
   ConfigNode root;

@@ -17,10 +17,10 @@ namespace rodyn {
 
 /// What a run writes (paths relative to the output directory chosen by the caller).
 struct ScenarioOutputs {
-  bool log = true;                  ///< CSV log
+  bool log = true;  ///< CSV log
   std::string log_file = "log.csv";
-  bool summary = true;              ///< summary.json
-  bool plots = true;                ///< SVG plots with gnuplot (skipped when it is missing)
+  bool summary = true;  ///< summary.json
+  bool plots = true;    ///< SVG plots with gnuplot (skipped when it is missing)
 };
 
 /// A loaded, validated scenario.
@@ -33,12 +33,12 @@ struct Scenario {
                            ///< by the simulator and the controller of the run
   Eigen::VectorXd q0, u0;  ///< initial state (nq, nv)
   std::string controller_type = "none";
-  ConfigNode controller;   ///< the `controller` map (type and parameters)
-  ConfigNode reference;    ///< the `reference` node (Null when absent)
+  ConfigNode controller;  ///< the `controller` map (type and parameters)
+  ConfigNode reference;   ///< the `reference` node (Null when absent)
   Environment environment;
   SimulationOptions options;
   ScenarioOutputs outputs;
-  ConfigNode root;         ///< the whole file
+  ConfigNode root;  ///< the whole file
 };
 
 /// Loads a scenario file. Every error is a ParseError (or NameError) naming the file, line

@@ -35,15 +35,15 @@ struct SummaryOutputs {
 };
 
 struct RunSummary {
-  std::string scenario;    ///< the scenario file, absolute
+  std::string scenario;  ///< the scenario file, absolute
   std::string name;
-  std::string system;      ///< "robot", "multirotor" or "fixed_wing"
-  std::string model;       ///< robot: the URDF; aircraft: the vehicle preset or file
+  std::string system;  ///< "robot", "multirotor" or "fixed_wing"
+  std::string model;   ///< robot: the URDF; aircraft: the vehicle preset or file
   std::string controller;
   std::string integrator;
   double duration = 0.0, dt = 0.0;  ///< s
-  RunResult run;           ///< status, message, time, steps, statistics, figures
-  std::string hint;        ///< after a stop: what to change
+  RunResult run;                    ///< status, message, time, steps, statistics, figures
+  std::string hint;                 ///< after a stop: what to change
   // robots
   std::optional<double> max_abs_tau;
   std::optional<EnergyAudit> energy;

@@ -28,8 +28,7 @@ Vector6 frame_acceleration(const Model& model, const Data& data, int frame, Refe
 /// I_a_P = I_a_B + I_ω̇ × I_r_BP + I_ω × (I_ω × I_r_BP)).
 Vector3 point_position(const Model& model, const Data& data, int body, const Vector3& B_r_BP);
 Vector3 point_velocity(const Model& model, const Data& data, int body, const Vector3& B_r_BP);
-Vector3 point_acceleration(const Model& model, const Data& data, int body,
-                           const Vector3& B_r_BP);
+Vector3 point_acceleration(const Model& model, const Data& data, int body, const Vector3& B_r_BP);
 
 /// Twist of frame B relative to frame A, in A's axes: A_w_AB = [A_v_AB; A_ω_AB]
 ///   (A_v_AB = d/dt A_r_AB seen from A; A_ω_AB = C_IAᵀ(I_ω_IB − I_ω_IA)). Needs (q,u).

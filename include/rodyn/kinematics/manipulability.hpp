@@ -21,18 +21,18 @@ enum class JacobianRows {
 /// The task-space ellipsoids live in ℝᵐ and have m semi-axes, so the singular values are
 /// padded with zeros when n < m (J Jᵀ then has m − n zero eigenvalues).
 struct ManipulabilityReport {
-  int m = 0;                   ///< task dimension (rows of J)
-  int n = 0;                   ///< joint dimension (columns of J)
-  Eigen::VectorXd sigma;       ///< (m) σ_1 ≥ … ≥ σ_m ≥ 0, zero-padded beyond min(m, n)
-  Eigen::MatrixXd U;           ///< (m×m) left singular vectors: ellipsoid axis directions
-  Eigen::MatrixXd V;           ///< (n×n) right singular vectors (joint-space directions)
-  double tolerance = 0.0;      ///< σ_i ≤ tolerance counts as zero
-  int rank = 0;                ///< numerical rank: #{σ_i > tolerance}
-  bool singular = false;       ///< rank < m (J cannot produce every task velocity)
-  double sigma_max = 0.0;      ///< σ_1
-  double sigma_min = 0.0;      ///< σ_m (0 when n < m)
-  double manipulability = 0.0; ///< w = √det(J Jᵀ) = Π_{i≤m} σ_i
-  double condition_number = 0.0;   ///< κ = σ_max / σ_min; +∞ when singular
+  int m = 0;                      ///< task dimension (rows of J)
+  int n = 0;                      ///< joint dimension (columns of J)
+  Eigen::VectorXd sigma;          ///< (m) σ_1 ≥ … ≥ σ_m ≥ 0, zero-padded beyond min(m, n)
+  Eigen::MatrixXd U;              ///< (m×m) left singular vectors: ellipsoid axis directions
+  Eigen::MatrixXd V;              ///< (n×n) right singular vectors (joint-space directions)
+  double tolerance = 0.0;         ///< σ_i ≤ tolerance counts as zero
+  int rank = 0;                   ///< numerical rank: #{σ_i > tolerance}
+  bool singular = false;          ///< rank < m (J cannot produce every task velocity)
+  double sigma_max = 0.0;         ///< σ_1
+  double sigma_min = 0.0;         ///< σ_m (0 when n < m)
+  double manipulability = 0.0;    ///< w = √det(J Jᵀ) = Π_{i≤m} σ_i
+  double condition_number = 0.0;  ///< κ = σ_max / σ_min; +∞ when singular
   double inverse_condition = 0.0;  ///< 1/κ = σ_min / σ_max ∈ [0, 1]; 0 when singular
   /// (m×m) velocity ellipsoid {J u : ‖u‖ ≤ 1}: semi-axis i is U_i σ_i.
   Eigen::MatrixXd velocity_axes;
@@ -68,7 +68,6 @@ ManipulabilityReport manipulability(const Eigen::Ref<const Eigen::MatrixXd>& J, 
 /// @throws StateError if the Jacobians were not computed; NameError for a bad frame index
 ManipulabilityReport frame_manipulability(const Model& model, const Data& data, int frame,
                                           ReferenceFrame rf = ReferenceFrame::World,
-                                          JacobianRows rows = JacobianRows::All,
-                                          double tol = -1.0);
+                                          JacobianRows rows = JacobianRows::All, double tol = -1.0);
 
 }  // namespace rodyn

@@ -14,15 +14,15 @@ namespace rodyn {
 
 /// Settings of sample_workspace.
 struct WorkspaceOptions {
-  int samples = 20000;          ///< number N of random configurations (≥ 1)
-  std::uint64_t seed = 1;       ///< seed of the std::mt19937_64 sampler (deterministic)
+  int samples = 20000;     ///< number N of random configurations (≥ 1)
+  std::uint64_t seed = 1;  ///< seed of the std::mt19937_64 sampler (deterministic)
   /// true: revolute/prismatic q_i uniform in [lower_i, upper_i]; false: revolute joints
   /// uniform in [−π, π] whatever their limits. Either way an infinite range is replaced by
   /// [−π, π] (revolute, continuous) or [−1, 1] m (prismatic).
   bool respect_limits = true;
-  double voxel_size = 0.05;     ///< edge length of the cubic voxels (m, > 0)
+  double voxel_size = 0.05;                   ///< edge length of the cubic voxels (m, > 0)
   Vector3 reference_point = Vector3::Zero();  ///< I_r_IO: distances are measured from it
-  bool keep_points = true;      ///< store every sample in WorkspaceResult::points
+  bool keep_points = true;                    ///< store every sample in WorkspaceResult::points
   long long max_voxels = 50'000'000;  ///< guard against a too fine grid (DomainError beyond)
 };
 
@@ -33,10 +33,10 @@ struct WorkspaceOptions {
 /// The grid has one empty voxel layer of padding around the samples' bounds, so the region
 /// outside the workspace is connected around it (see enclosed_voids).
 struct VoxelGrid {
-  Vector3 origin = Vector3::Zero();        ///< world position of voxel (0,0,0)'s min corner
-  double voxel_size = 0.05;                ///< edge length (m)
+  Vector3 origin = Vector3::Zero();                ///< world position of voxel (0,0,0)'s min corner
+  double voxel_size = 0.05;                        ///< edge length (m)
   Eigen::Vector3i dims = Eigen::Vector3i::Zero();  ///< voxels along x, y, z
-  std::vector<int> counts;                 ///< samples per voxel (dims.prod())
+  std::vector<int> counts;                         ///< samples per voxel (dims.prod())
 
   bool in_range(int ix, int iy, int iz) const;
   /// Samples in voxel (ix, iy, iz); 0 outside the grid.
@@ -53,15 +53,15 @@ struct VoxelGrid {
 
 /// Result of sample_workspace. Distances r = ‖I_r_IF − I_r_IO‖ from options.reference_point.
 struct WorkspaceResult {
-  int samples = 0;                 ///< N
-  Eigen::Matrix3Xd points;         ///< (3×N) I_r_IF of every sample (empty unless keep_points)
-  Vector3 lower = Vector3::Zero(); ///< component-wise minimum of the samples (AABB)
-  Vector3 upper = Vector3::Zero(); ///< component-wise maximum
-  double min_distance = 0.0;       ///< min r over the samples
-  double max_distance = 0.0;       ///< max r over the samples
-  Eigen::VectorXd q_min_distance;  ///< (nq) a configuration attaining min_distance
-  Eigen::VectorXd q_max_distance;  ///< (nq) a configuration attaining max_distance
-  VoxelGrid grid;                  ///< occupancy of the samples
+  int samples = 0;                  ///< N
+  Eigen::Matrix3Xd points;          ///< (3×N) I_r_IF of every sample (empty unless keep_points)
+  Vector3 lower = Vector3::Zero();  ///< component-wise minimum of the samples (AABB)
+  Vector3 upper = Vector3::Zero();  ///< component-wise maximum
+  double min_distance = 0.0;        ///< min r over the samples
+  double max_distance = 0.0;        ///< max r over the samples
+  Eigen::VectorXd q_min_distance;   ///< (nq) a configuration attaining min_distance
+  Eigen::VectorXd q_max_distance;   ///< (nq) a configuration attaining max_distance
+  VoxelGrid grid;                   ///< occupancy of the samples
 };
 
 /// Samples the reachable positions of frame F: N configurations q_k drawn uniformly within

@@ -8,8 +8,8 @@ namespace rodyn {
 
 /// Rotation by `angle` (radians) about the unit vector `axis` (expressed in both frames).
 struct AngleAxis {
-  double angle = 0.0;                  ///< θ
-  Vector3 axis = Vector3::UnitX();     ///< n, ‖n‖ = 1
+  double angle = 0.0;               ///< θ
+  Vector3 axis = Vector3::UnitX();  ///< n, ‖n‖ = 1
 };
 
 /// Rotation matrix of an angle-axis pair (Rodrigues), axis normalized within tolerance:

@@ -58,8 +58,7 @@ Matrix3 E_R_rotation_vector(const Vector3& phi, ReferenceFrame frame);
 ///   Inertial: φ̇ = J_l⁻¹(φ) I_ω     Body: φ̇ = J_r⁻¹(φ) B_ω
 /// Ref: [Barfoot 2017, (7.79)]. No heap allocation unless throwing.
 /// @throws DomainError naming |φ| when ||φ| − 2πk| ≤ tol, or if φ is not finite.
-Matrix3 E_R_rotation_vector_inverse(const Vector3& phi, ReferenceFrame frame,
-                                    double tol = 1e-9);
+Matrix3 E_R_rotation_vector_inverse(const Vector3& phi, ReferenceFrame frame, double tol = 1e-9);
 
 // ---- quaternion --------------------------------------------------------------------------
 
@@ -89,26 +88,36 @@ Matrix34 E_R_angle_axis(const AngleAxis& aa, ReferenceFrame frame);
 ///   θ̇ = nᵀω,  ṅ = (sin θ (I − n nᵀ) ω ∓ (1 − cos θ) n × ω) / (2 (1 − cos θ))  (− inertial, + body)
 /// Ref: [RD: 1.3]. No heap allocation unless throwing.
 /// @throws DomainError naming θ when |sin(θ/2)| ≤ tol, or if the axis fails normalize_checked.
-Matrix43 E_R_angle_axis_inverse(const AngleAxis& aa, ReferenceFrame frame,
-                                double tol = 1e-9);
+Matrix43 E_R_angle_axis_inverse(const AngleAxis& aa, ReferenceFrame frame, double tol = 1e-9);
 
 // ---- uniform interface -------------------------------------------------------------------
 
 /// Every rotation parametrization rodyn offers through the uniform interface.
 enum class RotationParametrization {
-  EulerXYZ, EulerXZY, EulerYXZ, EulerYZX, EulerZXY, EulerZYX,
-  EulerXYX, EulerXZX, EulerYXY, EulerYZY, EulerZXZ, EulerZYZ,
-  RotationVector, Quaternion
+  EulerXYZ,
+  EulerXZY,
+  EulerYXZ,
+  EulerYZX,
+  EulerZXY,
+  EulerZYX,
+  EulerXYX,
+  EulerXZX,
+  EulerYXY,
+  EulerYZY,
+  EulerZXZ,
+  EulerZYZ,
+  RotationVector,
+  Quaternion
 };
 
 /// All 14 parametrizations, in enum order.
 constexpr RotationParametrization kAllRotationParametrizations[14] = {
-    RotationParametrization::EulerXYZ, RotationParametrization::EulerXZY,
-    RotationParametrization::EulerYXZ, RotationParametrization::EulerYZX,
-    RotationParametrization::EulerZXY, RotationParametrization::EulerZYX,
-    RotationParametrization::EulerXYX, RotationParametrization::EulerXZX,
-    RotationParametrization::EulerYXY, RotationParametrization::EulerYZY,
-    RotationParametrization::EulerZXZ, RotationParametrization::EulerZYZ,
+    RotationParametrization::EulerXYZ,       RotationParametrization::EulerXZY,
+    RotationParametrization::EulerYXZ,       RotationParametrization::EulerYZX,
+    RotationParametrization::EulerZXY,       RotationParametrization::EulerZYX,
+    RotationParametrization::EulerXYX,       RotationParametrization::EulerXZX,
+    RotationParametrization::EulerYXY,       RotationParametrization::EulerYZY,
+    RotationParametrization::EulerZXZ,       RotationParametrization::EulerZYZ,
     RotationParametrization::RotationVector, RotationParametrization::Quaternion};
 
 /// Number of parameters n of χ: 3 (Euler angles, rotation vector) or 4 (quaternion [w,x,y,z]).
@@ -147,8 +156,8 @@ Eigen::MatrixXd E_R(RotationParametrization p, const Eigen::Ref<const Eigen::Vec
 /// Ref: [RD: 1.3, 2.4 Analytical Jacobian J_A = [J_P; E_R⁻¹ J_R]]. Allocates the result.
 /// @throws SizeError if χ.size() ≠ n; DomainError at a singularity (Euler gimbal lock with
 ///         kEulerSingularityTol, |φ| = 2πk within 1e-9), naming the parametrization and angle.
-Eigen::MatrixXd E_R_inverse(RotationParametrization p,
-                            const Eigen::Ref<const Eigen::VectorXd>& chi, ReferenceFrame f);
+Eigen::MatrixXd E_R_inverse(RotationParametrization p, const Eigen::Ref<const Eigen::VectorXd>& chi,
+                            ReferenceFrame f);
 
 /// The name of a parametrization: "XYZ", ..., "ZYZ", "rotation_vector", "quaternion".
 ///   rotation_parametrization_from_string(to_string(p)) = p

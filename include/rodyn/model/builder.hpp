@@ -43,9 +43,9 @@ class ModelBuilder {
   /// `axis` (joint frame) is normalized; ignored for FreeFlyer. Returns the new body index.
   /// @throws ModelError on a non-unit-able axis, an unknown parent, a duplicate name.
   int add_joint(int parent_body, JointType type, const std::string& joint_name,
-                const Transform& T_parent_joint, const Vector3& axis,
-                const std::string& link_name, const SpatialInertia& inertia,
-                const JointLimits& limits = {}, const JointDynamics& dynamics = {});
+                const Transform& T_parent_joint, const Vector3& axis, const std::string& link_name,
+                const SpatialInertia& inertia, const JointLimits& limits = {},
+                const JointDynamics& dynamics = {});
 
   /// Welds a link to `body` (URDF fixed joint): its inertia (given in the link frame) is added
   /// to the body; a FixedJoint frame and a Body frame are created at T_body_link.

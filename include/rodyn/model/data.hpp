@@ -49,22 +49,22 @@ struct Data {
   Matrix6X dJ;  ///< (6×nv) d/dt of J
 
   // ---- dynamics (rnea, crba, aba, compute_minverse, coriolis_matrix) ------------------------
-  Eigen::VectorXd tau;    ///< (nv) generalized forces; set by rnea
-  Eigen::VectorXd nle;    ///< (nv) b + g; set by nonlinear_effects
-  Eigen::VectorXd g;      ///< (nv) gravity term g(q); set by generalized_gravity
-  Eigen::VectorXd b;      ///< (nv) Coriolis and centrifugal term b(q,u); set by coriolis_centrifugal
-  Eigen::VectorXd du;     ///< (nv) generalized accelerations u̇; set by aba / forward_dynamics
-  Eigen::MatrixXd M;      ///< (nv×nv) mass matrix, both triangles; set by crba
-  Eigen::MatrixXd Minv;   ///< (nv×nv) M⁻¹, both triangles; set by compute_minverse(_articulated)
-  Eigen::MatrixXd C;      ///< (nv×nv) Coriolis matrix, b = C u; set by coriolis_matrix
+  Eigen::VectorXd tau;   ///< (nv) generalized forces; set by rnea
+  Eigen::VectorXd nle;   ///< (nv) b + g; set by nonlinear_effects
+  Eigen::VectorXd g;     ///< (nv) gravity term g(q); set by generalized_gravity
+  Eigen::VectorXd b;     ///< (nv) Coriolis and centrifugal term b(q,u); set by coriolis_centrifugal
+  Eigen::VectorXd du;    ///< (nv) generalized accelerations u̇; set by aba / forward_dynamics
+  Eigen::MatrixXd M;     ///< (nv×nv) mass matrix, both triangles; set by crba
+  Eigen::MatrixXd Minv;  ///< (nv×nv) M⁻¹, both triangles; set by compute_minverse(_articulated)
+  Eigen::MatrixXd C;     ///< (nv×nv) Coriolis matrix, b = C u; set by coriolis_matrix
   std::vector<Motion> a_gf;  ///< (nbodies) body accelerations with gravity as base acceleration
                              ///< (a_0 = −I_g), body axes; rnea, aba (data.a stays kinematic).
                              ///< nonlinear_effects, generalized_gravity and coriolis_centrifugal
                              ///< run rnea's passes and leave theirs (a_0 = 0 for the last)
-  std::vector<Force> f;   ///< (nbodies) joint wrenches, body axes at the body origin: the wrench
-                          ///< transmitted from λ(i) to i through joint i; rnea (and the rnea
-                          ///< passes of nonlinear_effects, generalized_gravity and
-                          ///< coriolis_centrifugal)
+  std::vector<Force> f;      ///< (nbodies) joint wrenches, body axes at the body origin: the wrench
+                             ///< transmitted from λ(i) to i through joint i; rnea (and the rnea
+                             ///< passes of nonlinear_effects, generalized_gravity and
+                             ///< coriolis_centrifugal)
   std::vector<SpatialInertia> Ic;  ///< (nbodies) composite inertia I^c_i of the subtree of body
                                    ///< i, body axes at the body origin; the same quantity from
                                    ///< crba, compute_minverse, com_jacobian and
@@ -72,12 +72,12 @@ struct Data {
                                    ///< entry 0 to zero, crba leaves it)
 
   // ---- centroidal -----------------------------------------------------------------------------
-  Vector3 com = Vector3::Zero();    ///< I_r_IC, centre of mass of the moving bodies
-  Vector3 vcom = Vector3::Zero();   ///< I_v_C
+  Vector3 com = Vector3::Zero();                   ///< I_r_IC, centre of mass of the moving bodies
+  Vector3 vcom = Vector3::Zero();                  ///< I_v_C
   Eigen::Matrix<double, 3, Eigen::Dynamic> J_com;  ///< (3×nv) CoM Jacobian
-  Matrix6X A_G;                     ///< (6×nv) centroidal momentum matrix [linear; angular@CoM]
-  Vector6 h_G = Vector6::Zero();    ///< centroidal momentum A_G u
-  Vector6 dA_G_u = Vector6::Zero(); ///< Ȧ_G u
+  Matrix6X A_G;                      ///< (6×nv) centroidal momentum matrix [linear; angular@CoM]
+  Vector6 h_G = Vector6::Zero();     ///< centroidal momentum A_G u
+  Vector6 dA_G_u = Vector6::Zero();  ///< Ȧ_G u
 
   // ---- scratch of the algorithms: intermediate values, one struct per algorithm ---------------
   // Overwritten by every call of their algorithm; documented so that tests and curious readers
@@ -97,16 +97,16 @@ struct Data {
   /// D6_inv too (the same quantities at u = 0). Body axes at the body origin throughout.
   struct Aba {
     explicit Aba(const Model& model);
-    std::vector<Matrix6> IA;   ///< (nbodies) articulated inertias IA_i
-    std::vector<Force> pA;     ///< (nbodies) articulated bias forces pA_i; aba only
-    std::vector<Motion> c;     ///< (nbodies) velocity-product acceleration
-                               ///< c_i = Ṡ_i u_i + v_i ×ₘ S_i u_i; aba only
-    Matrix6X U;                ///< (6×nv) U_i = IA_i S_i, the columns of joint i at idx_v[i]
-    Eigen::VectorXd D_inv;     ///< (nv) D_i⁻¹ = (S_iᵀ IA_i S_i + a_i)⁻¹ at idx_v[i] of each 1-dof
-                               ///< joint i (a_i its armature); free-flyer entries unused
+    std::vector<Matrix6> IA;  ///< (nbodies) articulated inertias IA_i
+    std::vector<Force> pA;    ///< (nbodies) articulated bias forces pA_i; aba only
+    std::vector<Motion> c;    ///< (nbodies) velocity-product acceleration
+                              ///< c_i = Ṡ_i u_i + v_i ×ₘ S_i u_i; aba only
+    Matrix6X U;               ///< (6×nv) U_i = IA_i S_i, the columns of joint i at idx_v[i]
+    Eigen::VectorXd D_inv;  ///< (nv) D_i⁻¹ = (S_iᵀ IA_i S_i + a_i)⁻¹ at idx_v[i] of each 1-dof
+                            ///< joint i (a_i its armature); free-flyer entries unused
     std::vector<Matrix6> D6_inv;  ///< (nbodies) the 6×6 D_i⁻¹ = (S_iᵀ IA_i S_i + diag a_i)⁻¹ of
                                   ///< each free-flyer joint i
-    Eigen::VectorXd u;         ///< (nv) u_i = τ_i − S_iᵀ pA_i (RBDA's u_i, a force); aba only
+    Eigen::VectorXd u;  ///< (nv) u_i = τ_i − S_iᵀ pA_i (RBDA's u_i, a force); aba only
   };
   Aba aba;
 

@@ -28,14 +28,14 @@ enum class DHConvention { Standard, Modified };
 /// (Revolute: θ = θ_i + q_i) or to d_i (Prismatic: d = d_i + q_i); the other one of θ_i, d_i
 /// is a constant.
 struct DHRow {
-  double a = 0.0;       ///< link length (Standard: a_i; Modified: a_{i−1})
-  double alpha = 0.0;   ///< link twist  (Standard: α_i; Modified: α_{i−1})
-  double d = 0.0;       ///< link offset d_i (offset of q_i if prismatic)
-  double theta = 0.0;   ///< joint angle θ_i (offset of q_i if revolute)
+  double a = 0.0;                        ///< link length (Standard: a_i; Modified: a_{i−1})
+  double alpha = 0.0;                    ///< link twist  (Standard: α_i; Modified: α_{i−1})
+  double d = 0.0;                        ///< link offset d_i (offset of q_i if prismatic)
+  double theta = 0.0;                    ///< joint angle θ_i (offset of q_i if revolute)
   JointType type = JointType::Revolute;  ///< Revolute or Prismatic only
-  std::string name;     ///< joint name; "joint_<i>" when empty (i = 1..n)
-  JointLimits limits;   ///< limits on q_i (not on θ_i + q_i)
-  SpatialInertia inertia;  ///< inertia of link i in DH frame i (default massless)
+  std::string name;                      ///< joint name; "joint_<i>" when empty (i = 1..n)
+  JointLimits limits;                    ///< limits on q_i (not on θ_i + q_i)
+  SpatialInertia inertia;                ///< inertia of link i in DH frame i (default massless)
 };
 
 /// Builds the Model of a DH chain; joint i moves body i ("link_<i>"), i = 1..n.

@@ -17,8 +17,8 @@ const char* to_string(FrameType t);
 struct Frame {
   std::string name;
   FrameType type = FrameType::User;
-  int body = 0;        ///< index of the body it is attached to (0 = world)
-  Transform T_BF;      ///< placement of F in the body frame
+  int body = 0;    ///< index of the body it is attached to (0 = world)
+  Transform T_BF;  ///< placement of F in the body frame
 };
 
 }  // namespace rodyn

@@ -21,15 +21,15 @@ const char* to_string(ShapeType t);
 /// DIR/pkg/…, or DIR/… when DIR itself is named pkg). `path` is empty when no file exists:
 /// a missing mesh never fails a load.
 struct Shape {
-  std::string link;       ///< URDF link name (also the frame name)
-  bool collision = false; ///< a <collision> element (else <visual>)
+  std::string link;        ///< URDF link name (also the frame name)
+  bool collision = false;  ///< a <collision> element (else <visual>)
   ShapeType type = ShapeType::Box;
-  Transform T_LS;         ///< placement in the link frame (URDF <origin>)
+  Transform T_LS;  ///< placement in the link frame (URDF <origin>)
   Vector3 size = Vector3::Zero();
   Vector3 scale = Vector3::Ones();  ///< mesh scale
-  std::string filename;   ///< mesh name as written
-  std::string path;       ///< resolved mesh file, empty when not found
-  std::string material;   ///< material name, may be empty
+  std::string filename;             ///< mesh name as written
+  std::string path;                 ///< resolved mesh file, empty when not found
+  std::string material;             ///< material name, may be empty
   Eigen::Vector4d rgba = Eigen::Vector4d(-1.0, -1.0, -1.0, -1.0);  ///< colour, or −1 if none
 };
 

@@ -18,8 +18,8 @@ namespace rodyn {
 /// A URDF mimic relation q_joint = multiplier · q_mimicked + offset. Loaded for reporting only:
 /// mimic joints are independent coordinates (as in Pinocchio's default).
 struct Mimic {
-  int joint = 0;           ///< body index of the mimicking joint
-  std::string mimicked;    ///< name of the joint it follows
+  int joint = 0;         ///< body index of the mimicking joint
+  std::string mimicked;  ///< name of the joint it follows
   double multiplier = 1.0;
   double offset = 0.0;
 };
@@ -33,9 +33,9 @@ struct Mimic {
 /// or the DH loader, validated once, then only read. Arrays indexed by body have nbodies entries.
 struct Model {
   std::string name;
-  int nq = 0;       ///< configuration size (free-flyer contributes 7)
-  int nv = 0;       ///< velocity size (free-flyer contributes 6)
-  int nbodies = 1;  ///< bodies including the world body 0
+  int nq = 0;                  ///< configuration size (free-flyer contributes 7)
+  int nv = 0;                  ///< velocity size (free-flyer contributes 6)
+  int nbodies = 1;             ///< bodies including the world body 0
   bool floating_base = false;  ///< body 1 is moved by a free-flyer root joint
 
   // ---- topology (per body; entry 0 = world) -------------------------------------------------
@@ -76,12 +76,12 @@ struct Model {
   /// aba, compute_minverse, kinetic energy); zero from URDF. Set with set_armature.
   Eigen::VectorXd armature;
 
-  std::vector<Mimic> mimics;   ///< mimic relations (reported, not enforced)
+  std::vector<Mimic> mimics;  ///< mimic relations (reported, not enforced)
   /// Irregularities the load accepted (non-physical or placeholder inertias, massless moving
   /// bodies), one per link at most; a strict load throws them instead (docs/model.md).
   std::vector<ModelWarning> warnings;
-  std::vector<Shape> shapes;   ///< visual and collision shapes of the links (URDF), for viewers
-  std::vector<Frame> frames;   ///< every link, joint and user frame
+  std::vector<Shape> shapes;  ///< visual and collision shapes of the links (URDF), for viewers
+  std::vector<Frame> frames;  ///< every link, joint and user frame
   Vector3 gravity{0.0, 0.0, -9.81};  ///< I_g, world frame
 
   // ---- lookups (throw NameError naming the closest names) --------------------------------------

@@ -12,10 +12,10 @@ namespace rodyn {
 /// for diagnostics, do not resize them). In the Goldfarb–Idnani factorization the active
 /// normals N (n×q) satisfy  L⁻¹ N = Q [R; 0],  J = L⁻ᵀ Q,  with H = L Lᵀ.
 struct QpWorkspace {
-  int n = 0;       ///< variables
-  int m_e = 0;     ///< equality rows
-  int m_i = 0;     ///< rows of C
-  int n_box = 0;   ///< box rows (0 or n)
+  int n = 0;                     ///< variables
+  int m_e = 0;                   ///< equality rows
+  int m_i = 0;                   ///< rows of C
+  int n_box = 0;                 ///< box rows (0 or n)
   Eigen::MatrixXd H, A_T, C_T;   ///< problem copies: H (n×n), Aᵀ (n×m_e), Cᵀ (n×m_i)
   Eigen::VectorXd g, b, lo, hi;  ///< g, b, and bounds of [C; I] (m_i + n_box)
   Eigen::MatrixXd L;             ///< (n×n) Cholesky factor of H (lower)
@@ -25,11 +25,11 @@ struct QpWorkspace {
   Eigen::MatrixXd J;             ///< (n×n) current J = L⁻ᵀ Q
   Eigen::MatrixXd R;             ///< (n×n) upper-triangular R (top-left q×q used)
   Eigen::VectorXd x, d, step, r, mult, tmp;  ///< (n) iterate and step vectors
-  Eigen::VectorXi active;        ///< (n) constraint id per active position (see dense_qp.cpp)
-  int q = 0;                     ///< number of active constraints
-  Eigen::VectorXi state;         ///< (m_i + n_box) ActiveBound of each inequality row
-  Eigen::VectorXi warm;          ///< (m_i + n_box) working copy of a warm-start set
-  Eigen::VectorXi eq_position;   ///< (m_e) active position of each equality, −1 if dependent
+  Eigen::VectorXi active;       ///< (n) constraint id per active position (see dense_qp.cpp)
+  int q = 0;                    ///< number of active constraints
+  Eigen::VectorXi state;        ///< (m_i + n_box) ActiveBound of each inequality row
+  Eigen::VectorXi warm;         ///< (m_i + n_box) working copy of a warm-start set
+  Eigen::VectorXi eq_position;  ///< (m_e) active position of each equality, −1 if dependent
 };
 
 /// Dense QP solver for strictly convex problems (H ≻ 0), Goldfarb–Idnani dual active set:
@@ -80,7 +80,7 @@ class DenseQpSolver final : public QpSolver {
   void load(const QpProblem& problem);      // copies and factorizes (sizes from problem)
   const QpResult& run(bool warm);
   void reset_factorization();
-  bool add_constraint();      // appends the constraint whose d = Jᵀn is in ws_.d
+  bool add_constraint();  // appends the constraint whose d = Jᵀn is in ws_.d
   void drop_constraint(int position);
   void constraint_normal_product(int id);  // ws_.d = Jᵀ n_id
   double constraint_slack(int id) const;   // n_idᵀ x − b_id (≥ 0 when satisfied)

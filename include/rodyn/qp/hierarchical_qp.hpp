@@ -43,9 +43,10 @@ struct HqpSettings {
 /// Result of HierarchicalQp::solve().
 struct HqpResult {
   QpStatus status = QpStatus::NotSetUp;  ///< Optimal, or the failing level's QP status
-  int failed_level = -1;          ///< level whose QP failed (0 = hard constraints), −1 if none
-  Eigen::VectorXd x;              ///< (n) lexicographic optimum
-  std::vector<Eigen::VectorXd> w; ///< per level 1..p (index k−1): slack w_k = C_k x − clamp(C_k x, l_k, u_k)
+  int failed_level = -1;  ///< level whose QP failed (0 = hard constraints), −1 if none
+  Eigen::VectorXd x;      ///< (n) lexicographic optimum
+  std::vector<Eigen::VectorXd>
+      w;  ///< per level 1..p (index k−1): slack w_k = C_k x − clamp(C_k x, l_k, u_k)
   Eigen::VectorXd equality_residual;  ///< (p) ‖A_k x − b_k‖₂ per level
   Eigen::VectorXd slack_norm;         ///< (p) ‖w_k‖₂ per level
   Eigen::VectorXi rank;               ///< (p) rank of A_k Z_k (task directions fixed at level k)
@@ -58,24 +59,24 @@ struct HqpResult {
 /// below it. Sized by the first solve(); reused, without allocation, while the level's
 /// dimensions (dim Z, rows) repeat. Read for diagnostics only.
 struct HqpLevelWorkspace {
-  Eigen::MatrixXd M;         ///< (m_A×d) projected task A_k Z
-  Eigen::VectorXd r, Ax;     ///< (m_A) target b_k − A_k x̄ and A_k x̄
+  Eigen::MatrixXd M;                      ///< (m_A×d) projected task A_k Z
+  Eigen::VectorXd r, Ax;                  ///< (m_A) target b_k − A_k x̄ and A_k x̄
   Eigen::JacobiSVD<Eigen::MatrixXd> svd;  ///< M = U Σ Vᵀ (thin U, full V)
-  Eigen::VectorXd sigma;     ///< (d) singular values, zero-padded
-  Eigen::VectorXd Utr;       ///< (d) Uᵀ r, zero-padded
-  Eigen::MatrixXd V;         ///< (d×d) right singular vectors (identity when m_A = 0)
-  int rank = 0;              ///< numerical rank of M
-  Eigen::MatrixXd ZV;        ///< (n×d) Z V
-  Eigen::MatrixXd GZ, CZV;   ///< (m_G×d) G Z V of the kept rows above, (m_C×d) C_k Z V
-  Eigen::VectorXd Gx, Cx;    ///< G x̄ (m_G), C_k x̄ (m_C)
-  QpProblem qp;              ///< the level's QP in (γ, w) (level 0: in x)
-  QpSettings qp_settings;    ///< HqpSettings::qp with the default iteration limit resolved
-  DenseQpSolver solver;      ///< set up on the first solve, then update()d
+  Eigen::VectorXd sigma;                  ///< (d) singular values, zero-padded
+  Eigen::VectorXd Utr;                    ///< (d) Uᵀ r, zero-padded
+  Eigen::MatrixXd V;                      ///< (d×d) right singular vectors (identity when m_A = 0)
+  int rank = 0;                           ///< numerical rank of M
+  Eigen::MatrixXd ZV;                     ///< (n×d) Z V
+  Eigen::MatrixXd GZ, CZV;  ///< (m_G×d) G Z V of the kept rows above, (m_C×d) C_k Z V
+  Eigen::VectorXd Gx, Cx;   ///< G x̄ (m_G), C_k x̄ (m_C)
+  QpProblem qp;             ///< the level's QP in (γ, w) (level 0: in x)
+  QpSettings qp_settings;   ///< HqpSettings::qp with the default iteration limit resolved
+  DenseQpSolver solver;     ///< set up on the first solve, then update()d
   bool solver_ready = false;
   Eigen::VectorXd g, g_task, gamma, gamma_prev, Vgamma;  ///< (d + m_C or d) iterates
-  Eigen::VectorXd w;         ///< (m_C) slack of the level's inequality task
-  Eigen::VectorXi warm;      ///< warm-start active set of the proximal re-solves
-  Eigen::MatrixXd Z;         ///< (n×(d − rank)) null-space basis left for the levels below
+  Eigen::VectorXd w;     ///< (m_C) slack of the level's inequality task
+  Eigen::VectorXi warm;  ///< warm-start active set of the proximal re-solves
+  Eigen::MatrixXd Z;     ///< (n×(d − rank)) null-space basis left for the levels below
 };
 
 /// Lexicographic solve of p levels below hard constraints (level 0):
@@ -122,9 +123,9 @@ class HierarchicalQp {
   HqpSettings settings_;
   HqpResult result_;
   std::vector<HqpLevelWorkspace> work_;  // p + 1 levels
-  Eigen::MatrixXd G_;                     // inequality rows kept from the levels above (all)
-  Eigen::VectorXd G_lo_, G_hi_;           // their bounds (slack-shifted), filled level by level
-  Eigen::VectorXd x_bar_, tmp_n_, Vg_;    // (n) solution so far, scratch
+  Eigen::MatrixXd G_;                    // inequality rows kept from the levels above (all)
+  Eigen::VectorXd G_lo_, G_hi_;          // their bounds (slack-shifted), filled level by level
+  Eigen::VectorXd x_bar_, tmp_n_, Vg_;   // (n) solution so far, scratch
 };
 
 }  // namespace rodyn

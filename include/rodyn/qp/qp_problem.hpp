@@ -80,10 +80,10 @@ enum ActiveBound : int {
 /// Result of a solve; sized by setup(), filled by solve() without allocation.
 struct QpResult {
   QpStatus status = QpStatus::NotSetUp;
-  Eigen::VectorXd x;       ///< (n) primal solution
-  Eigen::VectorXd y;       ///< (m_e) equality multipliers (stationarity sign above)
-  Eigen::VectorXd z;       ///< (m_i) inequality multipliers: > 0 upper active, < 0 lower active
-  Eigen::VectorXd z_box;   ///< (n or empty) box multipliers, same sign rule
+  Eigen::VectorXd x;      ///< (n) primal solution
+  Eigen::VectorXd y;      ///< (m_e) equality multipliers (stationarity sign above)
+  Eigen::VectorXd z;      ///< (m_i) inequality multipliers: > 0 upper active, < 0 lower active
+  Eigen::VectorXd z_box;  ///< (n or empty) box multipliers, same sign rule
   /// (m_i + n_box) ActiveBound per inequality row, rows of C first, then box rows x_0..x_{n−1};
   /// pass it back to solve(warm_start) for a warm start.
   Eigen::VectorXi active_set;

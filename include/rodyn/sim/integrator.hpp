@@ -15,11 +15,11 @@ namespace rodyn {
 /// Ref: [Hairer, Lubich, Wanner 2006, I.1, IV.8, VI.3 (Thm 3.3)], [Marsden & West 2001, §3.2],
 ///      [Munthe-Kaas 1998, BIT 38], [Sola 2017, (143)] for J_r.
 enum class IntegratorType {
-  ExplicitEuler,      ///< q⁺ = q ⊕ h u, u⁺ = u + h f(q,u); order 1, energy grows
+  ExplicitEuler,  ///< q⁺ = q ⊕ h u, u⁺ = u + h f(q,u); order 1, energy grows
   SemiImplicitEuler,  ///< u⁺ = u + h f(q,u), q⁺ = q ⊕ h u⁺; order 1, symplectic only for constant M
-  RK4,                ///< Runge–Kutta in the tangent space at qₙ (RKMK4); order 4, not symplectic
-  ImplicitEuler,      ///< (M − hD − h²K) Δu = h (τ + τ_p − b − g + hKu); order 1, dissipative
-  Variational,        ///< symplectic Euler of H(q, p = M(q) u) for any M(q); order 1, fixed base
+  RK4,            ///< Runge–Kutta in the tangent space at qₙ (RKMK4); order 4, not symplectic
+  ImplicitEuler,  ///< (M − hD − h²K) Δu = h (τ + τ_p − b − g + hKu); order 1, dissipative
+  Variational,    ///< symplectic Euler of H(q, p = M(q) u) for any M(q); order 1, fixed base
 };
 
 /// Convergence tolerance of the variational step's iteration (relative, ∞-norm of Δu).

@@ -41,7 +41,7 @@ class RobotPlant final : public SecondOrderSystem {
   /// Forgets the contact state (no anchor set).
   void reset_contacts() { contact_state_ = contact_.initial_state(); }
 
-  const Eigen::VectorXd& tau_passive() const { return tau_p_; }        ///< at the last evaluation
+  const Eigen::VectorXd& tau_passive() const { return tau_p_; }  ///< at the last evaluation
   const std::vector<ContactForce>& contacts() const { return contact_.pairs(); }
   /// [Σ I_F; Σ (I_r_IP − I_r_IS) × I_F] at the last observe(), world axes, about the
   /// environment's sensor frame origin S (the world origin when none).

@@ -53,11 +53,11 @@ struct RunFigure {
 /// "t = 0.512 s (step 512): CAUSE" (stop()).
 struct RunResult {
   RunStatus status = RunStatus::Running;
-  double t_end = 0.0;         ///< time of the last valid (or the offending) state, s
-  long steps = 0;             ///< steps taken
+  double t_end = 0.0;  ///< time of the last valid (or the offending) state, s
+  long steps = 0;      ///< steps taken
   std::string message;
-  double wall_time_s = 0.0;   ///< run(): wall-clock time
-  double settle_time = 0.0;   ///< start of the settled statistics, s
+  double wall_time_s = 0.0;      ///< run(): wall-clock time
+  double settle_time = 0.0;      ///< start of the settled statistics, s
   double saturation_time = 0.0;  ///< simulated time with at least one actuator saturated, s
   long saturated_steps = 0;
   std::vector<TrackingStatistic> tracking;  ///< one per TrackingError diagnostic

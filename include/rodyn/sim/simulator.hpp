@@ -50,13 +50,13 @@ struct SimulationOptions : RunOptions {
 /// Outcome of a robot run: the run's (status, time, statistics: sim/run.hpp) and the
 /// robot's actuation and energy audit.
 struct SimulationResult : RunResult {
-  double max_abs_tau = 0.0;      ///< max_j,t |τ_j| applied
-  double energy_initial = 0.0;   ///< E₀ = T + U_g + U_springs at the start, J
-  double energy_final = 0.0;     ///< E at t_end, J
-  double energy_max_gain = 0.0;  ///< max_t (E − E₀ − W_act), J (≤ 0 for a dissipative run)
-  double energy_max_drift = 0.0; ///< max_t |E − E₀ − W_act|, J
-  double work_actuation = 0.0;   ///< W_act = ∫ uᵀ τ dt (trapezoidal), J
-  bool passive = true;           ///< τ ≡ 0 and no damping/friction active (energy conserved)
+  double max_abs_tau = 0.0;       ///< max_j,t |τ_j| applied
+  double energy_initial = 0.0;    ///< E₀ = T + U_g + U_springs at the start, J
+  double energy_final = 0.0;      ///< E at t_end, J
+  double energy_max_gain = 0.0;   ///< max_t (E − E₀ − W_act), J (≤ 0 for a dissipative run)
+  double energy_max_drift = 0.0;  ///< max_t |E − E₀ − W_act|, J
+  double work_actuation = 0.0;    ///< W_act = ∫ uᵀ τ dt (trapezoidal), J
+  bool passive = true;            ///< τ ≡ 0 and no damping/friction active (energy conserved)
 };
 
 /// The simulator. Construction shares the model, resolves the contact
@@ -86,8 +86,8 @@ class Simulator final : public SteppedSystem {
   /// Sets the state (q normalized when within kQuaternionNormTolerance), time and clears
   /// the statistics. The constructor starts from neutral(model), u = 0, t = 0.
   /// @throws SizeError, DomainError (non-finite, quaternion off unit norm)
-  void reset(const Eigen::Ref<const Eigen::VectorXd>& q0, const Eigen::Ref<const Eigen::VectorXd>& u0,
-             double t0 = 0.0);
+  void reset(const Eigen::Ref<const Eigen::VectorXd>& q0,
+             const Eigen::Ref<const Eigen::VectorXd>& u0, double t0 = 0.0);
 
   /// One step of dt (SteppedSystem::step: prepare() then advance()). No heap allocation
   /// (after construction, for an allocation-free controller). Returns Running, or the stop
@@ -112,11 +112,11 @@ class Simulator final : public SteppedSystem {
   long steps() const override { return steps_; }
   const Eigen::VectorXd& q() const { return q_; }
   const Eigen::VectorXd& u() const { return u_; }
-  const Eigen::VectorXd& tau() const { return plant_.tau(); }     ///< applied τ (nv)
-  const Eigen::VectorXd& tau_command() const { return tau_cmd_; } ///< controller's τ (nv)
+  const Eigen::VectorXd& tau() const { return plant_.tau(); }      ///< applied τ (nv)
+  const Eigen::VectorXd& tau_command() const { return tau_cmd_; }  ///< controller's τ (nv)
   const Eigen::VectorXd& tau_passive() const { return plant_.tau_passive(); }  ///< τ_p at (q, u)
-  bool saturated(int k) const { return saturated_[k] != 0; }       ///< actuator k clipped
-  bool saturated() const override { return any_saturated_; }       ///< any actuator clipped
+  bool saturated(int k) const { return saturated_[k] != 0; }  ///< actuator k clipped
+  bool saturated() const override { return any_saturated_; }  ///< any actuator clipped
   const std::vector<ContactForce>& contacts() const { return plant_.contacts(); }  ///< at (q, u)
   /// [Σ I_F; Σ (I_r_IP − I_r_IS) × I_F] at (q, u), world axes (see Environment::sensor_frame).
   const Vector6& contact_wrench() const { return I_F_contact_; }
@@ -145,7 +145,9 @@ class Simulator final : public SteppedSystem {
   std::vector<std::string> columns() override { return log_columns(); }
   void fill_row(double* row) override;
   std::vector<DiagnosticSpec> diagnostic_specs() override;
-  void diagnostic_values(Eigen::VectorXd& values) override { controller_.diagnostic_values(values); }
+  void diagnostic_values(Eigen::VectorXd& values) override {
+    controller_.diagnostic_values(values);
+  }
   RunResult& run_result() override { return result_; }
 
  private:

@@ -89,8 +89,7 @@ void body_wrench_t(const FixedWing& ac, const Eigen::Matrix<S, 3, 1>& B_v,
   using std::sin;
   using std::sqrt;
   // (1)-(2): air data
-  const Eigen::Matrix<S, 3, 1> B_w =
-      C_NB.transpose() * wind.N_w_s.cast<S>() + wind.B_w_g.cast<S>();
+  const Eigen::Matrix<S, 3, 1> B_w = C_NB.transpose() * wind.N_w_s.cast<S>() + wind.B_w_g.cast<S>();
   const Eigen::Matrix<S, 3, 1> v_r = B_v - B_w;
   const S V_a = sqrt(v_r.squaredNorm());
   if (V_a <= 1e-6)
@@ -111,9 +110,9 @@ void body_wrench_t(const FixedWing& ac, const Eigen::Matrix<S, 3, 1>& B_v,
   const S C_Z = -CD * sa - CL * ca;
   const S C_Z_q = -ac.C_D_q * sa - ac.C_L_q * ca;
   const S C_Z_de = -ac.C_D_delta_e * sa - ac.C_L_delta_e * ca;
-  const S cq = ac.c * q / (2.0 * V_a);                       // c q / (2 V_a)
+  const S cq = ac.c * q / (2.0 * V_a);  // c q / (2 V_a)
   const S bp = ac.b * p / (2.0 * V_a), br = ac.b * r / (2.0 * V_a);
-  const S qS = 0.5 * ac.rho * V_a * V_a * ac.S;              // q̄ S
+  const S qS = 0.5 * ac.rho * V_a * V_a * ac.S;  // q̄ S
 
   // propeller
   S T_p, Q_p, Omega;
@@ -148,11 +147,13 @@ template void body_wrench_t<double>(const FixedWing&, const Eigen::Matrix<double
                                     const Eigen::Matrix<double, 4, 1>&, const FixedWingWind&,
                                     Eigen::Matrix<double, 3, 1>&, Eigen::Matrix<double, 3, 1>&,
                                     Eigen::Matrix<double, 6, 1>&);
-template void body_wrench_t<AdScalar>(
-    const FixedWing&, const Eigen::Matrix<AdScalar, 3, 1>&, const Eigen::Matrix<AdScalar, 3, 1>&,
-    const Eigen::Matrix<AdScalar, 3, 3>&, const Eigen::Matrix<AdScalar, 4, 1>&,
-    const FixedWingWind&, Eigen::Matrix<AdScalar, 3, 1>&, Eigen::Matrix<AdScalar, 3, 1>&,
-    Eigen::Matrix<AdScalar, 6, 1>&);
+template void body_wrench_t<AdScalar>(const FixedWing&, const Eigen::Matrix<AdScalar, 3, 1>&,
+                                      const Eigen::Matrix<AdScalar, 3, 1>&,
+                                      const Eigen::Matrix<AdScalar, 3, 3>&,
+                                      const Eigen::Matrix<AdScalar, 4, 1>&, const FixedWingWind&,
+                                      Eigen::Matrix<AdScalar, 3, 1>&,
+                                      Eigen::Matrix<AdScalar, 3, 1>&,
+                                      Eigen::Matrix<AdScalar, 6, 1>&);
 
 }  // namespace internal
 
@@ -197,8 +198,7 @@ double drag_coefficient(const FixedWing& aircraft, double alpha) {
 
 FixedWingForces fixed_wing_forces(const FixedWing& aircraft, const Vector3& B_v,
                                   const Vector3& B_omega, const Matrix3& C_NB,
-                                  const FixedWingControls& controls,
-                                  const FixedWingWind& wind) {
+                                  const FixedWingControls& controls, const FixedWingWind& wind) {
   FixedWingForces out;
   Eigen::Matrix<double, 6, 1> air;
   const Vector4 delta = controls.vector();

@@ -194,8 +194,8 @@ FixedWingControls FixedWingAutopilot::compute(double t, const FixedWingState& x,
   const AutopilotGains& d = design_;
   FixedWingControls u;
   // course (6.2) → roll (6.1)
-  phi_c_ = pi_loop(e_chi, I_chi_, e_chi_prev_, dt, k_.kp_chi, k_.ki_chi, trim_.phi,
-                   -d.phi_max, d.phi_max);
+  phi_c_ = pi_loop(e_chi, I_chi_, e_chi_prev_, dt, k_.kp_chi, k_.ki_chi, trim_.phi, -d.phi_max,
+                   d.phi_max);
   u.delta_a = clamp(u0.delta_a + k_.kp_phi * (phi_c_ - phi) - k_.kd_phi * p, -ac_.delta_a_max,
                     ac_.delta_a_max);
   // sideslip (6.3)

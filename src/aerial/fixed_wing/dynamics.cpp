@@ -129,7 +129,9 @@ Vector12 FixedWingEulerStateDot::vector() const {
   return x;
 }
 
-Matrix3 C_NB_from_euler(const Vector3& Theta) { return C_NB_t<double>(Theta[0], Theta[1], Theta[2]); }
+Matrix3 C_NB_from_euler(const Vector3& Theta) {
+  return C_NB_t<double>(Theta[0], Theta[1], Theta[2]);
+}
 
 Vector3 euler_rates(const Vector3& Theta, const Vector3& B_omega) {
   return euler_rates_t<double>(Theta[0], Theta[1], B_omega);
@@ -139,8 +141,8 @@ namespace {
 
 // Quaternion-form right-hand side for a raw ξ: C from ξ/‖ξ‖, ξ̇ = ½ ξ ⊗ (0, B_ω) from ξ itself
 // (the extended ODE preserves ‖ξ‖ exactly, so RK4 stages need no renormalization).
-FixedWingStateDot quaternion_rhs(const FixedWing& ac, const FixedWingState& x,
-                                 const Vector4& u, const FixedWingWind& wind) {
+FixedWingStateDot quaternion_rhs(const FixedWing& ac, const FixedWingState& x, const Vector4& u,
+                                 const FixedWingWind& wind) {
   const double n = x.xi_NB.norm();
   if (!(std::abs(n - 1.0) < 0.1))
     throw DomainError("fixed_wing_rk4_step: quaternion norm " + std::to_string(n) +
@@ -151,8 +153,8 @@ FixedWingStateDot quaternion_rhs(const FixedWing& ac, const FixedWingState& x,
   internal::body_wrench_t<double>(ac, x.B_v, x.B_omega, C, u, wind, F, M, air);
   FixedWingStateDot d;
   rigid_body_t<double>(ac, x.B_v, x.B_omega, F, M, d.dv, d.domega);
-  d.dp = C * x.B_v;                                                  // (1)
-  d.dxi = 0.5 * (x.xi_NB * Quaternion(0.0, x.B_omega)).wxyz();       // (3')
+  d.dp = C * x.B_v;                                             // (1)
+  d.dxi = 0.5 * (x.xi_NB * Quaternion(0.0, x.B_omega)).wxyz();  // (3')
   return d;
 }
 
@@ -191,9 +193,8 @@ void check_step(double dt, const FixedWingControls& controls) {
 }
 }  // namespace
 
-void fixed_wing_rk4_step(const FixedWing& ac, FixedWingState& x,
-                         const FixedWingControls& controls, double dt,
-                         const FixedWingWind& wind) {
+void fixed_wing_rk4_step(const FixedWing& ac, FixedWingState& x, const FixedWingControls& controls,
+                         double dt, const FixedWingWind& wind) {
   check_step(dt, controls);
   // the extended ODE in z = (N_p, B_v, ξ, B_ω) ∈ R¹³ (ξ unnormalized in the stages)
   using Vector13 = Eigen::Matrix<double, 13, 1>;
@@ -220,8 +221,7 @@ void fixed_wing_rk4_step(const FixedWing& ac, FixedWingState& x,
 }
 
 void fixed_wing_rk4_step(const FixedWing& ac, FixedWingEulerState& x,
-                         const FixedWingControls& controls, double dt,
-                         const FixedWingWind& wind) {
+                         const FixedWingControls& controls, double dt, const FixedWingWind& wind) {
   check_step(dt, controls);
   const Vector4 u = controls.vector();
   auto f = [&](const Vector12& z) {

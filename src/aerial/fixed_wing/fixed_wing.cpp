@@ -70,12 +70,13 @@ void check_fixed_wing(const FixedWing& a) {
   positive(a, "geometry.oswald", a.e);
   if (!std::isfinite(a.S_prop) || a.S_prop < 0.0)
     bad(a, "geometry.prop_area", a.S_prop, "must be finite and non-negative");
-  const double coeffs[] = {a.C_L_0, a.C_D_0, a.C_m_0, a.C_L_alpha, a.C_D_alpha, a.C_m_alpha,
-                           a.C_L_q, a.C_D_q, a.C_m_q, a.C_L_delta_e, a.C_D_delta_e,
-                           a.C_m_delta_e, a.epsilon, a.C_D_p, a.C_Y_0, a.C_ell_0, a.C_n_0,
-                           a.C_Y_beta, a.C_ell_beta, a.C_n_beta, a.C_Y_p, a.C_ell_p, a.C_n_p,
-                           a.C_Y_r, a.C_ell_r, a.C_n_r, a.C_Y_delta_a, a.C_ell_delta_a,
-                           a.C_n_delta_a, a.C_Y_delta_r, a.C_ell_delta_r, a.C_n_delta_r};
+  const double coeffs[] = {
+      a.C_L_0,         a.C_D_0,      a.C_m_0,       a.C_L_alpha,     a.C_D_alpha,   a.C_m_alpha,
+      a.C_L_q,         a.C_D_q,      a.C_m_q,       a.C_L_delta_e,   a.C_D_delta_e, a.C_m_delta_e,
+      a.epsilon,       a.C_D_p,      a.C_Y_0,       a.C_ell_0,       a.C_n_0,       a.C_Y_beta,
+      a.C_ell_beta,    a.C_n_beta,   a.C_Y_p,       a.C_ell_p,       a.C_n_p,       a.C_Y_r,
+      a.C_ell_r,       a.C_n_r,      a.C_Y_delta_a, a.C_ell_delta_a, a.C_n_delta_a, a.C_Y_delta_r,
+      a.C_ell_delta_r, a.C_n_delta_r};
   for (double v : coeffs) finite(a, "aerodynamic coefficient", v);
   positive(a, "longitudinal.M", a.M);
   positive(a, "longitudinal.alpha0", a.alpha0);

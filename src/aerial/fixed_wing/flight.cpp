@@ -30,7 +30,8 @@ FixedWingFlight::FixedWingFlight(const FixedWing& aircraft, const FixedWingTrim&
       options_(options),
       autopilot_(aircraft, trim, gains) {
   check_fixed_wing(ac_);
-  if (!trim_.converged) throw DomainError("fixed-wing flight: the trim did not converge: " + trim_.message);
+  if (!trim_.converged)
+    throw DomainError("fixed-wing flight: the trim did not converge: " + trim_.message);
   check_run_options(options_, "FixedWingFlightOptions");
   if (!std::isfinite(h0) || !std::isfinite(psi0))
     throw DomainError("fixed-wing flight: initial altitude and heading must be finite");
@@ -39,7 +40,8 @@ FixedWingFlight::FixedWingFlight(const FixedWing& aircraft, const FixedWingTrim&
     const AutopilotStep& s = steps_in_[k];
     const std::string who = "fixed-wing flight: commands[" + std::to_string(k) + "]: ";
     if (!(std::isfinite(s.t) && s.t >= t_prev))
-      throw DomainError(who + "time " + format_number(s.t) + " must be >= " + format_number(t_prev) + " s");
+      throw DomainError(who + "time " + format_number(s.t) +
+                        " must be >= " + format_number(t_prev) + " s");
     if (std::isinf(s.V_a) || std::isinf(s.h) || std::isinf(s.chi))
       throw DomainError(who + "values must be finite");
     if (!std::isnan(s.V_a) && !(s.V_a > 0.0)) throw DomainError(who + "airspeed must be positive");
@@ -100,13 +102,14 @@ RunStatus FixedWingFlight::prepare() {
 bool FixedWingFlight::saturated() const {
   return std::abs(u_.delta_e) >= ac_.delta_e_max - 1e-12 ||
          std::abs(u_.delta_a) >= ac_.delta_a_max - 1e-12 ||
-         std::abs(u_.delta_r) >= ac_.delta_r_max - 1e-12 ||
-         u_.delta_t <= ac_.delta_t_min + 1e-12 || u_.delta_t >= ac_.delta_t_max - 1e-12;
+         std::abs(u_.delta_r) >= ac_.delta_r_max - 1e-12 || u_.delta_t <= ac_.delta_t_min + 1e-12 ||
+         u_.delta_t >= ac_.delta_t_max - 1e-12;
 }
 
 RunStatus FixedWingFlight::advance() {
   if (result_.status != RunStatus::Running) return result_.status;
-  if (!prepared_) return fail(RunStatus::Failed, "advance() without prepare(): no command at this state");
+  if (!prepared_)
+    return fail(RunStatus::Failed, "advance() without prepare(): no command at this state");
   prepared_ = false;
   try {
     fixed_wing_rk4_step(ac_, x_, u_, options_.dt, options_.wind);
@@ -138,12 +141,34 @@ void FixedWingFlight::diagnostic_values(Eigen::VectorXd& values) {
 }
 
 std::vector<std::string> FixedWingFlight::columns() {
-  return {"t",         "r:x",          "r:y",          "r:z",           "h",
-          "V_a",       "alpha",        "beta",         "rpy:roll",      "rpy:pitch",
-          "rpy:yaw",   "chi",          "w:p",          "w:q",           "w:r",
-          "cmd:V_a",   "cmd:h",        "cmd:chi",      "ctrl:delta_e",  "ctrl:delta_a",
-          "ctrl:delta_r", "ctrl:delta_t", "error:altitude", "error:airspeed", "error:course",
-          "prop:Omega", "prop:thrust", "xdot_dev"};
+  return {"t",
+          "r:x",
+          "r:y",
+          "r:z",
+          "h",
+          "V_a",
+          "alpha",
+          "beta",
+          "rpy:roll",
+          "rpy:pitch",
+          "rpy:yaw",
+          "chi",
+          "w:p",
+          "w:q",
+          "w:r",
+          "cmd:V_a",
+          "cmd:h",
+          "cmd:chi",
+          "ctrl:delta_e",
+          "ctrl:delta_a",
+          "ctrl:delta_r",
+          "ctrl:delta_t",
+          "error:altitude",
+          "error:airspeed",
+          "error:course",
+          "prop:Omega",
+          "prop:thrust",
+          "xdot_dev"};
 }
 
 void FixedWingFlight::fill_row(double* row) {
@@ -176,7 +201,8 @@ void FixedWingFlight::fill_row(double* row) {
   row[k++] = trim_deviation();
 }
 
-FlightResult FixedWingFlight::run(Logger& log, const std::function<void(double, double)>& progress) {
+FlightResult FixedWingFlight::run(Logger& log,
+                                  const std::function<void(double, double)>& progress) {
   run_logged(*this, log, progress);
   result_.figures = {{"trim_alpha_deg", trim_.alpha * 180.0 / kPi, "deg"},
                      {"trim_delta_e_deg", trim_.controls.delta_e * 180.0 / kPi, "deg"},

@@ -36,11 +36,11 @@ using Eig5 = Eigen::Matrix<std::complex<double>, 5, 1>;
 Eig5 sorted_eigenvalues(const Eigen::Matrix<double, 5, 5>& A) {
   Eigen::EigenSolver<Eigen::Matrix<double, 5, 5>> es(A, false);
   Eig5 ev = es.eigenvalues();
-  std::sort(ev.data(), ev.data() + 5, [](const std::complex<double>& a,
-                                         const std::complex<double>& b) {
-    return std::abs(a) < std::abs(b) ||
-           (std::abs(a) == std::abs(b) && a.imag() > b.imag());
-  });
+  std::sort(ev.data(), ev.data() + 5,
+            [](const std::complex<double>& a, const std::complex<double>& b) {
+              return std::abs(a) < std::abs(b) ||
+                     (std::abs(a) == std::abs(b) && a.imag() > b.imag());
+            });
   return ev;
 }
 
@@ -96,8 +96,7 @@ FixedWingLinearization fixed_wing_linearize(const FixedWing& ac, const FixedWing
   return fixed_wing_linearize(ac, trim.state, trim.controls);
 }
 
-FixedWingLinearization fixed_wing_linearize_fd(const FixedWing& ac,
-                                               const FixedWingEulerState& x,
+FixedWingLinearization fixed_wing_linearize_fd(const FixedWing& ac, const FixedWingEulerState& x,
                                                const FixedWingControls& controls, double step,
                                                const FixedWingWind& wind) {
   check_point(x, controls);
@@ -159,10 +158,8 @@ FixedWingModes fixed_wing_modes(const FixedWingLinearization& lin) {
     for (int i = 0; i < 5; ++i) {
       const std::complex<double> l = m.lat_eigenvalues[i];
       if (std::abs(l) < 1e-6 * scale) continue;  // heading (neutral)
-      if (std::abs(l.imag()) <= 1e-9 * scale)
-        reals[nr++] = l;
-      else if (l.imag() > 0.0 && !m.dutch_roll.found)
-        m.dutch_roll = make_mode(l);
+      if (std::abs(l.imag()) <= 1e-9 * scale) reals[nr++] = l;
+      else if (l.imag() > 0.0 && !m.dutch_roll.found) m.dutch_roll = make_mode(l);
     }
     if (nr >= 2) {
       m.spiral = make_mode(reals[0]);

@@ -29,8 +29,7 @@ using AdScalar = Eigen::AutoDiffScalar<Eigen::Matrix<double, 16, 1>>;
 namespace internal {
 
 template <class S>
-void propulsion_t(const FixedWing& ac, const S& V_a, const S& delta_t, S& T_p, S& Q_p,
-                  S& Omega) {
+void propulsion_t(const FixedWing& ac, const S& V_a, const S& delta_t, S& T_p, S& Q_p, S& Omega) {
   using std::sqrt;
   const double D = ac.D_prop, rho = ac.rho;
   const S V_in = ac.V_max * delta_t;
@@ -41,8 +40,9 @@ void propulsion_t(const FixedWing& ac, const S& V_a, const S& delta_t, S& T_p, S
               ac.K_Q * ac.i0;
   const S disc = b * b - 4.0 * a * c;
   if (!(b > 0.0) || !(disc >= 0.0))
-    throw DomainError("propulsion: motor/propeller torque balance has no admissible root "
-                      "(check propulsion.C_Q, motor constants)");
+    throw DomainError(
+        "propulsion: motor/propeller torque balance has no admissible root "
+        "(check propulsion.C_Q, motor constants)");
   // (4); no positive root (c ≥ 0): the motor cannot drive the propeller, Ω = 0
   Omega = c < 0.0 ? S(-2.0 * c / (b + sqrt(disc))) : S(0.0);
   // (2) with n² C(J) expanded: n = Ω/2π, J = V_a/(n D)
@@ -53,10 +53,10 @@ void propulsion_t(const FixedWing& ac, const S& V_a, const S& delta_t, S& T_p, S
                ac.C_Q[2] * V_a * V_a * std::pow(D, 3));
 }
 
-template void propulsion_t<double>(const FixedWing&, const double&, const double&, double&,
-                                   double&, double&);
-template void propulsion_t<AdScalar>(const FixedWing&, const AdScalar&, const AdScalar&,
-                                     AdScalar&, AdScalar&, AdScalar&);
+template void propulsion_t<double>(const FixedWing&, const double&, const double&, double&, double&,
+                                   double&);
+template void propulsion_t<AdScalar>(const FixedWing&, const AdScalar&, const AdScalar&, AdScalar&,
+                                     AdScalar&, AdScalar&);
 
 }  // namespace internal
 

@@ -30,10 +30,10 @@ struct TrimProblem {
 
   FixedWingEulerState state(const Vector8& z) const {
     FixedWingEulerState x;
-    x.B_v = C_BW(z[0], z[1]) * Vector3(V_a, 0.0, 0.0);                     // (1)
+    x.B_v = C_BW(z[0], z[1]) * Vector3(V_a, 0.0, 0.0);  // (1)
     x.Theta = Vector3(z[2], z[3], 0.0);
     x.B_omega = psi_dot * Vector3(-std::sin(z[3]), std::sin(z[2]) * std::cos(z[3]),
-                                  std::cos(z[2]) * std::cos(z[3]));        // (2)
+                                  std::cos(z[2]) * std::cos(z[3]));  // (2)
     return x;
   }
   static FixedWingControls controls(const Vector8& z) {
@@ -48,8 +48,8 @@ struct TrimProblem {
     // (3)
     const FixedWingEulerState x = state(z);
     const Vector12 dx = xdot(z);
-    const FixedWingForces f = fixed_wing_forces(ac, x.B_v, x.B_omega, C_NB_from_euler(x.Theta),
-                                                controls(z));
+    const FixedWingForces f =
+        fixed_wing_forces(ac, x.B_v, x.B_omega, C_NB_from_euler(x.Theta), controls(z));
     const double mg = ac.mass * ac.gravity;
     const double Y = f.F[1] - mg * std::cos(z[3]) * std::sin(z[2]);
     Vector8 r;
@@ -63,11 +63,14 @@ struct TrimProblem {
 FixedWingTrim fixed_wing_trim(const FixedWing& ac, double V_a, double gamma, double R,
                               const FixedWingTrimSettings& settings) {
   if (!std::isfinite(V_a) || !(V_a > 0.0))
-    throw DomainError("fixed_wing_trim: V_a = " + format_number(V_a) + " m/s must be positive and finite");
+    throw DomainError("fixed_wing_trim: V_a = " + format_number(V_a) +
+                      " m/s must be positive and finite");
   if (!std::isfinite(gamma) || !(std::abs(gamma) < 1.5707963267948966))
-    throw DomainError("fixed_wing_trim: gamma = " + format_number(gamma) + " rad must be within ±90°");
+    throw DomainError("fixed_wing_trim: gamma = " + format_number(gamma) +
+                      " rad must be within ±90°");
   if (std::isnan(R) || R == 0.0)
-    throw DomainError("fixed_wing_trim: R = " + format_number(R) + " m: turn radius must be nonzero");
+    throw DomainError("fixed_wing_trim: R = " + format_number(R) +
+                      " m: turn radius must be nonzero");
   if (!(settings.tolerance > 0.0) || settings.max_iterations < 1 || !(settings.fd_step > 0.0))
     throw DomainError("fixed_wing_trim: settings.tolerance, max_iterations, fd_step must be > 0");
 
@@ -158,13 +161,13 @@ FixedWingTrim fixed_wing_trim(const FixedWing& ac, double V_a, double gamma, dou
     t.message = "trim infeasible: delta_r = " + format_number(u.delta_r) + " rad beyond ±" +
                 format_number(ac.delta_r_max);
   } else if (std::abs(t.alpha) >= ac.alpha0) {
-    t.message = "trim infeasible: alpha = " + format_number(t.alpha) + " rad at or beyond stall alpha0 = " +
-                format_number(ac.alpha0);
+    t.message = "trim infeasible: alpha = " + format_number(t.alpha) +
+                " rad at or beyond stall alpha0 = " + format_number(ac.alpha0);
   }
   t.feasible = t.message.empty();
   if (!t.feasible && settings.throw_on_failure)
-    throw DomainError("fixed_wing_trim(V_a = " + format_number(V_a) + ", gamma = " + format_number(gamma) +
-                      ", R = " + format_number(R) + "): " + t.message);
+    throw DomainError("fixed_wing_trim(V_a = " + format_number(V_a) + ", gamma = " +
+                      format_number(gamma) + ", R = " + format_number(R) + "): " + t.message);
   return t;
 }
 

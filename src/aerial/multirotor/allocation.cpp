@@ -52,8 +52,8 @@ AllocationMatrix allocation_matrix(const Multirotor& v) {
 
 Vector4 rotor_wrench(const Multirotor& v, const RotorVector& omega) {
   if (omega.size() != v.n)
-    throw SizeError("rotor_wrench: omega has size " + std::to_string(omega.size()) +
-                    ", expected " + std::to_string(v.n));
+    throw SizeError("rotor_wrench: omega has size " + std::to_string(omega.size()) + ", expected " +
+                    std::to_string(v.n));
   const RotorVector u = omega.cwiseAbs2();
   return wrench_matrix(v) * u;
 }

@@ -26,13 +26,12 @@ Vector3 attitude_control_so3(const Multirotor& v, const MultirotorState& x, cons
   const Matrix3 R = x.xi.rotation_matrix();
   const Vector3 e_R = attitude_error_so3(R, R_d);
   const Vector3 e_w = x.w - R.transpose() * R_d * w_d;
-  return v.inertia * (-k_R.cwiseProduct(e_R) - k_w.cwiseProduct(e_w)) +
-         x.w.cross(v.inertia * x.w);
+  return v.inertia * (-k_R.cwiseProduct(e_R) - k_w.cwiseProduct(e_w)) + x.w.cross(v.inertia * x.w);
 }
 
 Matrix3 tait_bryan_J_r(const Vector3& rpy) {
-  const Matrix3 E = E_R_euler(EulerSequence::ZYX, Vector3(rpy[2], rpy[1], rpy[0]),
-                              ReferenceFrame::Body);
+  const Matrix3 E =
+      E_R_euler(EulerSequence::ZYX, Vector3(rpy[2], rpy[1], rpy[0]), ReferenceFrame::Body);
   Matrix3 J;
   J << E.col(2), E.col(1), E.col(0);
   return J;

@@ -48,9 +48,8 @@ MultirotorStateDot multirotor_dynamics(const Multirotor& veh, const MultirotorSt
   return d;
 }
 
-void multirotor_rk4_step(const Multirotor& veh, MultirotorState& x,
-                         const RotorVector& omega_cmd, double dt,
-                         const MultirotorDisturbance& dist) {
+void multirotor_rk4_step(const Multirotor& veh, MultirotorState& x, const RotorVector& omega_cmd,
+                         double dt, const MultirotorDisturbance& dist) {
   if (!std::isfinite(dt) || dt <= 0.0)
     throw DomainError("multirotor_rk4_step: dt must be positive and finite");
   check_rotors(veh, x.omega, "state omega");
@@ -82,8 +81,7 @@ void multirotor_rk4_step(const Multirotor& veh, MultirotorState& x,
   x.omega = z.tail(n);
   if (veh.motor_time_constant > 0.0)
     x.omega = x.omega.cwiseMax(veh.omega_min).cwiseMin(veh.omega_max);
-  else
-    x.omega = omega_cmd.cwiseMax(veh.omega_min).cwiseMin(veh.omega_max);
+  else x.omega = omega_cmd.cwiseMax(veh.omega_min).cwiseMin(veh.omega_max);
   x.xi = quat_integrate(x0.xi, Vector3(z.segment<3>(6)), 1.0, ReferenceFrame::Body).normalized();
 }
 

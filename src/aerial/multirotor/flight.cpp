@@ -37,8 +37,8 @@ MultirotorFlight::MultirotorFlight(const Multirotor& vehicle, FlightReference re
   const FlatOutput r0 = ref_.at(0.0);
   MultirotorState x0(vehicle_, hover_rotor_speed(vehicle_));
   x0.r = r0.r;
-  x0.xi = Quaternion::from_rotation_matrix(
-      rotation_from_euler(EulerSequence::ZYX, Vector3(r0.yaw, 0.0, 0.0)));
+  x0.xi = Quaternion::from_rotation_matrix(rotation_from_euler(EulerSequence::ZYX,
+                                                               Vector3(r0.yaw, 0.0, 0.0)));
   x0.v = x0.xi.conjugate().rotate(r0.v);
   reset(x0);
 }
@@ -90,7 +90,8 @@ RunStatus MultirotorFlight::fail(RunStatus s, const std::string& msg) {
 
 RunStatus MultirotorFlight::advance() {
   if (result_.status != RunStatus::Running) return result_.status;
-  if (!prepared_) return fail(RunStatus::Failed, "advance() without prepare(): no command at this state");
+  if (!prepared_)
+    return fail(RunStatus::Failed, "advance() without prepare(): no command at this state");
   prepared_ = false;
   multirotor_rk4_step(plant_, x_, cmd_.allocation.omega, options_.dt);
   ++steps_;
@@ -117,10 +118,10 @@ void MultirotorFlight::diagnostic_values(Eigen::VectorXd& values) {
 }
 
 std::vector<std::string> MultirotorFlight::columns() {
-  std::vector<std::string> c{"t",        "r:x",       "r:y",       "r:z",      "v:x",
-                             "v:y",      "v:z",       "rpy:roll",  "rpy:pitch", "rpy:yaw",
-                             "w:x",      "w:y",       "w:z",       "ref:x",    "ref:y",
-                             "ref:z",    "ref:yaw",   "error:position", "error:yaw"};
+  std::vector<std::string> c{
+      "t",        "r:x", "r:y", "r:z", "v:x",   "v:y",   "v:z",   "rpy:roll", "rpy:pitch",
+      "rpy:yaw",  "w:x", "w:y", "w:z", "ref:x", "ref:y", "ref:z", "ref:yaw",  "error:position",
+      "error:yaw"};
   for (int i = 0; i < vehicle_.n; ++i) c.push_back("rotor:" + std::to_string(i));
   for (const char* s : {"wrench:T", "wrench:Mx", "wrench:My", "wrench:Mz", "alloc:saturated",
                         "alloc:yaw_scale", "alloc:roll_pitch_scale"})
@@ -154,7 +155,8 @@ void MultirotorFlight::fill_row(double* row) {
   for (int i = 0; i < vehicle_.n; ++i) row[k++] = plant_.efficiency[i];
 }
 
-FlightResult MultirotorFlight::run(Logger& log, const std::function<void(double, double)>& progress) {
+FlightResult MultirotorFlight::run(Logger& log,
+                                   const std::function<void(double, double)>& progress) {
   run_logged(*this, log, progress);
   result_.figures = {{"min_yaw_scale", min_yaw_scale_, ""},
                      {"min_roll_pitch_scale", min_rp_scale_, ""},

@@ -33,9 +33,8 @@ FlightReference FlightReference::waypoints(const Vector3& r0, double yaw0,
   for (std::size_t k = 0; k < wps.size(); ++k) {
     check_finite(wps[k].r, wps[k].yaw, "FlightReference::waypoints");
     if (!std::isfinite(wps[k].t) || !(wps[k].t > t_prev))
-      throw DomainError("FlightReference::waypoints: waypoint " + std::to_string(k) +
-                        " time " + std::to_string(wps[k].t) + " must exceed " +
-                        std::to_string(t_prev) + " s");
+      throw DomainError("FlightReference::waypoints: waypoint " + std::to_string(k) + " time " +
+                        std::to_string(wps[k].t) + " must exceed " + std::to_string(t_prev) + " s");
     t_prev = wps[k].t;
   }
   FlightReference f;

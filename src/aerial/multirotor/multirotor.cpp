@@ -24,7 +24,8 @@ void check_multirotor(const Multirotor& v) {
   if (v.n < 1 || v.n > kMaxRotors)
     throw DomainError(who + "rotor count n = " + std::to_string(v.n) + " outside [1, 8]");
   if (!positive(v.mass)) throw DomainError(who + "mass must be positive and finite");
-  if (!v.inertia.allFinite() || (v.inertia - v.inertia.transpose()).norm() > 1e-12 * v.inertia.norm())
+  if (!v.inertia.allFinite() ||
+      (v.inertia - v.inertia.transpose()).norm() > 1e-12 * v.inertia.norm())
     throw DomainError(who + "inertia must be finite and symmetric");
   Eigen::SelfAdjointEigenSolver<Matrix3> es(v.inertia, Eigen::EigenvaluesOnly);
   if (!(es.eigenvalues().minCoeff() > 0.0))
@@ -49,17 +50,33 @@ void check_multirotor(const Multirotor& v) {
 }
 
 Multirotor make_multirotor(RotorLayout layout, double arm_length, double mass,
-                           const Matrix3& inertia, double k_thrust, double k_drag,
-                           double omega_max, double omega_min) {
+                           const Matrix3& inertia, double k_thrust, double k_drag, double omega_max,
+                           double omega_min) {
   if (!positive(arm_length)) throw DomainError("make_multirotor: arm_length must be positive");
   Multirotor v;
   int n = 4;
   double offset = 0.0;
   switch (layout) {
-    case RotorLayout::QuadX: n = 4; offset = kPi / 4.0; v.name = "quad_x"; break;
-    case RotorLayout::QuadPlus: n = 4; offset = 0.0; v.name = "quad_plus"; break;
-    case RotorLayout::Hexa: n = 6; offset = kPi / 6.0; v.name = "hexa"; break;
-    case RotorLayout::Octo: n = 8; offset = kPi / 8.0; v.name = "octo"; break;
+    case RotorLayout::QuadX:
+      n = 4;
+      offset = kPi / 4.0;
+      v.name = "quad_x";
+      break;
+    case RotorLayout::QuadPlus:
+      n = 4;
+      offset = 0.0;
+      v.name = "quad_plus";
+      break;
+    case RotorLayout::Hexa:
+      n = 6;
+      offset = kPi / 6.0;
+      v.name = "hexa";
+      break;
+    case RotorLayout::Octo:
+      n = 8;
+      offset = kPi / 8.0;
+      v.name = "octo";
+      break;
   }
   v.n = n;
   v.mass = mass;
@@ -85,8 +102,8 @@ Multirotor multirotor_preset(const std::string& name) {
     // diag(1.43e-5, 1.43e-5, 2.89e-5) kg m²: published Crazyflie 2.x values as used by RotorPy
     // (Förster 2015 system identification); X layout as the Crazyflie flies.
     Multirotor v = make_multirotor(RotorLayout::QuadX, 0.046, 0.03,
-                                   Vector3(1.43e-5, 1.43e-5, 2.89e-5).asDiagonal(), 2.3e-8,
-                                   7.8e-10, 2500.0, 0.0);
+                                   Vector3(1.43e-5, 1.43e-5, 2.89e-5).asDiagonal(), 2.3e-8, 7.8e-10,
+                                   2500.0, 0.0);
     v.name = "crazyflie";
     return v;
   }
@@ -95,8 +112,8 @@ Multirotor multirotor_preset(const std::string& name) {
     // Arm 0.17 m and inertia diag(0.0036, 0.0036, 0.0072) kg m²: RotorPy hummingbird_params.
     // Layout taken as X (assumption of this preset).
     Multirotor v = make_multirotor(RotorLayout::QuadX, 0.17, 0.5,
-                                   Vector3(0.0036, 0.0036, 0.0072).asDiagonal(), 5.57e-6,
-                                   1.36e-7, 1500.0, 0.0);
+                                   Vector3(0.0036, 0.0036, 0.0072).asDiagonal(), 5.57e-6, 1.36e-7,
+                                   1500.0, 0.0);
     v.name = "hummingbird";
     return v;
   }
@@ -108,8 +125,8 @@ Multirotor multirotor_preset(const std::string& name) {
     // Motor time constant 0.0125 s: RotorS time_constant_up (the asymmetric down-constant
     // 0.025 s is not modelled).
     Multirotor v = make_multirotor(RotorLayout::Hexa, 0.215, 1.5 + 6 * 0.005,
-                                   Vector3(0.0347563, 0.0458929, 0.0977).asDiagonal(),
-                                   8.54858e-6, 0.016 * 8.54858e-6, 838.0, 0.0);
+                                   Vector3(0.0347563, 0.0458929, 0.0977).asDiagonal(), 8.54858e-6,
+                                   0.016 * 8.54858e-6, 838.0, 0.0);
     v.motor_time_constant = 0.0125;
     v.name = "firefly";
     return v;
@@ -126,8 +143,7 @@ Multirotor multirotor_from_urdf(const std::string& path, const Multirotor& base)
   forward_kinematics(model, data, neutral(model));
   SpatialInertia total;
   for (int i = 0; i < model.nbodies; ++i) total += model.inertia[i].transformed(data.T_IB[i]);
-  if (!(total.mass() > 0.0))
-    throw DomainError("multirotor_from_urdf: '" + path + "' has no mass");
+  if (!(total.mass() > 0.0)) throw DomainError("multirotor_from_urdf: '" + path + "' has no mass");
   Multirotor v = base;
   v.name = model.name.empty() ? base.name : model.name;
   v.mass = total.mass();

@@ -81,8 +81,7 @@ RotorGeometry linear_blade(double R, double r_hub, int B, double c_root, double 
   return g;
 }
 
-RotorGeometry ideal_twist_blade(double R, double r_hub, int B, double c, double theta_tip,
-                                int n) {
+RotorGeometry ideal_twist_blade(double R, double r_hub, int B, double c, double theta_tip, int n) {
   blade::check_basic(R, r_hub, B);
   if (!(c > 0.0)) throw DomainError("c: chord must be > 0");
   if (n < 2) throw DomainError("n: need at least 2 stations");

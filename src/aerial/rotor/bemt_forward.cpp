@@ -71,8 +71,9 @@ ForwardFlightResult bemt_forward_flight(const RotorGeometry& g, const Airfoil& a
   if (prescribed && !std::isfinite(o.inflow_ratio))
     throw DomainError("bemt_forward_flight: inflow_ratio must be finite (or NaN for Glauert)");
   if (!prescribed && V_z < 0.0)
-    throw DomainError("bemt_forward_flight: V_z < 0 (descent) is outside Glauert's momentum "
-                      "theory; prescribe inflow_ratio");
+    throw DomainError(
+        "bemt_forward_flight: V_z < 0 (descent) is outside Glauert's momentum "
+        "theory; prescribe inflow_ratio");
   const double R = g.R, A = kPi * R * R, tip = omega * R;
   ForwardFlightResult res;
   res.omega = omega;

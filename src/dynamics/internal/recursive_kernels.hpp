@@ -39,8 +39,8 @@ inline void check_external_forces(const Model& model, const std::vector<Force>& 
                     std::to_string(f_ext.size()));
   for (int i = 0; i < model.nbodies; ++i)
     if (!f_ext[i].f.allFinite() || !f_ext[i].n.allFinite())
-      throw DomainError(std::string(caller) + ": f_ext[" + std::to_string(i) +
-                        "] (body '" + model.body_name[i] + "'): non-finite value");
+      throw DomainError(std::string(caller) + ": f_ext[" + std::to_string(i) + "] (body '" +
+                        model.body_name[i] + "'): non-finite value");
 }
 
 /// Placement of joint i: writes data.T_pB[i], data.T_IB[i] and the subspace columns of S.
@@ -96,8 +96,8 @@ constexpr double kSingularArticulatedTolerance = 1e-14;
 /// (DETAIL): M(q) is not positive definite; ...".
 inline std::string singular_message(const Model& model, int i, const char* caller,
                                     const std::string& detail) {
-  return std::string(caller) + ": singular articulated inertia at joint '" +
-         model.joint_name[i] + "' (" + detail +
+  return std::string(caller) + ": singular articulated inertia at joint '" + model.joint_name[i] +
+         "' (" + detail +
          "): M(q) is not positive definite; the subtree of that joint has no inertia along its motion (a massless chain) or a "
          "negative principal moment — fix the <inertial> values, make the joint fixed, or give "
          "it armature (set_armature)";
@@ -107,11 +107,12 @@ inline std::string singular_message(const Model& model, int i, const char* calle
 /// not negligible against IA.
 inline void check_articulated_scalar(const Model& model, int i, double D, const Matrix6& IA,
                                      const char* caller) {
-  const double scale = std::max(IA.diagonal().cwiseAbs().maxCoeff(), model.armature[model.idx_v[i]]);
+  const double scale =
+      std::max(IA.diagonal().cwiseAbs().maxCoeff(), model.armature[model.idx_v[i]]);
   if (!(D > kSingularArticulatedTolerance * scale))
-    throw SingularInertiaError(
-        singular_message(model, i, caller, "D = " + format_number(D) + " <= 0"),
-        model.joint_name[i]);
+    throw SingularInertiaError(singular_message(model, i, caller,
+                                                "D = " + format_number(D) + " <= 0"),
+                               model.joint_name[i]);
 }
 
 /// U_i = IA_i S_i and D_i⁻¹ = (S_iᵀ U_i + a_i)⁻¹ of the 1-dof joint i (a_i its armature),
@@ -128,14 +129,14 @@ inline double articulated_pivot(const Model& model, Data& data, int i, const cha
 
 /// 6×6 D⁻¹ of a free-flyer by Cholesky of D + diag(a); throws SingularInertiaError when it is
 /// not positive definite.
-inline void invert_articulated_6(const Model& model, int i, const Matrix6& D_links,
-                                 Matrix6& D_inv, const char* caller) {
+inline void invert_articulated_6(const Model& model, int i, const Matrix6& D_links, Matrix6& D_inv,
+                                 const char* caller) {
   Matrix6 D = D_links;
   D.diagonal() += model.armature.segment<6>(model.idx_v[i]);
   const Eigen::LLT<Matrix6> llt(D);
   const double scale = D.diagonal().cwiseAbs().maxCoeff();
-  if (llt.info() != Eigen::Success || !(llt.matrixLLT().diagonal().minCoeff() >
-                                        std::sqrt(kSingularArticulatedTolerance * scale)))
+  if (llt.info() != Eigen::Success ||
+      !(llt.matrixLLT().diagonal().minCoeff() > std::sqrt(kSingularArticulatedTolerance * scale)))
     throw SingularInertiaError(
         singular_message(model, i, caller, "the 6x6 D of the free-flyer is not positive definite"),
         model.joint_name[i]);
@@ -146,9 +147,8 @@ inline void invert_articulated_6(const Model& model, int i, const Matrix6& D_lin
 /// The RNEA passes (src/dynamics/rnea.cpp) on validated inputs. u == nullptr means u = 0,
 /// du == nullptr means u̇ = 0, f_ext == nullptr means no external wrenches; gravity selects
 /// a_0 = −I_g or a_0 = 0. Writes τ into `tau` (nv) and sets data.stage.
-void rnea_passes(const Model& model, Data& data, const double* q, const double* u,
-                 const double* du, bool gravity, const std::vector<Force>* f_ext,
-                 Eigen::VectorXd& tau);
+void rnea_passes(const Model& model, Data& data, const double* q, const double* u, const double* du,
+                 bool gravity, const std::vector<Force>* f_ext, Eigen::VectorXd& tau);
 
 }  // namespace internal
 }  // namespace rodyn

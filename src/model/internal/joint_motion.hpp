@@ -50,8 +50,7 @@ inline Transform joint_placement(const Model& m, int i, const double* q) {
       const double s = std::sin(q[0]), c = std::cos(q[0]);
       return {T0.C * axis_rotation(m.joint_axis[i], s, c), T0.r};
     }
-    case JointType::Prismatic:
-      return {T0.C, T0.r + T0.C * (q[0] * m.joint_axis[i])};
+    case JointType::Prismatic: return {T0.C, T0.r + T0.C * (q[0] * m.joint_axis[i])};
     case JointType::FreeFlyer:
       return {T0.C * free_flyer_rotation(q), T0.r + T0.C * Vector3(q[0], q[1], q[2])};
   }
@@ -88,8 +87,7 @@ inline Motion joint_velocity(const Model& m, int i, const Matrix6X& S, const dou
   switch (m.joint_type[i]) {
     case JointType::FreeFlyer:
       return {S.block<3, 3>(0, iv) * Vector3(u[0], u[1], u[2]), Vector3(u[3], u[4], u[5])};
-    default:
-      return Motion(S.col(iv) * u[0]);
+    default: return Motion(S.col(iv) * u[0]);
   }
 }
 

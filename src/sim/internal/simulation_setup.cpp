@@ -18,12 +18,15 @@ const SimulationOptions& validated(const SimulationOptions& o, const Model& mode
   if (!(o.friction_velocity > 0.0))
     throw DomainError("SimulationOptions.friction_velocity: expected > 0, got " +
                       format_number(o.friction_velocity));
-  if (!std::isnan(o.limit_stiffness)) check_nonnegative("SimulationOptions.limit_stiffness", o.limit_stiffness);
-  if (!std::isnan(o.limit_damping)) check_nonnegative("SimulationOptions.limit_damping", o.limit_damping);
+  if (!std::isnan(o.limit_stiffness))
+    check_nonnegative("SimulationOptions.limit_stiffness", o.limit_stiffness);
+  if (!std::isnan(o.limit_damping))
+    check_nonnegative("SimulationOptions.limit_damping", o.limit_damping);
   if (o.integrator == IntegratorType::Variational && model.floating_base)
-    throw DomainError("SimulationOptions.integrator: 'variational' is implemented for "
-                      "fixed-base models only, and model '" + model.name +
-                      "' has a floating base — use rk4, semi_implicit_euler or implicit_euler");
+    throw DomainError(
+        "SimulationOptions.integrator: 'variational' is implemented for "
+        "fixed-base models only, and model '" +
+        model.name + "' has a floating base — use rk4, semi_implicit_euler or implicit_euler");
   return o;
 }
 
@@ -35,8 +38,8 @@ JointPassiveForces passive_of(const SimulationOptions& o) {
   return p;
 }
 
-void limit_springs(const Model& m, Data& data, const Eigen::VectorXd& q,
-                   const SimulationOptions& o, Eigen::VectorXd& k, Eigen::VectorXd& d) {
+void limit_springs(const Model& m, Data& data, const Eigen::VectorXd& q, const SimulationOptions& o,
+                   Eigen::VectorXd& k, Eigen::VectorXd& d) {
   const Eigen::MatrixXd& Minv = compute_minverse(m, data, q);
   const double w = 0.3 / o.dt;
   for (int i = 1; i < m.nbodies; ++i) {

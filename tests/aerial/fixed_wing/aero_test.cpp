@@ -51,17 +51,17 @@ TEST(FixedWingAero, WindAxesMapAirspeedOntoRelativeVelocity) {
   for (int k = 0; k < 20; ++k) {
     const Vector3 B_v(20.0 + 5.0 * U(rng), 3.0 * U(rng), 3.0 * U(rng));
     const Vector3 N_w(2.0 * U(rng), 2.0 * U(rng), 0.5 * U(rng));
-    const Matrix3 C = Eigen::AngleAxisd(U(rng), Vector3(U(rng), U(rng), 1.0).normalized())
-                          .toRotationMatrix();
+    const Matrix3 C =
+        Eigen::AngleAxisd(U(rng), Vector3(U(rng), U(rng), 1.0).normalized()).toRotationMatrix();
     FixedWingWind wind;
     wind.N_w_s = N_w;
     wind.B_w_g = Vector3(U(rng), U(rng), U(rng));
     const AirData d = air_data(B_v, C, wind);
     EXPECT_LT((C_BW(d.alpha, d.beta) * Vector3(d.V_a, 0, 0) - d.B_v_r).norm(), 1e-12);
     EXPECT_LT((d.B_v_r - (B_v - C.transpose() * N_w - wind.B_w_g)).norm(), 1e-12);
-    EXPECT_LT((C_BW(d.alpha, d.beta).transpose() * C_BW(d.alpha, d.beta) - Matrix3::Identity())
-                  .norm(),
-              1e-14);
+    EXPECT_LT(
+        (C_BW(d.alpha, d.beta).transpose() * C_BW(d.alpha, d.beta) - Matrix3::Identity()).norm(),
+        1e-14);
   }
   EXPECT_THROW(air_data(Vector3::Zero(), Matrix3::Identity()), DomainError);
 }

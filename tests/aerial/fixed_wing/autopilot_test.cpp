@@ -46,7 +46,8 @@ StepFigures fly(const AutopilotCommand& cmd, int which) {
         std::max(f.max_abs_beta, std::abs(air_data(x.B_v, x.xi_NB.rotation_matrix()).beta));
     if (which != 0) f.max_h_dev = std::max(f.max_h_dev, std::abs(y[0] - 100.0));
     if (which != 2) f.max_V_dev = std::max(f.max_V_dev, std::abs(y[2] - 25.0));
-    const bool sat = std::abs(u.delta_e) >= ac.delta_e_max || std::abs(u.delta_a) >= ac.delta_a_max ||
+    const bool sat = std::abs(u.delta_e) >= ac.delta_e_max ||
+                     std::abs(u.delta_a) >= ac.delta_a_max ||
                      std::abs(u.delta_r) >= ac.delta_r_max || u.delta_t <= ac.delta_t_min ||
                      u.delta_t >= ac.delta_t_max;
     if (sat) f.saturated_time += dt;
@@ -122,7 +123,8 @@ TEST(FixedWingAutopilot, BadInputThrowsDomainError) {
   FixedWingTrimSettings s;
   s.throw_on_failure = false;
   s.max_iterations = 1;
-  const FixedWingTrim bad = fixed_wing_trim(ac, 25.0, 0.0, std::numeric_limits<double>::infinity(), s);
+  const FixedWingTrim bad =
+      fixed_wing_trim(ac, 25.0, 0.0, std::numeric_limits<double>::infinity(), s);
   EXPECT_THROW(FixedWingAutopilot(ac, bad), DomainError);
   AutopilotGains g;
   g.omega_phi = -1.0;

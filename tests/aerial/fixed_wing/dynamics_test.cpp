@@ -34,7 +34,8 @@ TEST(FixedWingDynamics, EulerAndQuaternionFormsGiveTheSameTrajectory) {
     fixed_wing_rk4_step(ac, xq, u, dt, wind);
     if (k % 100 == 99) {
       const FixedWingEulerState c = to_euler_state(xq);
-      const Vector3 dTheta(std::remainder(c.Theta[0] - xe.Theta[0], 2 * M_PI), c.Theta[1] - xe.Theta[1],
+      const Vector3 dTheta(std::remainder(c.Theta[0] - xe.Theta[0], 2 * M_PI),
+                           c.Theta[1] - xe.Theta[1],
                            std::remainder(c.Theta[2] - xe.Theta[2], 2 * M_PI));
       max_dev = std::max({max_dev, (c.N_p - xe.N_p).norm() / 100.0, (c.B_v - xe.B_v).norm(),
                           dTheta.norm(), (c.B_omega - xe.B_omega).norm()});
@@ -68,8 +69,8 @@ TEST(FixedWingDynamics, EulerRateMapMatchesFiniteDifferencesOfTheAttitude) {
     const Vector3 w(U(rng), U(rng), U(rng));
     const Vector3 dTheta = euler_rates(Theta, w);
     const double h = 1e-6;
-    const Matrix3 Cd =
-        (C_NB_from_euler(Theta + h * dTheta) - C_NB_from_euler(Theta - h * dTheta)) / (2 * h);
+    const Matrix3 Cd = (C_NB_from_euler(Theta + h * dTheta) - C_NB_from_euler(Theta - h * dTheta)) /
+                       (2 * h);
     const Matrix3 W = C_NB_from_euler(Theta).transpose() * Cd;
     EXPECT_LT((Vector3(W(2, 1), W(0, 2), W(1, 0)) - w).norm(), 1e-8) << k;
   }
@@ -143,7 +144,8 @@ TEST(FixedWingDynamics, StepAndRightHandSideDoNotAllocate) {
     fixed_wing_rk4_step(ac, xq, u, 0.01);
     fixed_wing_rk4_step(ac, xe, u, 0.01);
     const FixedWingStateDot d = fixed_wing_dynamics(ac, xq, u);
-    const FixedWingForces f = fixed_wing_forces(ac, xq.B_v, xq.B_omega, xq.xi_NB.rotation_matrix(), u);
+    const FixedWingForces f =
+        fixed_wing_forces(ac, xq.B_v, xq.B_omega, xq.xi_NB.rotation_matrix(), u);
     EXPECT_TRUE(d.dv.allFinite() && f.F.allFinite());
   }
 }

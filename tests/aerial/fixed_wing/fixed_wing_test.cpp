@@ -45,12 +45,14 @@ TEST(FixedWingModel, PresetEqualsShippedYamlFile) {
   const FixedWing p = fixed_wing_preset("aerosonde");
   const FixedWing y = load_fixed_wing(kAerosonde);
   EXPECT_EQ(y.name, "aerosonde");
-  const double a[] = {p.mass, p.Jx, p.Jy, p.Jz, p.Jxz, p.S, p.b, p.c, p.e, p.AR, p.C_L_alpha,
-                      p.C_m_q, p.C_n_delta_r, p.K_V, p.K_Q, p.V_max, p.R_motor, p.i0, p.M,
-                      p.alpha0, p.Gamma.G1, p.Gamma.G8};
-  const double b[] = {y.mass, y.Jx, y.Jy, y.Jz, y.Jxz, y.S, y.b, y.c, y.e, y.AR, y.C_L_alpha,
-                      y.C_m_q, y.C_n_delta_r, y.K_V, y.K_Q, y.V_max, y.R_motor, y.i0, y.M,
-                      y.alpha0, y.Gamma.G1, y.Gamma.G8};
+  const double a[] = {p.mass,        p.Jx,     p.Jy,       p.Jz,      p.Jxz,       p.S,
+                      p.b,           p.c,      p.e,        p.AR,      p.C_L_alpha, p.C_m_q,
+                      p.C_n_delta_r, p.K_V,    p.K_Q,      p.V_max,   p.R_motor,   p.i0,
+                      p.M,           p.alpha0, p.Gamma.G1, p.Gamma.G8};
+  const double b[] = {y.mass,        y.Jx,     y.Jy,       y.Jz,      y.Jxz,       y.S,
+                      y.b,           y.c,      y.e,        y.AR,      y.C_L_alpha, y.C_m_q,
+                      y.C_n_delta_r, y.K_V,    y.K_Q,      y.V_max,   y.R_motor,   y.i0,
+                      y.M,           y.alpha0, y.Gamma.G1, y.Gamma.G8};
   for (std::size_t i = 0; i < sizeof(a) / sizeof(a[0]); ++i) EXPECT_EQ(a[i], b[i]) << i;
   EXPECT_EQ((p.C_T - y.C_T).norm(), 0.0);
   EXPECT_EQ((p.C_Q - y.C_Q).norm(), 0.0);
@@ -86,7 +88,8 @@ TEST(FixedWingModel, UnknownPresetThrowsNameErrorListingKnownNames) {
 TEST(FixedWingModel, MissingYamlFieldThrowsParseErrorNamingFileLineAndField) {
   const std::string text = edit_line(read_file(kAerosonde), "C_m_alpha:", "");
   EXPECT_THROW(fixed_wing_from_yaml(parse_yaml(text, "aerosonde.yaml")), ParseError);
-  const std::string msg = error_of([&] { fixed_wing_from_yaml(parse_yaml(text, "aerosonde.yaml")); });
+  const std::string msg =
+      error_of([&] { fixed_wing_from_yaml(parse_yaml(text, "aerosonde.yaml")); });
   EXPECT_NE(msg.find("aerosonde.yaml:"), std::string::npos) << msg;
   EXPECT_NE(msg.find("longitudinal.C_m_alpha"), std::string::npos) << msg;
 }

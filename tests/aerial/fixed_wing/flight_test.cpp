@@ -96,7 +96,8 @@ TEST(FixedWingFlight, BadInputAndGroundImpactAreNamed) {
   AutopilotStep late, early;
   late.t = 5.0;
   early.t = 2.0;
-  EXPECT_THROW(FixedWingFlight(a.ac, trim, 100.0, 0.0, FixedWingControlMode::Autopilot, {late, early}),
+  EXPECT_THROW(FixedWingFlight(a.ac, trim, 100.0, 0.0, FixedWingControlMode::Autopilot,
+                               {late, early}),
                DomainError);
   FixedWingFlightOptions o;
   o.dt = -1.0;

@@ -12,7 +12,8 @@ namespace {
 
 TEST(FixedWingLinearization, ExactJacobiansMatchFiniteDifferences) {
   const FixedWing ac = fixed_wing_preset("aerosonde");
-  for (const FixedWingTrim& t : {fixed_wing_trim(ac, 25.0), fixed_wing_trim(ac, 30.0, 0.05, -200.0)}) {
+  for (const FixedWingTrim& t :
+       {fixed_wing_trim(ac, 25.0), fixed_wing_trim(ac, 30.0, 0.05, -200.0)}) {
     const FixedWingLinearization L = fixed_wing_linearize(ac, t);
     const FixedWingLinearization F = fixed_wing_linearize_fd(ac, t.state, t.controls);
     const double eA = (L.A - F.A).cwiseAbs().maxCoeff() / std::max(1.0, L.A.cwiseAbs().maxCoeff());
@@ -52,13 +53,16 @@ TEST(FixedWingModes, EigenvaluesOfExactAndFiniteDifferenceModelsAgree) {
   const FixedWingModes m = fixed_wing_modes(fixed_wing_linearize(ac, t));
   const FixedWingModes f = fixed_wing_modes(fixed_wing_linearize_fd(ac, t.state, t.controls));
   for (int i = 0; i < 5; ++i) {
-    EXPECT_LT(std::abs(m.lon_eigenvalues[i] - f.lon_eigenvalues[i]), 1e-6 * std::max(1.0, std::abs(m.lon_eigenvalues[i])));
-    EXPECT_LT(std::abs(m.lat_eigenvalues[i] - f.lat_eigenvalues[i]), 1e-6 * std::max(1.0, std::abs(m.lat_eigenvalues[i])));
+    EXPECT_LT(std::abs(m.lon_eigenvalues[i] - f.lon_eigenvalues[i]),
+              1e-6 * std::max(1.0, std::abs(m.lon_eigenvalues[i])));
+    EXPECT_LT(std::abs(m.lat_eigenvalues[i] - f.lat_eigenvalues[i]),
+              1e-6 * std::max(1.0, std::abs(m.lat_eigenvalues[i])));
   }
   // the full 12-state A has the sub-models' modes to within the (weak) lon/lat coupling
   Eigen::EigenSolver<Eigen::Matrix<double, 12, 12>> es(fixed_wing_linearize(ac, t).A);
   double best = 1e9;
-  for (int i = 0; i < 12; ++i) best = std::min(best, std::abs(es.eigenvalues()[i] - m.short_period.lambda));
+  for (int i = 0; i < 12; ++i)
+    best = std::min(best, std::abs(es.eigenvalues()[i] - m.short_period.lambda));
   EXPECT_LT(best, 1e-3 * m.short_period.omega_n);
 }
 
@@ -83,8 +87,8 @@ TEST(FixedWingModes, AerosondeHasTheFiveClassicalModes) {
   // time-scale ordering of the classical picture
   EXPECT_GT(m.short_period.omega_n, 10.0 * m.phugoid.omega_n);
   EXPECT_GT(m.short_period.zeta, m.phugoid.zeta);
-  EXPECT_LT(m.roll.lambda.real(), -5.0);                         // fast, stable roll
-  EXPECT_LT(std::abs(m.spiral.lambda.real()), 0.2);              // slow spiral (unstable here)
+  EXPECT_LT(m.roll.lambda.real(), -5.0);             // fast, stable roll
+  EXPECT_LT(std::abs(m.spiral.lambda.real()), 0.2);  // slow spiral (unstable here)
   EXPECT_GT(m.dutch_roll.lambda.imag(), 1.0);
   EXPECT_LT(m.dutch_roll.lambda.real(), 0.0);
   // phugoid ≈ Lanchester's √2 g / V_a

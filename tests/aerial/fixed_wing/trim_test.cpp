@@ -25,9 +25,9 @@ TEST(FixedWingTrim, AerosondeLevelAt25IsSensibleAndTight) {
   EXPECT_NEAR(t.controls.delta_t, 0.6768, 1e-3);
   EXPECT_GT(t.controls.delta_t, 0.0);
   EXPECT_LT(t.controls.delta_t, 1.0);
-  EXPECT_NEAR(t.phi, 0.0, 1e-12);                // straight and coordinated: wings level
-  EXPECT_NEAR(t.theta, t.alpha, 1e-6);           // γ = 0 and β ≈ 0
-  EXPECT_LT(std::abs(t.beta), 0.001);            // small sideslip balances the prop torque
+  EXPECT_NEAR(t.phi, 0.0, 1e-12);       // straight and coordinated: wings level
+  EXPECT_NEAR(t.theta, t.alpha, 1e-6);  // γ = 0 and β ≈ 0
+  EXPECT_LT(std::abs(t.beta), 0.001);   // small sideslip balances the prop torque
   EXPECT_NEAR(t.state.B_v.norm(), 25.0, 1e-12);
 }
 
@@ -106,8 +106,8 @@ TEST(FixedWingTrim, InfeasibleTrimThrowsDomainErrorNamingTheControl) {
   FixedWingTrimSettings s;
   s.throw_on_failure = false;
   const FixedWingTrim t = fixed_wing_trim(ac, 25.0, 30.0 * kDeg, kInf, s);
-  EXPECT_TRUE(t.converged);   // the equations are solved …
-  EXPECT_FALSE(t.feasible);   // … with throttle beyond 1, reported, not clamped
+  EXPECT_TRUE(t.converged);  // the equations are solved …
+  EXPECT_FALSE(t.feasible);  // … with throttle beyond 1, reported, not clamped
   EXPECT_GT(t.controls.delta_t, 1.0);
   EXPECT_THROW(fixed_wing_trim(ac, -5.0), DomainError);
   EXPECT_THROW(fixed_wing_trim(ac, 25.0, 0.0, 0.0), DomainError);

@@ -11,13 +11,13 @@ namespace rodyn {
 namespace {
 
 Multirotor layout(RotorLayout l) {
-  return make_multirotor(l, 0.2, 1.2, Vector3(0.01, 0.012, 0.02).asDiagonal(), 6e-6, 1.2e-7,
-                         1200.0, 50.0);
+  return make_multirotor(l, 0.2, 1.2, Vector3(0.01, 0.012, 0.02).asDiagonal(), 6e-6, 1.2e-7, 1200.0,
+                         50.0);
 }
 
 TEST(Allocation, WrenchMatrixTimesPseudoInverseIsIdentityForAllLayouts) {
-  for (RotorLayout l : {RotorLayout::QuadX, RotorLayout::QuadPlus, RotorLayout::Hexa,
-                        RotorLayout::Octo}) {
+  for (RotorLayout l :
+       {RotorLayout::QuadX, RotorLayout::QuadPlus, RotorLayout::Hexa, RotorLayout::Octo}) {
     const Multirotor v = layout(l);
     const WrenchMatrix A = wrench_matrix(v);
     const AllocationMatrix P = allocation_matrix(v);
@@ -91,7 +91,8 @@ TEST(Allocation, LostHexaRotorIsRedistributedKeepingThrustAndTiltExact) {
   EXPECT_EQ(h.omega[0], 0.0);
   EXPECT_LT(h.omega[3], 1e-3 * h.omega[1]);
   EXPECT_LT((h.wrench - Vector4(T, 0, 0, 0)).norm(), 1e-9 * T);
-  for (const Vector3& m : {Vector3(0.05, 0.0, 0.0), Vector3(0.0, -0.08, 0.0), Vector3(-0.03, 0.04, 0.0)}) {
+  for (const Vector3& m :
+       {Vector3(0.05, 0.0, 0.0), Vector3(0.0, -0.08, 0.0), Vector3(-0.03, 0.04, 0.0)}) {
     const Allocation a = allocate(v, Vector4(T, m.x(), m.y(), 0.0));
     EXPECT_NEAR(a.wrench[0], T, 1e-9 * T);
     EXPECT_NEAR(a.wrench[1], m.x(), 1e-9);

@@ -26,8 +26,9 @@ TEST(FlightReference, DerivativesMatchFiniteDifferences) {
 }
 
 TEST(FlightReference, WaypointsAreReachedAtRestAndHeldAfter) {
-  const FlightReference ref = FlightReference::waypoints(
-      Vector3(0, 0, 0), 0.0, {{2.0, Vector3(1, 0, 1), 0.5}, {4.0, Vector3(1, 2, 2), -0.5}});
+  const FlightReference ref =
+      FlightReference::waypoints(Vector3(0, 0, 0), 0.0,
+                                 {{2.0, Vector3(1, 0, 1), 0.5}, {4.0, Vector3(1, 2, 2), -0.5}});
   for (double t : {2.0, 4.0, 9.0}) {
     const FlatOutput f = ref.at(t);
     EXPECT_LT(f.v.norm() + f.a.norm(), 1e-12) << t;
@@ -35,8 +36,8 @@ TEST(FlightReference, WaypointsAreReachedAtRestAndHeldAfter) {
   EXPECT_LT((ref.at(2.0).r - Vector3(1, 0, 1)).norm(), 1e-15);
   EXPECT_LT((ref.at(9.0).r - Vector3(1, 2, 2)).norm(), 1e-15);
   EXPECT_DOUBLE_EQ(ref.end_time(), 4.0);
-  EXPECT_THROW(FlightReference::waypoints(Vector3::Zero(), 0, {{1.0, Vector3::Zero(), 0},
-                                                               {1.0, Vector3::Zero(), 0}}),
+  EXPECT_THROW(FlightReference::waypoints(Vector3::Zero(), 0,
+                                          {{1.0, Vector3::Zero(), 0}, {1.0, Vector3::Zero(), 0}}),
                DomainError);
   EXPECT_THROW(FlightReference::figure_eight(Vector3::Zero(), 1.0, 0.0), DomainError);
 }

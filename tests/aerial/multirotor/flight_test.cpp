@@ -48,8 +48,8 @@ TEST(MultirotorFlight, FigureEightMatchesTheStandaloneLoopRms) {
 
 TEST(MultirotorFlight, StepIsAllocationFree) {
   const Multirotor v = multirotor_preset("firefly");
-  MultirotorFlight sim(v, FlightReference::figure_eight(Vector3(0, 0, 1), 1.0, 8.0),
-                       {}, {{0.5, 0, 0.0, true, 0.0}});
+  MultirotorFlight sim(v, FlightReference::figure_eight(Vector3(0, 0, 1), 1.0, 8.0), {},
+                       {{0.5, 0, 0.0, true, 0.0}});
   sim.step();
   {
     test::NoAllocGuard guard;
@@ -66,7 +66,8 @@ TEST(MultirotorFlight, HexaWithOneRotorLostKeepsPositionWithFaultAwareAllocation
   MultirotorFlightOptions o;
   o.duration = 8.0;
   o.settle_time = 4.0;
-  MultirotorFlight aware(v, FlightReference::hover(Vector3(0, 0, 2)), {}, {{1.0, 0, 0.0, true, 0.0}}, o);
+  MultirotorFlight aware(v, FlightReference::hover(Vector3(0, 0, 2)), {},
+                         {{1.0, 0, 0.0, true, 0.0}}, o);
   MemoryLogger log;
   const FlightResult r = aware.run(log);
   ASSERT_EQ(r.status, RunStatus::Completed) << r.message;

@@ -16,8 +16,8 @@ namespace rodyn {
 namespace {
 
 Multirotor layout(RotorLayout l) {
-  return make_multirotor(l, 0.2, 1.2, Vector3(0.01, 0.012, 0.02).asDiagonal(), 6e-6, 1.2e-7,
-                         1200.0, 50.0);
+  return make_multirotor(l, 0.2, 1.2, Vector3(0.01, 0.012, 0.02).asDiagonal(), 6e-6, 1.2e-7, 1200.0,
+                         50.0);
 }
 
 TEST(Multirotor, PresetsMatchPublishedValues) {
@@ -53,8 +53,7 @@ TEST(Multirotor, HoverSpeedIsClosedFormAndThrustEqualsWeight) {
 
 TEST(Multirotor, FromUrdfGivesTotalMassAndCompositeInertia) {
   const Multirotor base = multirotor_preset("hummingbird");
-  const Multirotor v =
-      multirotor_from_urdf(test::shared_model_path("iris_simple"), base);
+  const Multirotor v = multirotor_from_urdf(test::shared_model_path("iris_simple"), base);
   // iris_simple: base 1.5 kg + imu 0.015 kg + 4 rotors × 0.005 kg.
   EXPECT_NEAR(v.mass, 1.535, 1e-12);
   test::record("inertia_xx_kg_m2", v.inertia(0, 0));

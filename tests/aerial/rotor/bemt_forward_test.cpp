@@ -46,7 +46,8 @@ TEST(BemtForward, SmallAngleCoefficientsMatchTheClosedForm) {
     const double CT = sigma * a * (th0 * (x3 / 3 + mu * mu * x1 / 2) - lam * x2 / 2);
     const double CH = sigma * mu * (a * th0 * lam * x1 + cd0 * x2) / 2;
     const double CR = sigma * a * mu * (th0 * x3 / 3 - lam * x2 / 4);
-    const double CQ = sigma * (a * lam * (th0 * x3 / 3 - lam * x2 / 2) + cd0 * (x4 + mu * mu * x2) / 4);
+    const double CQ = sigma *
+                      (a * lam * (th0 * x3 / 3 - lam * x2 / 2) + cd0 * (x4 + mu * mu * x2) / 4);
     const double e[4] = {std::abs(r.C_T / CT - 1), std::abs(r.C_H / CH - 1),
                          std::abs(r.C_R / CR - 1), std::abs(r.C_Q / CQ - 1)};
     char mu_key[32];  // "_mu_0_05": the advance ratio in the key

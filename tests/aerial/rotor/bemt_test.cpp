@@ -33,8 +33,8 @@ BemtOptions opts(int n, bool tip_loss) {
 // θ(r) = α_d + atan(v/(ωr)), c(r) = 8π v²/(B ω c_l U), U = √((ωr)² + v²); then with zero drag
 // and F = 1 the blade-element thrust equals 4πρ r v² dr at every radius. Stations at the
 // annulus midpoints so the interpolation is exact there.
-RotorGeometry optimum_rotor(double R, double r_hub, int B, double omega, double v,
-                            double alpha_d, int n, const Airfoil& af) {
+RotorGeometry optimum_rotor(double R, double r_hub, int B, double omega, double v, double alpha_d,
+                            int n, const Airfoil& af) {
   RotorGeometry g;
   g.R = R;
   g.r_hub = r_hub;
@@ -65,8 +65,8 @@ TEST(Bemt, IdealRotorWithoutDragOrTipLossReachesMomentumTheory) {
   ASSERT_TRUE(r.converged);
   for (const BemtStation& s : r.stations) EXPECT_NEAR(s.v_i, v, 1e-9 * v);
   // Induced power = ideal power of the loaded annulus, T^{3/2}/√(2ρA(1 − x_h²)).
-  const double P_ideal_annulus =
-      std::pow(r.T, 1.5) / std::sqrt(2 * kAirDensity * kPi * R * R * (1 - xh * xh));
+  const double P_ideal_annulus = std::pow(r.T, 1.5) /
+                                 std::sqrt(2 * kAirDensity * kPi * R * R * (1 - xh * xh));
   EXPECT_NEAR(r.P_induced / P_ideal_annulus, 1.0, 1e-9);
   EXPECT_NEAR(r.P / r.P_induced, 1.0, 1e-12);  // zero drag: all power is induced
   EXPECT_NEAR(r.FM, std::sqrt(1 - xh * xh), 1e-9);

@@ -35,10 +35,10 @@ struct FixedWingWind {
 
 /// Air data relative to the air mass.
 struct AirData {
-  double V_a = 0.0;                  ///< airspeed (m/s)
-  double alpha = 0.0;                ///< angle of attack α (rad)
-  double beta = 0.0;                 ///< sideslip β (rad)
-  Vector3 B_v_r = Vector3::Zero();   ///< air-relative velocity (u_r, v_r, w_r), body FRD
+  double V_a = 0.0;                 ///< airspeed (m/s)
+  double alpha = 0.0;               ///< angle of attack α (rad)
+  double beta = 0.0;                ///< sideslip β (rad)
+  Vector3 B_v_r = Vector3::Zero();  ///< air-relative velocity (u_r, v_r, w_r), body FRD
 };
 
 /// Everything the force model produces, in body FRD axes about the CoM.
@@ -46,9 +46,9 @@ struct FixedWingForces {
   Vector3 F = Vector3::Zero();  ///< total force (f_x, f_y, f_z) (N): gravity + aero + thrust
   Vector3 M = Vector3::Zero();  ///< total moment (ℓ, m, n) (N m): aero + propeller torque
   double V_a = 0.0, alpha = 0.0, beta = 0.0;  ///< air data (m/s, rad, rad)
-  double T_p = 0.0;             ///< propeller thrust (N), along +B_x
-  double Q_p = 0.0;             ///< propeller torque (N m); the body feels −Q_p about B_x
-  double Omega = 0.0;           ///< propeller speed Ω (rad/s)
+  double T_p = 0.0;                           ///< propeller thrust (N), along +B_x
+  double Q_p = 0.0;    ///< propeller torque (N m); the body feels −Q_p about B_x
+  double Omega = 0.0;  ///< propeller speed Ω (rad/s)
 };
 
 /// Body-from-stability rotation: B_x = C_BS(α) S_x.

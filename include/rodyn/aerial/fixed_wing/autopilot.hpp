@@ -49,13 +49,14 @@ struct AutopilotGains {
   double omega_theta = 12.0;  ///< pitch-loop bandwidth ω_θ (rad/s)
   double zeta_theta = 0.8;    ///< pitch-loop damping
   double W_h = 20.0;          ///< altitude/pitch bandwidth separation (ω_h = ω_θ / W_h)
-  double zeta_h = 2.0;        ///< altitude-loop damping (2: 5.6 % overshoot for a 10 m step, Aerosonde)
-  double omega_V = 1.0;       ///< airspeed-loop bandwidth (rad/s)
-  double zeta_V = 1.0;        ///< airspeed-loop damping
-  double phi_max = 0.5235987755982988;      ///< |φ_c| ≤ 30° (rad)
-  double dtheta_max = 0.2617993877991494;   ///< |θ_c − θ*| ≤ 15° (rad)
+  double zeta_h = 2.0;   ///< altitude-loop damping (2: 5.6 % overshoot for a 10 m step, Aerosonde)
+  double omega_V = 1.0;  ///< airspeed-loop bandwidth (rad/s)
+  double zeta_V = 1.0;   ///< airspeed-loop damping
+  double phi_max = 0.5235987755982988;     ///< |φ_c| ≤ 30° (rad)
+  double dtheta_max = 0.2617993877991494;  ///< |θ_c − θ*| ≤ 15° (rad)
   double T_hdot = 0.5;  ///< climb-rate damping (s): θ_c gets −k_ph T_ḣ ḣ (0 = Beard's PI loop)
-  double h_zone = 1.0;  ///< altitude-hold zone (m): the altitude integrator runs for |h_c − h| < h_zone
+  double h_zone =
+      1.0;  ///< altitude-hold zone (m): the altitude integrator runs for |h_c − h| < h_zone
 };
 
 /// Commanded airspeed (m/s), altitude h = −p_d (m) and course χ (rad, from north, clockwise).

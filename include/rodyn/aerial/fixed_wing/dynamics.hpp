@@ -86,8 +86,7 @@ FixedWingStateDot fixed_wing_dynamics(const FixedWing& aircraft, const FixedWing
 /// Equations of motion, Euler attitude (header equations). Ref: this header.
 /// No heap allocation unless throwing.
 /// @throws DomainError at θ = ±90° (euler_rates) or V_a = 0.
-FixedWingEulerStateDot fixed_wing_dynamics(const FixedWing& aircraft,
-                                           const FixedWingEulerState& x,
+FixedWingEulerStateDot fixed_wing_dynamics(const FixedWing& aircraft, const FixedWingEulerState& x,
                                            const FixedWingControls& controls,
                                            const FixedWingWind& wind = {});
 

@@ -38,7 +38,7 @@ struct FixedWingFlightOptions : RunOptions {
     dt = 0.005;
     duration = 30.0;
   }
-  double min_altitude = 0.0; ///< m: below it the run stops (ground impact)
+  double min_altitude = 0.0;  ///< m: below it the run stops (ground impact)
   FixedWingWind wind;
 };
 
@@ -85,8 +85,8 @@ class FixedWingFlight final : public SteppedSystem {
 
   // ---- SteppedSystem ---------------------------------------------------------------------
   const RunOptions& run_options() const override { return options_; }
-  RunStatus prepare() override;  ///< the commands due at t and the autopilot, once per state
-  RunStatus advance() override;  ///< RK4 over dt, then the checks (finite, above ground)
+  RunStatus prepare() override;     ///< the commands due at t and the autopilot, once per state
+  RunStatus advance() override;     ///< RK4 over dt, then the checks (finite, above ground)
   bool saturated() const override;  ///< a control surface or the throttle at its limit
   void fill_row(double* row) override;
   std::vector<DiagnosticSpec> diagnostic_specs() override;

@@ -31,8 +31,7 @@ struct FixedWingLinearization {
 ///   A = ∂f/∂x (12×12), B = ∂f/∂u (12×4), plus the longitudinal/lateral sub-models
 /// Ref: this header. No heap allocation (fixed-size AutoDiff).
 /// @throws DomainError as fixed_wing_dynamics.
-FixedWingLinearization fixed_wing_linearize(const FixedWing& aircraft,
-                                            const FixedWingEulerState& x,
+FixedWingLinearization fixed_wing_linearize(const FixedWing& aircraft, const FixedWingEulerState& x,
                                             const FixedWingControls& controls,
                                             const FixedWingWind& wind = {});
 /// fixed_wing_linearize at a trim's state and controls.
@@ -44,8 +43,7 @@ FixedWingLinearization fixed_wing_linearize(const FixedWing& aircraft, const Fix
 FixedWingLinearization fixed_wing_linearize_fd(const FixedWing& aircraft,
                                                const FixedWingEulerState& x,
                                                const FixedWingControls& controls,
-                                               double step = 1e-6,
-                                               const FixedWingWind& wind = {});
+                                               double step = 1e-6, const FixedWingWind& wind = {});
 
 /// The longitudinal and lateral sub-models of a full (A, B) (header index maps; the h row
 /// and column carry the sign of h = −p_d). No heap allocation.
@@ -55,7 +53,7 @@ void fixed_wing_split_lon_lat(FixedWingLinearization& lin);
 struct FixedWingMode {
   bool found = false;
   std::complex<double> lambda{0.0, 0.0};  ///< eigenvalue (the one with Im ≥ 0 of a pair)
-  double omega_n = 0.0;        ///< natural frequency |λ| (rad/s)
+  double omega_n = 0.0;                   ///< natural frequency |λ| (rad/s)
   double zeta = 0.0;           ///< damping ratio −Re λ / |λ| (1 or −1 for real modes)
   double time_constant = 0.0;  ///< 1/|Re λ| (s); +∞ when Re λ = 0
   double period = 0.0;         ///< 2π/Im λ (s) of an oscillatory mode, 0 for real modes
@@ -71,8 +69,7 @@ struct FixedWingModes {
   Eigen::Matrix<std::complex<double>, 5, 1> lon_eigenvalues;  ///< eig(A_lon), sorted by |λ|
   Eigen::Matrix<std::complex<double>, 5, 1> lat_eigenvalues;  ///< eig(A_lat), sorted by |λ|
   bool all_found() const {
-    return short_period.found && phugoid.found && roll.found && spiral.found &&
-           dutch_roll.found;
+    return short_period.found && phugoid.found && roll.found && spiral.found && dutch_roll.found;
   }
 };
 

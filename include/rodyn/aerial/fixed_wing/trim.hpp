@@ -24,8 +24,8 @@ namespace rodyn {
 struct FixedWingTrimSettings {
   double tolerance = 1e-12;  ///< stop when ‖ẋ − ẋ*‖∞ (and the Y_aero equation, in N/(m g)) < tol
   int max_iterations = 100;
-  double fd_step = 1e-7;     ///< central-difference step of the Jacobian
-  double lambda0 = 1e-8;     ///< initial Levenberg–Marquardt damping (0 → pure Newton)
+  double fd_step = 1e-7;  ///< central-difference step of the Jacobian
+  double lambda0 = 1e-8;  ///< initial Levenberg–Marquardt damping (0 → pure Newton)
   /// true: throw DomainError for a non-converged or infeasible trim; false: return it with
   /// converged/feasible false and the reason in `message`.
   bool throw_on_failure = true;
@@ -33,12 +33,12 @@ struct FixedWingTrimSettings {
 
 /// A trim solution.
 struct FixedWingTrim {
-  double V_a = 0.0, gamma = 0.0;                             ///< requested (m/s, rad)
-  double R = std::numeric_limits<double>::infinity();       ///< requested turn radius (m)
-  double alpha = 0.0, beta = 0.0, phi = 0.0, theta = 0.0;   ///< solved (rad)
-  FixedWingControls controls;                                ///< solved (δ_e, δ_a, δ_r, δ_t)
-  double psi_dot = 0.0;                                      ///< ψ̇* = V_a cos γ / R (rad/s)
-  FixedWingEulerState state;                                 ///< trim state, N_p = 0, ψ = 0
+  double V_a = 0.0, gamma = 0.0;                           ///< requested (m/s, rad)
+  double R = std::numeric_limits<double>::infinity();      ///< requested turn radius (m)
+  double alpha = 0.0, beta = 0.0, phi = 0.0, theta = 0.0;  ///< solved (rad)
+  FixedWingControls controls;                              ///< solved (δ_e, δ_a, δ_r, δ_t)
+  double psi_dot = 0.0;                                    ///< ψ̇* = V_a cos γ / R (rad/s)
+  FixedWingEulerState state;                               ///< trim state, N_p = 0, ψ = 0
   Vector12 xdot_star = Vector12::Zero();  ///< desired derivative ẋ* (p_n, p_e entries: C_NB B_v)
   Vector12 xdot = Vector12::Zero();       ///< f(state, controls) at the solution
   double residual = 0.0;                  ///< ‖ẋ − ẋ*‖∞ at the solution

@@ -36,12 +36,12 @@ Vector4 rotor_wrench(const Multirotor& vehicle, const RotorVector& omega);
 
 /// Result of allocate().
 struct Allocation {
-  RotorVector omega;             ///< rotor speeds (rad/s), within [ω_min, ω_max]
+  RotorVector omega;                 ///< rotor speeds (rad/s), within [ω_min, ω_max]
   Vector4 wrench = Vector4::Zero();  ///< achieved w = A ω² (T, M_x, M_y, M_z)
-  bool saturated = false;        ///< the requested wrench was not feasible
-  bool thrust_clamped = false;   ///< T was clamped to [n b ω_min², n b ω_max²]
-  double yaw_scale = 1.0;        ///< fraction of the requested yaw moment kept
-  double roll_pitch_scale = 1.0; ///< fraction of the requested roll/pitch moment kept
+  bool saturated = false;            ///< the requested wrench was not feasible
+  bool thrust_clamped = false;       ///< T was clamped to [n b ω_min², n b ω_max²]
+  double yaw_scale = 1.0;            ///< fraction of the requested yaw moment kept
+  double roll_pitch_scale = 1.0;     ///< fraction of the requested roll/pitch moment kept
 };
 
 /// Prioritized allocation u = ω² of a requested wrench w_d within u_i ∈ [ω_min², ω_max²]:

@@ -73,11 +73,11 @@ FlatOutput flat_output_from_sample(const JointSample& s);
 
 /// Gains of the cascaded position controller (all mass/inertia-normalized).
 struct PositionControlGains {
-  Vector3 k_p{6.0, 6.0, 8.0};     ///< position (1/s²)
-  Vector3 k_d{4.5, 4.5, 5.0};     ///< velocity (1/s)
+  Vector3 k_p{6.0, 6.0, 8.0};       ///< position (1/s²)
+  Vector3 k_d{4.5, 4.5, 5.0};       ///< velocity (1/s)
   Vector3 k_R{120.0, 120.0, 40.0};  ///< attitude (1/s²)
   Vector3 k_w{22.0, 22.0, 12.0};    ///< body rate (1/s)
-  double max_tilt = 0.8;          ///< limit on the angle of the thrust direction (rad)
+  double max_tilt = 0.8;            ///< limit on the angle of the thrust direction (rad)
 };
 
 /// Output of the position controller.

@@ -15,11 +15,11 @@ namespace rodyn {
 
 /// Flight state.
 struct MultirotorState {
-  Vector3 r = Vector3::Zero();       ///< I_r_IB (m): CoM position, world axes
-  Quaternion xi;                     ///< ξ_IB [w, x, y, z]: attitude
-  Vector3 v = Vector3::Zero();       ///< B_v (m/s): CoM velocity, BODY axes
-  Vector3 w = Vector3::Zero();       ///< B_ω_IB (rad/s), body axes
-  RotorVector omega;                 ///< rotor speeds ω_i (rad/s), n entries
+  Vector3 r = Vector3::Zero();  ///< I_r_IB (m): CoM position, world axes
+  Quaternion xi;                ///< ξ_IB [w, x, y, z]: attitude
+  Vector3 v = Vector3::Zero();  ///< B_v (m/s): CoM velocity, BODY axes
+  Vector3 w = Vector3::Zero();  ///< B_ω_IB (rad/s), body axes
+  RotorVector omega;            ///< rotor speeds ω_i (rad/s), n entries
 
   MultirotorState() = default;
   /// At rest at the origin with all rotors at speed omega0.
@@ -29,11 +29,11 @@ struct MultirotorState {
 
 /// Time derivative of a MultirotorState (attitude part as B_ω).
 struct MultirotorStateDot {
-  Vector3 dr = Vector3::Zero();   ///< I_ṙ = C B_v
-  Vector3 w = Vector3::Zero();    ///< B_ω (ξ̇ = ½ ξ ⊗ (0, B_ω))
-  Vector3 dv = Vector3::Zero();   ///< B_v̇
-  Vector3 dw = Vector3::Zero();   ///< B_ω̇
-  RotorVector domega;             ///< ω̇_i (zero when τ_m = 0)
+  Vector3 dr = Vector3::Zero();  ///< I_ṙ = C B_v
+  Vector3 w = Vector3::Zero();   ///< B_ω (ξ̇ = ½ ξ ⊗ (0, B_ω))
+  Vector3 dv = Vector3::Zero();  ///< B_v̇
+  Vector3 dw = Vector3::Zero();  ///< B_ω̇
+  RotorVector domega;            ///< ω̇_i (zero when τ_m = 0)
 };
 
 /// External disturbance: a force in world axes and a moment in body axes, both at the CoM.

@@ -12,9 +12,9 @@ namespace rodyn {
 
 /// One waypoint: reach (r, ψ) at time t, at rest.
 struct Waypoint {
-  double t = 0.0;                 ///< arrival time (s), strictly increasing along the list
-  Vector3 r = Vector3::Zero();    ///< position (m), world
-  double yaw = 0.0;               ///< ψ (rad)
+  double t = 0.0;               ///< arrival time (s), strictly increasing along the list
+  Vector3 r = Vector3::Zero();  ///< position (m), world
+  double yaw = 0.0;             ///< ψ (rad)
 };
 
 /// A time-parametrized flat output r(t), ψ(t) with its derivatives up to the jerk.

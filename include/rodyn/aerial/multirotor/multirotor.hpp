@@ -33,23 +33,23 @@ enum class RotorLayout { QuadX, QuadPlus, Hexa, Octo };
 /// A multirotor: rigid body (m, Θ about the CoM in body axes) with n rotors.
 struct Multirotor {
   std::string name;
-  int n = 0;                            ///< number of rotors (1..kMaxRotors)
-  double mass = 0.0;                    ///< m (kg), total
-  Matrix3 inertia = Matrix3::Zero();    ///< Θ_C (kg m²), about the CoM, body axes
-  double k_thrust = 0.0;                ///< b (N/(rad/s)²): T_i = b ω_i²
-  double k_drag = 0.0;                  ///< d (N m/(rad/s)²): Q_i = d ω_i²
-  double omega_min = 0.0;               ///< ω_min (rad/s)
-  double omega_max = 0.0;               ///< ω_max (rad/s)
-  double motor_time_constant = 0.0;     ///< τ_m (s) of ω̇ = (ω_cmd − ω)/τ_m; 0 = ideal motors
+  int n = 0;                          ///< number of rotors (1..kMaxRotors)
+  double mass = 0.0;                  ///< m (kg), total
+  Matrix3 inertia = Matrix3::Zero();  ///< Θ_C (kg m²), about the CoM, body axes
+  double k_thrust = 0.0;              ///< b (N/(rad/s)²): T_i = b ω_i²
+  double k_drag = 0.0;                ///< d (N m/(rad/s)²): Q_i = d ω_i²
+  double omega_min = 0.0;             ///< ω_min (rad/s)
+  double omega_max = 0.0;             ///< ω_max (rad/s)
+  double motor_time_constant = 0.0;   ///< τ_m (s) of ω̇ = (ω_cmd − ω)/τ_m; 0 = ideal motors
   Matrix3 linear_drag = Matrix3::Zero();  ///< D (N s/m): body drag force B_F_d = −D B_v
-  double arm_length = 0.0;              ///< ℓ (m), informative (layout factories)
+  double arm_length = 0.0;                ///< ℓ (m), informative (layout factories)
   std::array<Vector3, kMaxRotors> rotor_position{};  ///< B_r_i (m), body axes from the CoM
-  std::array<int, kMaxRotors> spin{};               ///< s_i = ±1 (see header comment)
+  std::array<int, kMaxRotors> spin{};                ///< s_i = ±1 (see header comment)
   /// η_i ∈ [0, 1]: rotor i delivers η_i b ω_i² and η_i d ω_i² (1 healthy, 0 lost, between:
   /// a damaged propeller or a weak motor). Set it on the simulated plant to inject a fault, and
   /// on the controller's copy when the fault is known (fault-aware allocation).
   std::array<double, kMaxRotors> efficiency{1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0};
-  Vector3 gravity{0.0, 0.0, -9.81};                 ///< I_g (m/s²), world frame
+  Vector3 gravity{0.0, 0.0, -9.81};  ///< I_g (m/s²), world frame
 };
 
 /// Rotor geometry of a standard layout (see RotorLayout) with everything else set:
@@ -58,8 +58,8 @@ struct Multirotor {
 /// @throws DomainError if ℓ, m, b, d or ω_max are not positive and finite, or Θ is not
 ///         symmetric positive definite.
 Multirotor make_multirotor(RotorLayout layout, double arm_length, double mass,
-                           const Matrix3& inertia, double k_thrust, double k_drag,
-                           double omega_max, double omega_min = 0.0);
+                           const Matrix3& inertia, double k_thrust, double k_drag, double omega_max,
+                           double omega_min = 0.0);
 
 /// A published parameter set, by name: "crazyflie", "hummingbird" or "firefly" (the values of
 /// data/vehicles/multirotors.yaml, sources in src/aerial/multirotor/multirotor.cpp).

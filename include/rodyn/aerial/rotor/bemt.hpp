@@ -47,9 +47,9 @@ double airfoil_cd(const Airfoil& af, double alpha);
 /// rotor plane, collective included) given at increasing stations r (m), linearly
 /// interpolated (held constant outside the stations).
 struct RotorGeometry {
-  double R = 0.1;       ///< tip radius (m)
-  double r_hub = 0.01;  ///< hub (root cut-out) radius (m)
-  int B = 2;            ///< number of blades
+  double R = 0.1;             ///< tip radius (m)
+  double r_hub = 0.01;        ///< hub (root cut-out) radius (m)
+  int B = 2;                  ///< number of blades
   std::vector<double> r;      ///< stations (m), increasing
   std::vector<double> chord;  ///< c(r) (m)
   std::vector<double> twist;  ///< θ(r) (rad)
@@ -64,15 +64,14 @@ RotorGeometry linear_blade(double R, double r_hub, int B, double c_root, double 
 /// Constant chord c with hyperbolic ("ideal") twist θ(r) = θ_tip R/r, sampled at n stations;
 /// in the small-angle limit this gives uniform inflow.  @throws DomainError as linear_blade,
 /// or n < 2, or r_hub = 0.
-RotorGeometry ideal_twist_blade(double R, double r_hub, int B, double c, double theta_tip,
-                                int n);
+RotorGeometry ideal_twist_blade(double R, double r_hub, int B, double c, double theta_tip, int n);
 
 /// Options of the BEMT solve.
 struct BemtOptions {
-  int n_annuli = 60;        ///< equal-width annuli from r_hub to R (midpoint rule)
-  bool tip_loss = true;     ///< Prandtl tip-loss factor F (false: F = 1)
-  double tol = 1e-12;       ///< bisection tolerance on v_i relative to ωR
-  int max_iter = 200;       ///< bisection iterations per annulus
+  int n_annuli = 60;     ///< equal-width annuli from r_hub to R (midpoint rule)
+  bool tip_loss = true;  ///< Prandtl tip-loss factor F (false: F = 1)
+  double tol = 1e-12;    ///< bisection tolerance on v_i relative to ωR
+  int max_iter = 200;    ///< bisection iterations per annulus
 };
 
 /// Per-annulus result.
@@ -90,16 +89,16 @@ struct BemtStation {
 
 /// Result of one BEMT solve.
 struct BemtResult {
-  double omega = 0, V = 0;   ///< operating point (rad/s, m/s)
+  double omega = 0, V = 0;     ///< operating point (rad/s, m/s)
   double T = 0, Q = 0, P = 0;  ///< thrust (N), torque (N m), power P = Q ω (W)
-  double P_induced = 0;      ///< induced power Σ dT v_i (W)
-  double P_profile = 0;      ///< profile power P − Σ dT (V + v_i) (W)
-  double C_T = 0, C_Q = 0;   ///< lecture coefficients (propeller.hpp)
-  double FM = 0;             ///< T^{3/2}/(√(2ρA) P) (meaningful in hover; 0 if T ≤ 0 or P ≤ 0)
-  double mu = 0;             ///< advance ratio V/(ωR)
-  double J = 0;              ///< propeller advance ratio V/(nD)
-  double efficiency = 0;     ///< propulsive efficiency T V / P (0 if P ≤ 0)
-  bool converged = false;    ///< every annulus found a bracketed root
+  double P_induced = 0;        ///< induced power Σ dT v_i (W)
+  double P_profile = 0;        ///< profile power P − Σ dT (V + v_i) (W)
+  double C_T = 0, C_Q = 0;     ///< lecture coefficients (propeller.hpp)
+  double FM = 0;           ///< T^{3/2}/(√(2ρA) P) (meaningful in hover; 0 if T ≤ 0 or P ≤ 0)
+  double mu = 0;           ///< advance ratio V/(ωR)
+  double J = 0;            ///< propeller advance ratio V/(nD)
+  double efficiency = 0;   ///< propulsive efficiency T V / P (0 if P ≤ 0)
+  bool converged = false;  ///< every annulus found a bracketed root
   std::vector<BemtStation> stations;
 };
 
@@ -113,14 +112,12 @@ BemtResult bemt_solve(const RotorGeometry& geom, const Airfoil& af, double omega
 /// Sweep over rotor speeds ω_k at fixed axial speed V.
 std::vector<BemtResult> bemt_sweep_speed(const RotorGeometry& geom, const Airfoil& af,
                                          const std::vector<double>& omegas, double V,
-                                         const BemtOptions& opt = {},
-                                         double rho = kAirDensity);
+                                         const BemtOptions& opt = {}, double rho = kAirDensity);
 
 /// Sweep over advance ratios μ_k = V/(ωR) (V = μ_k ω R, μ_k ≥ 0) at fixed ω.
 std::vector<BemtResult> bemt_sweep_advance(const RotorGeometry& geom, const Airfoil& af,
                                            double omega, const std::vector<double>& mus,
-                                           const BemtOptions& opt = {},
-                                           double rho = kAirDensity);
+                                           const BemtOptions& opt = {}, double rho = kAirDensity);
 
 /// Copy of geom with every twist station offset by Δθ (collective pitch change).
 RotorGeometry with_collective(const RotorGeometry& geom, double delta_theta);

@@ -35,11 +35,12 @@
 namespace rodyn {
 
 struct ForwardFlightOptions {
-  int n_radial = 40;    ///< midpoint stations from r_hub to R
-  int n_azimuth = 36;   ///< equally spaced azimuths (exact for trigonometric polynomials of lower order)
+  int n_radial = 40;  ///< midpoint stations from r_hub to R
+  int n_azimuth =
+      36;  ///< equally spaced azimuths (exact for trigonometric polynomials of lower order)
   /// Prescribed λ = (V_z + v_i)/(ωR); NaN: Glauert's uniform inflow.
   double inflow_ratio = std::numeric_limits<double>::quiet_NaN();
-  double tol = 1e-12;   ///< bisection tolerance on v_i relative to ωR
+  double tol = 1e-12;  ///< bisection tolerance on v_i relative to ωR
   int max_iter = 200;
 };
 
@@ -49,7 +50,7 @@ struct ForwardFlightResult {
   double lambda = 0, v_i = 0;          ///< inflow ratio (V_z + v_i)/(ωR), induced velocity (m/s)
   double T = 0, H = 0, Y = 0;          ///< thrust, hub force, side force (N)
   double Q = 0, P = 0;                 ///< torque (N m), shaft power Q ω (W)
-  double R_m = 0, M_p = 0;             ///< rolling moment (advancing side up), pitching moment (N m)
+  double R_m = 0, M_p = 0;  ///< rolling moment (advancing side up), pitching moment (N m)
   double C_T = 0, C_H = 0, C_Q = 0, C_R = 0;
   bool converged = false;
 };
@@ -60,8 +61,8 @@ struct ForwardFlightResult {
 /// @throws DomainError for ω ≤ 0, V_x < 0, non-finite input, V_z < 0 with Glauert inflow (the
 ///         vortex-ring state is outside momentum theory), bad geometry (as bemt_solve),
 ///         n_radial < 1, n_azimuth < 4.
-ForwardFlightResult bemt_forward_flight(const RotorGeometry& geom, const Airfoil& af,
-                                        double omega, double V_x, double V_z = 0.0,
+ForwardFlightResult bemt_forward_flight(const RotorGeometry& geom, const Airfoil& af, double omega,
+                                        double V_x, double V_z = 0.0,
                                         const ForwardFlightOptions& opt = {},
                                         double rho = kAirDensity);
 

@@ -12,13 +12,13 @@ namespace rodyn {
 
 /// Lagrange's terms of  M(q) q̈ + C(q, q̇) q̇ + g(q) = τ  (fixed base, u = q̇).
 struct LagrangeTerms {
-  double T = 0.0;                     ///< kinetic energy T(q, q̇)
-  double U = 0.0;                     ///< gravitational potential energy U(q)
-  Eigen::MatrixXd M;                  ///< (nv×nv) M_jk = ∂²T/∂q̇_j∂q̇_k
-  std::vector<Eigen::MatrixXd> dM;    ///< nv matrices ∂M/∂q_l
-  Eigen::MatrixXd C;                  ///< (nv×nv) Coriolis matrix from Christoffel symbols
-  Eigen::VectorXd b;                  ///< (nv) C q̇
-  Eigen::VectorXd g;                  ///< (nv) ∂U/∂q
+  double T = 0.0;                   ///< kinetic energy T(q, q̇)
+  double U = 0.0;                   ///< gravitational potential energy U(q)
+  Eigen::MatrixXd M;                ///< (nv×nv) M_jk = ∂²T/∂q̇_j∂q̇_k
+  std::vector<Eigen::MatrixXd> dM;  ///< nv matrices ∂M/∂q_l
+  Eigen::MatrixXd C;                ///< (nv×nv) Coriolis matrix from Christoffel symbols
+  Eigen::VectorXd b;                ///< (nv) C q̇
+  Eigen::VectorXd g;                ///< (nv) ∂U/∂q
 };
 
 /// Lagrange's equations from the energies of the projected kinematics (CoM positions r_Cᵢ(q)

@@ -11,8 +11,7 @@ namespace internal {
 
 /// T_p, Q_p, Ω at (V_a, δ_t).
 template <class S>
-void propulsion_t(const FixedWing& ac, const S& V_a, const S& delta_t, S& T_p, S& Q_p,
-                  S& Omega);
+void propulsion_t(const FixedWing& ac, const S& V_a, const S& delta_t, S& T_p, S& Q_p, S& Omega);
 
 }  // namespace internal
 }  // namespace rodyn
