@@ -16,6 +16,7 @@
 #include "rodyn/kinematics/frames.hpp"
 #include "rodyn/model/configuration.hpp"
 #include "rodyn/model/urdf.hpp"
+#include "support/ik_timing.hpp"
 
 namespace {
 
@@ -50,40 +51,14 @@ const Case& ur5() {
   return c;
 }
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0.0 : v[v.size() / 2];
-}
-
 void run_numerical(benchmark::State& state, const Case& c, IkMethod method, bool random_seed,
                    int restarts) {
-  Data d(c.model);
   IkOptions o;
   o.method = method;
   o.max_restarts = restarts;
   o.seed = 7;
-  const Eigen::VectorXd q_neutral = neutral(c.model);
-  std::vector<double> iters, times;
-  int ok = 0;
-  for (std::size_t k = 0; k < c.targets.size(); ++k) {
-    const auto t0 = std::chrono::steady_clock::now();
-    const IkResult r = solve_ik(c.model, d, c.frame, IkTarget::pose(c.targets[k]),
-                                random_seed ? c.seeds[k] : q_neutral, o);
-    const auto t1 = std::chrono::steady_clock::now();
-    times.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
-    iters.push_back(r.iterations);
-    ok += r.status == IkStatus::Converged;
-  }
-  std::size_t k = 0;
-  for (auto _ : state) {
-    const IkResult r = solve_ik(c.model, d, c.frame, IkTarget::pose(c.targets[k]),
-                                random_seed ? c.seeds[k] : q_neutral, o);
-    benchmark::DoNotOptimize(r.q.data());
-    k = (k + 1) % c.targets.size();
-  }
-  state.counters["success"] = static_cast<double>(ok) / c.targets.size();
-  state.counters["median_iter"] = median(iters);
-  state.counters["median_us"] = median(times);
+  bench::time_ik(state, c.model, c.frame, c.targets, c.seeds, c.targets.size(), random_seed, o,
+                 [](const Eigen::VectorXd&, const Transform&) { return true; });
 }
 
 void BM_Panda_DLS_Neutral(benchmark::State& s) {

@@ -31,6 +31,7 @@
 #include "rodyn/math/so3.hpp"
 #include "rodyn/model/configuration.hpp"
 #include "rodyn/model/urdf.hpp"
+#include "support/ik_timing.hpp"
 
 namespace rodyn {
 namespace {
@@ -89,11 +90,6 @@ const IkCase& ur5() {
   return c;
 }
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0.0 : v[v.size() / 2];
-}
-
 bool verified(const IkCase& c, Data& d, const Eigen::VectorXd& q, const Transform& T_star) {
   forward_kinematics(c.model, d, q);
   const Transform T = frame_placement(c.model, d, c.frame);
@@ -102,34 +98,16 @@ bool verified(const IkCase& c, Data& d, const Eigen::VectorXd& q, const Transfor
 }
 
 void run_rodyn(benchmark::State& state, const IkCase& c, bool random_seed, int restarts) {
-  Data d(c.model), dv(c.model);
+  Data dv(c.model);
   IkOptions o;
   o.max_iterations = 100;
   o.position_tolerance = o.orientation_tolerance = kTol;
   o.max_restarts = restarts;
   o.seed = 7;
-  const Eigen::VectorXd q_neutral = neutral(c.model);
-  std::vector<double> iters, times;
-  int ok = 0;
-  for (int k = 0; k < kTargets; ++k) {
-    const auto t0 = std::chrono::steady_clock::now();
-    const IkResult r = solve_ik(c.model, d, c.frame, IkTarget::pose(c.targets[k]),
-                                random_seed ? c.seeds[k] : q_neutral, o);
-    const auto t1 = std::chrono::steady_clock::now();
-    times.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
-    iters.push_back(r.iterations);
-    ok += r.status == IkStatus::Converged && verified(c, dv, r.q, c.targets[k]);
-  }
-  int k = 0;
-  for (auto _ : state) {
-    const IkResult r = solve_ik(c.model, d, c.frame, IkTarget::pose(c.targets[k]),
-                                random_seed ? c.seeds[k] : q_neutral, o);
-    benchmark::DoNotOptimize(r.q.data());
-    k = (k + 1) % kTargets;
-  }
-  state.counters["success"] = static_cast<double>(ok) / kTargets;
-  state.counters["median_iter"] = median(iters);
-  state.counters["median_us"] = median(times);
+  bench::time_ik(state, c.model, c.frame, c.targets, c.seeds, kTargets, random_seed, o,
+                 [&](const Eigen::VectorXd& q, const Transform& T) {
+                   return verified(c, dv, q, T);
+                 });
 }
 
 void run_kdl(benchmark::State& state, const IkCase& c, bool random_seed) {
@@ -180,8 +158,8 @@ void run_kdl(benchmark::State& state, const IkCase& c, bool random_seed) {
     k = (k + 1) % kTargets;
   }
   state.counters["success"] = static_cast<double>(ok) / kTargets;
-  state.counters["median_iter"] = median(iters);
-  state.counters["median_us"] = median(times);
+  state.counters["median_iter"] = bench::median(iters);
+  state.counters["median_us"] = bench::median(times);
 }
 
 void BM_PandaNeutralRodyn(benchmark::State& s) { run_rodyn(s, panda(), false, 0); }

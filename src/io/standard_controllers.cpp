@@ -368,7 +368,6 @@ void register_standard_controllers() {
   register_controller_type(
       "gravity_compensation",
       [](const SharedModel& shared, const ConfigNode& c, const ConfigNode&) {
-        const Model& model = *shared;
         c.check_keys({"type"});
         return std::unique_ptr<Controller>(new GravityCompensation(shared));
       },
