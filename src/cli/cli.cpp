@@ -23,7 +23,7 @@ int run(int argc, char** argv) {
   c_info->add_flag("--json", info.json, "Machine-readable output");
   c_info->add_flag(
       "--strict", info.strict,
-      "Refuse the model on any warning (non-physical or placeholder inertia, massless moving body)");
+      "Refuse the model on any warning (non-physical or stand-in inertia, massless moving body)");
   c_info->add_option("--package-path", info.package_paths,
                      "Folder searched for package:// mesh names (repeatable)");
 

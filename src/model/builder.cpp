@@ -21,7 +21,7 @@ bool finite(const Transform& T) { return T.C.allFinite() && T.r.allFinite(); }
 // disk's A + B = C printed with 7 digits), not a modelling error.
 constexpr double kMomentRelative = 1e-6;
 constexpr double kMomentAbsolute = 1e-14;  // kg·m²: 1 g at a 3 µm radius
-constexpr double kPlaceholderMass = 1e-5;  // kg: a stand-in for "massless"
+constexpr double kStandInMass = 1e-5;      // kg: a stand-in for "massless"
 
 // Classifies the inertia of one link. Non-finite values and an asymmetric Θ_C (impossible
 // from a URDF, which gives six entries) are errors; physical implausibility is a warning
@@ -54,18 +54,18 @@ void check_link_inertia(const std::string& link, const SpatialInertia& I, bool s
   };
   if (m < 0.0)
     return warn(ModelWarningKind::NegativeMass, "negative mass " + format_number(m) + " kg");
-  if (m == 0.0 && zero_tensor) return;  // a massless dummy link: judged per body in build()
+  if (m == 0.0 && zero_tensor) return;  // a massless connector link: judged per body in build()
   if (m == 0.0)
     return warn(ModelWarningKind::PlaceholderInertia,
-                "placeholder inertia: zero mass with a non-zero inertia tensor (" + moments + ")");
-  if (m < kPlaceholderMass)
+                "stand-in inertia: zero mass with a non-zero inertia tensor (" + moments + ")");
+  if (m < kStandInMass)
     return warn(ModelWarningKind::PlaceholderInertia,
-                "placeholder inertia: mass " + format_number(m) + " kg below " +
-                    format_number(kPlaceholderMass) + " kg stands in for a massless link (" +
+                "stand-in inertia: mass " + format_number(m) + " kg below " +
+                    format_number(kStandInMass) + " kg, a stand-in for a massless link (" +
                     moments + ")");
   if (!zero_tensor && l[1] <= tol && l[0] >= -tol)
     return warn(ModelWarningKind::PlaceholderInertia,
-                "placeholder inertia: a rank-one tensor (such as the same value in all six "
+                "stand-in inertia: a rank-one tensor (such as the same value in all six "
                 "entries), " +
                     moments);
   if (zero_tensor)
@@ -241,8 +241,9 @@ void warn_massless_bodies(Model& m, bool strict) {
           "compute_minverse report it; set_armature or a fixed joint makes it solvable)";
     else if (!m.children[i].empty())
       message += " with " + std::to_string(m.children[i].size()) + " child bod" +
-                 (m.children[i].size() == 1 ? "y" : "ies") + " (a dummy link between joints)";
-    else continue;  // rotational inertia only: a placeholder warning was already given
+                 (m.children[i].size() == 1 ? "y" : "ies") +
+                 " (a massless connector link between joints)";
+    else continue;  // rotational inertia only: already warned as a stand-in inertia
     if (strict) throw ModelError(message + " (strict load)");
     m.warnings.push_back({ModelWarningKind::MasslessBody, link, message});
   }

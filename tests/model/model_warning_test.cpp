@@ -78,7 +78,7 @@ TEST(ModelWarning, NegativeAndZeroPrincipalMoments) {
 }
 
 TEST(ModelWarning, PlaceholderInertias) {
-  // ANYmal's dummy link: 1e-6 in all six entries (rank one) and 1e-6 kg
+  // ANYmal's massless connector link: 1e-6 in all six entries (rank one) and 1e-6 kg
   expect_one(load_urdf_string(one_link(inertial(1e-6, 1e-6, 1e-6, 1e-6, 1e-6, 1e-6, 1e-6))),
              ModelWarningKind::PlaceholderInertia, "below 1e-05 kg");
   expect_one(load_urdf_string(one_link(inertial(1.0, 1e-3, 1e-3, 1e-3, 1e-3, 1e-3, 1e-3))),
@@ -96,7 +96,7 @@ TEST(ModelWarning, NegativeMassIsLoadedAndReported) {
 }
 
 TEST(ModelWarning, MasslessMovingBodies) {
-  // l is massless and carries a massive child through a second joint: a dummy link
+  // l is massless and carries a massive child through a second joint: a massless connector link
   const std::string child =
       R"(<link name="c">)" + inertial(1.0, 0.1, 0.1, 0.1) +
       R"(</link><joint name="j2" type="revolute"><parent link="l"/><child link="c"/>)"

@@ -26,7 +26,7 @@ struct JointDynamics {
 /// so a parent always precedes its children. Validated as bodies are added and in `build()`:
 /// finite placements and inertial values, unit axes, a symmetric Θ_C, unique names (errors);
 /// physical plausibility of each link's inertia (m ≥ 0, principal moments ≥ 0 with
-/// A + B ≥ C, no placeholder values, no massless moving body) is a ModelWarning on
+/// A + B ≥ C, no stand-in values, no massless moving body) is a ModelWarning on
 /// Model::warnings, or a ModelError when strict (docs/model.md, "Loading policy").
 class ModelBuilder {
  public:

@@ -77,7 +77,7 @@ struct Model {
   Eigen::VectorXd armature;
 
   std::vector<Mimic> mimics;  ///< mimic relations (reported, not enforced)
-  /// Irregularities the load accepted (non-physical or placeholder inertias, massless moving
+  /// Irregularities the load accepted (non-physical or stand-in inertias, massless moving
   /// bodies), one per link at most; a strict load throws them instead (docs/model.md).
   std::vector<ModelWarning> warnings;
   std::vector<Shape> shapes;  ///< visual and collision shapes of the links (URDF), for viewers

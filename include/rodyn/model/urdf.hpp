@@ -17,7 +17,7 @@ enum class RootJoint {
 /// How a URDF is loaded.
 struct UrdfOptions {
   RootJoint root = RootJoint::Fixed;
-  /// Strict: every ModelWarning (non-physical or placeholder inertia, massless moving body) is
+  /// Strict: every ModelWarning (non-physical or stand-in inertia, massless moving body) is
   /// a ModelError instead; the default loads the values as written and reports them.
   bool strict = false;
   /// Folders searched for `package://pkg/...` mesh names (as DIR/pkg/... or, when DIR is

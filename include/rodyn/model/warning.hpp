@@ -13,7 +13,7 @@ namespace rodyn {
 ///   NonPositiveMoment    a principal moment λ₁ of Θ_C negative, or zero while m > 0 (point
 ///                        mass, thin rod)
 ///   TriangleInequality   λ₃ > λ₁ + λ₂ (no mass distribution has these moments), by x %
-///   MasslessBody         zero mass on a moving body (after merging fixed links): a dummy link
+///   MasslessBody         zero mass on a moving body (after merging fixed links): a connector link
 ///                        between joints, or, with a massless subtree, a singular M at its joint
 enum class ModelWarningKind {
   NegativeMass,
