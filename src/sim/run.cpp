@@ -58,11 +58,8 @@ RunStatus advance_counted(SteppedSystem& system) {
   const bool saturated = system.saturated();
   const long before = system.steps();
   const RunStatus s = system.advance();
-  if (saturated && system.steps() > before) {
-    RunResult& r = system.run_result();
-    r.saturation_time += system.run_options().dt;
-    ++r.saturated_steps;
-  }
+  if (saturated && system.steps() > before)
+    system.run_result().saturation_time += system.run_options().dt;
   return s;
 }
 

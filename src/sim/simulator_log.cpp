@@ -26,12 +26,11 @@ std::vector<std::string> Simulator::log_columns() {
   cols.push_back("energy");
   cols.push_back("work");
   // the controller's diagnostics: names once (set-up), values per row (no allocation)
-  diag_specs_.clear();
-  controller_.diagnostic_specs(diag_specs_);
-  diag_values_.setConstant(static_cast<Eigen::Index>(diag_specs_.size()),
+  const std::vector<DiagnosticSpec> specs = diagnostic_specs();
+  diag_values_.setConstant(static_cast<Eigen::Index>(specs.size()),
                            std::numeric_limits<double>::quiet_NaN());
   controller_.diagnostic_values(diag_values_);
-  for (const DiagnosticSpec& d : diag_specs_) cols.push_back("ctrl:" + d.name);
+  for (const DiagnosticSpec& d : specs) cols.push_back("ctrl:" + d.name);
   return cols;
 }
 

@@ -109,7 +109,6 @@ TEST(RunLoop, CompletesWithStatisticsOfTheDeclaredKinds) {
   ASSERT_EQ(r.flags.size(), 1u);
   EXPECT_NEAR(r.flags[0].active_time, 0.75, 1e-9);
   // saturated under the commands prepared at t = 0.50 … 0.99: 50 steps
-  EXPECT_EQ(r.saturated_steps, 50);
   EXPECT_NEAR(r.saturation_time, 0.5, 1e-9);
   EXPECT_EQ(r.message, "completed 100 steps to t = 1 s");
 }
@@ -148,7 +147,7 @@ TEST(RunLoop, EndsTheLogWhenAnExceptionEscapes) {
 TEST(RunLoop, StepOutsideTheLoopCountsSaturation) {
   Ramp sys(options(0.1, 1.0));
   for (int k = 0; k < 10; ++k) EXPECT_EQ(sys.step(), RunStatus::Running);
-  EXPECT_EQ(sys.run_result().saturated_steps, 5);  // t = 0.5 … 0.9
+  EXPECT_NEAR(sys.run_result().saturation_time, 0.5, 1e-12);  // t = 0.5 … 0.9: 5 steps
 }
 
 TEST(RunOptions, BadValuesAreNamed) {

@@ -59,7 +59,6 @@ struct RunResult {
   double wall_time_s = 0.0;      ///< run(): wall-clock time
   double settle_time = 0.0;      ///< start of the settled statistics, s
   double saturation_time = 0.0;  ///< simulated time with at least one actuator saturated, s
-  long saturated_steps = 0;
   std::vector<TrackingStatistic> tracking;  ///< one per TrackingError diagnostic
   std::vector<FlagStatistic> flags;         ///< one per Flag diagnostic
   std::vector<RunFigure> figures;           ///< the system's own figures

@@ -173,8 +173,7 @@ class Simulator final : public SteppedSystem {
   Eigen::VectorXd u_prev_;
   double E0_ = 0.0, W_act_ = 0.0, energy_limit_ = 0.0;
   SimulationResult result_;
-  std::vector<DiagnosticSpec> diag_specs_;  // controller diagnostics (log_columns)
-  Eigen::VectorXd diag_values_;             // their values, for the log rows
+  Eigen::VectorXd diag_values_;  // the controller's diagnostics, for the log rows
 };
 
 }  // namespace rodyn

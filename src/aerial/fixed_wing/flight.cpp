@@ -52,12 +52,15 @@ FixedWingFlight::FixedWingFlight(const FixedWing& aircraft, const FixedWingTrim&
   cmd_.h = h0;
   cmd_.chi = psi0;
   result_.settle_time = options_.settle_time;
-  // the command at the initial state (controls()); an autopilot error here is the caller's
+  control();  // the command at the initial state (controls()); an autopilot error throws here
+}
+
+void FixedWingFlight::control() {
   update_command();
   if (mode_ == FixedWingControlMode::OpenLoop) u_ = trim_.controls;
   else u_ = autopilot_.compute(t_, x_, cmd_, options_.wind);
-  max_dev_ = trim_deviation();
-  result_.max_actuator = u_.delta_t;
+  max_dev_ = std::max(max_dev_, trim_deviation());
+  result_.max_actuator = std::max(result_.max_actuator, u_.delta_t);
   prepared_ = true;
 }
 
@@ -86,16 +89,11 @@ RunStatus FixedWingFlight::fail(RunStatus s, const std::string& msg) {
 RunStatus FixedWingFlight::prepare() {
   if (result_.status != RunStatus::Running) return result_.status;
   if (prepared_) return RunStatus::Running;
-  update_command();
   try {
-    if (mode_ == FixedWingControlMode::OpenLoop) u_ = trim_.controls;
-    else u_ = autopilot_.compute(t_, x_, cmd_, options_.wind);
+    control();
   } catch (const DomainError& e) {
     return fail(RunStatus::ControllerError, e.what());
   }
-  max_dev_ = std::max(max_dev_, trim_deviation());
-  result_.max_actuator = std::max(result_.max_actuator, u_.delta_t);
-  prepared_ = true;
   return RunStatus::Running;
 }
 

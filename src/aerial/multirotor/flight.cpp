@@ -61,6 +61,7 @@ void MultirotorFlight::reset(const MultirotorState& x0, double t0) {
   result_ = FlightResult();
   result_.settle_time = options_.settle_time;
   apply_faults();
+  ref_now_ = ref_.at(t_);
   prepare();  // the command at the initial state (last_command())
 }
 
@@ -74,7 +75,6 @@ void MultirotorFlight::apply_faults() {
 RunStatus MultirotorFlight::prepare() {
   if (result_.status != RunStatus::Running) return result_.status;
   if (prepared_) return RunStatus::Running;
-  ref_now_ = ref_.at(t_);
   cmd_ = position_control(model_c_, x_, ref_now_, gains_);
   const Allocation& a = cmd_.allocation;
   min_yaw_scale_ = std::min(min_yaw_scale_, a.yaw_scale);
@@ -96,10 +96,11 @@ RunStatus MultirotorFlight::advance() {
   multirotor_rk4_step(plant_, x_, cmd_.allocation.omega, options_.dt);
   ++steps_;
   t_ += options_.dt;
+  ref_now_ = ref_.at(t_);  // the reference at the new state (prepare, log, diagnostics)
   if (!x_.r.allFinite() || !x_.v.allFinite() || !x_.w.allFinite() || !x_.xi.wxyz().allFinite())
     return fail(RunStatus::Diverged, "the flight state is not finite");
   apply_faults();
-  const double e = (x_.r - ref_.at(t_).r).norm();
+  const double e = (x_.r - ref_now_.r).norm();
   if (e > options_.max_position_error)
     return fail(RunStatus::Diverged, "position error " + format_number(e) + " m exceeds " +
                                          format_number(options_.max_position_error) +
@@ -160,7 +161,7 @@ FlightResult MultirotorFlight::run(Logger& log,
   run_logged(*this, log, progress);
   result_.figures = {{"min_yaw_scale", min_yaw_scale_, ""},
                      {"min_roll_pitch_scale", min_rp_scale_, ""},
-                     {"final_position_error_m", (x_.r - ref_.at(t_).r).norm(), "m"}};
+                     {"final_position_error_m", (x_.r - ref_now_.r).norm(), "m"}};
   return result_;
 }
 

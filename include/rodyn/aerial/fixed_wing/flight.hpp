@@ -95,6 +95,9 @@ class FixedWingFlight final : public SteppedSystem {
 
  private:
   void update_command();
+  /// The commands due at t, then δ from the autopilot (or the trim) and the run's figures.
+  /// @throws DomainError from the autopilot
+  void control();
   double trim_deviation() const;
   RunStatus fail(RunStatus s, const std::string& msg);
 
