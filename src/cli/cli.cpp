@@ -40,6 +40,17 @@ int run(int argc, char** argv) {
   c_eval->add_option("--frame", eval.frames, "Frames to report (default: all)");
   c_eval->add_flag("--summary", eval.summary, "Print a readable summary (with --out)");
   c_eval->add_flag("--strict", eval.strict, "Refuse the model on any warning (see rodyn info)");
+  c_eval
+      ->add_option("--contacts", eval.contacts,
+                   "Rigid contact frames FRAME[,FRAME...]: adds the support-consistent dynamics "
+                   "(\"contact\") and a plastic impact (\"impulse\") to every sample "
+                   "(needs --floating-base)")
+      ->delimiter(',');
+  c_eval
+      ->add_option("--contact-dim", eval.contact_dim,
+                   "3: point contacts (J_c in world axes), 6: surface contacts (J_c in the "
+                   "frame's axes); forces are reported in world axes")
+      ->check(CLI::IsMember({3, 6}));
 
   SimOptions sim;
   CLI::App* c_sim =

@@ -23,10 +23,12 @@ struct EvalOptions {
   std::string model;
   bool floating_base = false;
   bool strict = false;
-  std::string samples;              ///< input JSON
-  std::string out;                  ///< output JSON; stdout when empty
-  std::vector<std::string> frames;  ///< frames to report; all when empty
-  bool summary = false;             ///< also print a readable summary on stdout
+  std::string samples;                ///< input JSON
+  std::string out;                    ///< output JSON; stdout when empty
+  std::vector<std::string> frames;    ///< frames to report; all when empty
+  bool summary = false;               ///< also print a readable summary on stdout
+  std::vector<std::string> contacts;  ///< rigid contact frames: adds "contact" and "impulse"
+  int contact_dim = 3;                ///< 3: point contacts (world axes), 6: surface (frame axes)
 };
 int eval_command(const EvalOptions& opt);
 

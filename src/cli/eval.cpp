@@ -1,4 +1,5 @@
-// `rodyn eval MODEL.urdf [--floating-base] --samples IN.json [--out OUT.json] [--frame NAME ...]`
+// `rodyn eval MODEL.urdf [--floating-base] --samples IN.json [--out OUT.json] [--frame NAME ...]
+//  [--contacts FRAME[,FRAME...] [--contact-dim 3|6]]`
 // Evaluates kinematics (and dynamics) at each sample. The output is built completely in memory
 // and written atomically: an error never leaves a partial file.
 #include <cstdio>
@@ -98,6 +99,14 @@ int eval_command(const EvalOptions& opt) {
     for (const std::string& name : opt.frames) frames.push_back(model.frame_id(name));
   }
 
+  if (!opt.contacts.empty() && !model.floating_base)
+    throw ModelError(opt.model +
+                     ": --contacts needs a floating base (--floating-base): the contact "
+                     "dynamics of the eval contract are those of a free-flying robot");
+  const ContactSet contacts(model, opt.contacts,
+                            opt.contact_dim == 6 ? ContactType::Surface : ContactType::Point);
+  ContactData cdata(model, contacts);
+
   Data data(model);
   Matrix6X J(6, model.nv);
   nlohmann::json out_samples = nlohmann::json::array();
@@ -130,6 +139,13 @@ int eval_command(const EvalOptions& opt) {
     o["frames"] = std::move(jf);
     o["jacobians"] = std::move(jj);
     add_dynamics_quantities(model, data, in, o);
+    if (!contacts.empty()) {
+      try {
+        add_contact_quantities(model, data, contacts, cdata, in, o);
+      } catch (const SingularContactError& e) {
+        throw SingularContactError("sample " + std::to_string(s) + ": " + e.what());
+      }
+    }
     out_samples.push_back(std::move(o));
   }
   nlohmann::json out = {{"model", model_json(model)}, {"samples", std::move(out_samples)}};

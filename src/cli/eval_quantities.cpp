@@ -3,11 +3,14 @@
 #include "cli/eval_quantities.hpp"
 
 #include "cli/common.hpp"
+#include "rodyn/contact/constrained_dynamics.hpp"
 #include "rodyn/core/error.hpp"
 #include "rodyn/dynamics/aba.hpp"
 #include "rodyn/dynamics/crba.hpp"
 #include "rodyn/dynamics/nonlinear_effects.hpp"
 #include "rodyn/dynamics/rnea.hpp"
+#include "rodyn/kinematics/forward_kinematics.hpp"
+#include "rodyn/kinematics/frames.hpp"
 #include "rodyn/kinematics/jacobian.hpp"
 
 namespace rodyn {
@@ -70,6 +73,41 @@ void add_dynamics_quantities(const Model& model, Data& data, const EvalInput& in
   out["potential_energy"] = potential;
   out["com"] = to_json_vector(com);
   out["Ag"] = to_json(Ag);
+}
+
+namespace {
+
+// Stacked per-contact values in J_c's axes → one list per contact, world axes (a surface
+// contact's rows [F; T] are in its frame's axes, C_IF turns both to the world).
+nlohmann::json per_contact_world(const Model& model, const Data& data, const ContactSet& contacts,
+                                 const Eigen::VectorXd& x) {
+  nlohmann::json out = nlohmann::json::array();
+  for (int k = 0; k < contacts.size(); ++k) {
+    Eigen::VectorXd f = x.segment(contacts.row(k), contacts.dim(k));
+    if (contacts.contact(k).type == ContactType::Surface) {
+      const Matrix3 C = frame_placement(model, data, contacts.frame(k)).C;
+      f.head<3>() = C * f.head<3>();
+      f.tail<3>() = C * f.tail<3>();
+    }
+    out.push_back(to_json_vector(f));
+  }
+  return out;
+}
+
+}  // namespace
+
+void add_contact_quantities(const Model& model, Data& data, const ContactSet& contacts,
+                            ContactData& cdata, const EvalInput& in, nlohmann::json& out) {
+  constrained_forward_dynamics(model, data, contacts, cdata, in.q, in.v, in.tau);
+  forward_kinematics(model, data, in.q);
+  Eigen::VectorXd residual = cdata.dJ_c_u;
+  residual.noalias() += cdata.J_c * cdata.du;
+  out["contact"] = {{"ddq", to_json_vector(cdata.du)},
+                    {"lambda", per_contact_world(model, data, contacts, cdata.lambda)},
+                    {"residual", to_json_vector(residual)}};
+  impulse_dynamics(model, data, contacts, cdata, in.q, in.v);
+  out["impulse"] = {{"v_plus", to_json_vector(cdata.u_plus)},
+                    {"impulse", per_contact_world(model, data, contacts, cdata.impulse)}};
 }
 
 }  // namespace cli

@@ -9,6 +9,11 @@ namespace rodyn {
 const Matrix6X& compute_joint_jacobians(const Model& model, Data& data,
                                         const Eigen::Ref<const Eigen::VectorXd>& q) {
   forward_kinematics(model, data, q);
+  return update_joint_jacobians(model, data);
+}
+
+const Matrix6X& update_joint_jacobians(const Model& model, Data& data) {
+  internal::require_stage(model, data, kStagePositions, "update_joint_jacobians");
   for (int k = 0; k < model.nv; ++k) {
     const Transform& T = data.T_IB[model.dof_body[k]];
     data.J.col(k) = act(T, Motion(Vector6(data.S.col(k)))).vector();

@@ -65,7 +65,7 @@ RefModel load_reference(const std::string& stem, const Model& model) {
     const Eigen::VectorXd q = vec(s["q"]), v = vec(s["v"]), a = vec(s["a"]), tau = vec(s["tau"]);
     const Eigen::VectorXd ddq_pin = vec(s["ddq_aba"]);
     r.q = Eigen::VectorXd::Zero(nq);
-    r.u = r.du = r.tau_in = r.ddq = Eigen::VectorXd::Zero(nv);
+    r.u = r.du = r.tau_in = r.ddq = r.du_bias = Eigen::VectorXd::Zero(nv);
     Eigen::MatrixXd A = Eigen::MatrixXd::Zero(nv, nv);  // u_pin = A u_rodyn
     for (const J& j : joints) {
       if (j.type == "JointModelFreeFlyer") {
@@ -83,6 +83,7 @@ RefModel load_reference(const std::string& stem, const Model& model) {
         r.tau_in.segment<3>(j.riv + 3) = tau.segment<3>(j.iv + 3);
         r.ddq.segment<3>(j.riv) = R * (ddq_pin.segment<3>(j.iv) + w.cross(vl));
         r.ddq.segment<3>(j.riv + 3) = ddq_pin.segment<3>(j.iv + 3);
+        r.du_bias.segment<3>(j.riv) = R * w.cross(vl);
         A.block<3, 3>(j.iv, j.riv) = R.transpose();
         A.block<3, 3>(j.iv + 3, j.riv + 3).setIdentity();
       } else {
@@ -114,6 +115,7 @@ RefModel load_reference(const std::string& stem, const Model& model) {
     r.potential_energy = s["potential_energy"];
     r.com = vec(s["com"]);
     r.Ag = mat(s["Ag"]) * A;
+    r.A = A;
     out.samples.push_back(std::move(r));
   }
   return out;

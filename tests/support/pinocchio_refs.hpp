@@ -22,6 +22,11 @@ struct RefSample {
   double kinetic_energy = 0, potential_energy = 0;
   Vector3 com = Vector3::Zero();
   Eigen::MatrixXd Ag;  ///< 6×nv
+  /// The conversion of Pinocchio's v-layout vectors: u_pin = A u (velocities), τ = Aᵀ τ_pin
+  /// (forces), J = J_pin A (Jacobians), u̇ = Aᵀ a_pin + du_bias (accelerations: the
+  /// free-flyer's d/dt I_v_B = C_IB (B_a + B_ω × B_v)).
+  Eigen::MatrixXd A;
+  Eigen::VectorXd du_bias;
 };
 
 struct RefModel {

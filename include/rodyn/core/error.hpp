@@ -53,6 +53,15 @@ class SingularInertiaError : public DomainError {
   std::string joint_;
 };
 
+/// A contact operator J_c M⁻¹ J_cᵀ (Delassus matrix) that cannot be inverted: the contacts
+/// are redundant (more independent rows asked than the robot can hold, e.g. two 6-D soles on
+/// one body) or degenerate. Raised by the rigid-contact dynamics when no proximal
+/// regularisation is asked for.
+class SingularContactError : public DomainError {
+ public:
+  using DomainError::DomainError;
+};
+
 /// Lookup of an unknown joint, body or frame name; lists the closest names.
 class NameError : public Error {
  public:

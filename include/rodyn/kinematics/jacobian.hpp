@@ -12,6 +12,11 @@ namespace rodyn {
 const Matrix6X& compute_joint_jacobians(const Model& model, Data& data,
                                         const Eigen::Ref<const Eigen::VectorXd>& q);
 
+/// data.J from the placements of an earlier forward_kinematics (any of its overloads), so that
+/// a caller who already ran FK(q, u) keeps its velocities: J_k = Ad(T_I b(k)) S_k.
+/// @throws StateError if the placements were not computed
+const Matrix6X& update_joint_jacobians(const Model& model, Data& data);
+
 /// data.J and its time derivative data.dJ (6×nv):  J̇_k = v_b(k) ×ₘ J_k (world axes at the
 /// world origin; the free-flyer's translation columns are constant). Also runs FK(q,u).
 const Matrix6X& compute_joint_jacobian_rates(const Model& model, Data& data,
