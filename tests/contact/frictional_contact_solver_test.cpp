@@ -1,0 +1,678 @@
+// The frictional contact solver (contact/frictional_contact_solver.hpp), both methods:
+// closed forms (a point mass and a cube on four corners that stick or slide, a stack at rest
+// with masses spanning 1e6), frictionless LCPs against active-set enumeration, PGS against
+// ADMM on random frictional problems, the De Saxcé criteria on hand-made solutions, the
+// cone projections against Moreau's decomposition, warm starts, the iteration cap, the
+// no-allocation promise and bad input.
+#include "rodyn/contact/frictional_contact_solver.hpp"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <random>
+#include <string>
+
+#include "rodyn/core/error.hpp"
+#include "support/no_alloc.hpp"
+
+namespace rodyn {
+namespace {
+
+constexpr double kG = 9.81;   // gravity, m/s²
+constexpr double kDt = 0.01;  // time step, s
+
+// A contact problem built from its mechanics: G = J M⁻¹ Jᵀ, c = J v_free, and after the solve
+// the generalized velocity v⁺ = v_free + M⁻¹ Jᵀ p.
+struct Mechanics {
+  Eigen::MatrixXd J;     // contact Jacobian (3nc × ndof), contact-frame rows [t1, t2, n]
+  Eigen::MatrixXd Minv;  // M⁻¹ (ndof × ndof)
+  Eigen::VectorXd v_free;
+  Eigen::VectorXd mu;
+  Eigen::MatrixXd G;
+  Eigen::VectorXd c;
+  Eigen::VectorXd velocity_after(const Eigen::VectorXd& p) const {
+    return v_free + Minv * J.transpose() * p;
+  }
+};
+
+Mechanics finish(Mechanics m) {
+  m.G = m.J * m.Minv * m.J.transpose();
+  m.c = m.J * m.v_free;
+  return m;
+}
+
+Matrix3 skew(const Vector3& r) {
+  Matrix3 S;
+  S << 0, -r(2), r(1), r(2), 0, -r(0), -r(1), r(0), 0;
+  return S;
+}
+
+// Contact frame rows [t1; t2; n] on the ground (n = e_z), tangents turned by β about n.
+Matrix3 ground_frame(double beta) {
+  Matrix3 R;
+  R << std::cos(beta), std::sin(beta), 0, -std::sin(beta), std::cos(beta), 0, 0, 0, 1;
+  return R;
+}
+
+// The push direction of the tests (world, horizontal).
+Vector3 push_direction() { return Vector3(std::cos(0.3), std::sin(0.3), 0.0); }
+
+// A point of mass m on the ground (G = I/m), pushed horizontally by an impulse
+// fraction·μ m g dt along push_direction() while gravity acts for one step.
+Mechanics point_mass(double m, double mu, double fraction) {
+  Mechanics s;
+  s.J = ground_frame(0.7);
+  s.Minv = Matrix3::Identity() / m;
+  s.v_free = fraction * mu * kG * kDt * push_direction() + Vector3(0, 0, -kG * kDt);
+  s.mu = Eigen::VectorXd::Constant(1, mu);
+  return finish(s);
+}
+
+// A cube (side a, mass m, I_c = m a²/6 I) resting on its four bottom corners r_i (from the
+// CoM, world axes), twist [v; ω], corner velocity v − S(r_i) ω, each corner with its own
+// tangent directions; pushed at the CoM by fraction·μ m g dt. G is 12×12 of rank 6.
+Mechanics cube(double m, double a, double mu, double fraction) {
+  Mechanics s;
+  s.J.setZero(12, 6);
+  s.Minv.setZero(6, 6);
+  s.Minv.topLeftCorner<3, 3>() = Matrix3::Identity() / m;
+  s.Minv.bottomRightCorner<3, 3>() = Matrix3::Identity() / (m * a * a / 6.0);
+  for (int i = 0; i < 4; ++i) {
+    const Vector3 r((i & 1) ? a / 2 : -a / 2, (i & 2) ? a / 2 : -a / 2, -a / 2);
+    const Matrix3 R = ground_frame(0.4 * i);
+    s.J.block<3, 3>(3 * i, 0) = R;
+    s.J.block<3, 3>(3 * i, 3) = -R * skew(r);
+  }
+  s.v_free.setZero(6);
+  s.v_free.head<3>() = fraction * mu * kG * kDt * push_direction() + Vector3(0, 0, -kG * kDt);
+  s.mu = Eigen::VectorXd::Constant(4, mu);
+  return finish(s);
+}
+
+// Point masses m_k stacked vertically: contact 0 between body 0 and the ground, contact k
+// between body k (above) and body k−1 (σ_k = v_k − v_{k−1}), all at rest under gravity.
+Mechanics stack(const Eigen::VectorXd& masses, double mu) {
+  const int nb = static_cast<int>(masses.size());
+  Mechanics s;
+  s.J.setZero(3 * nb, 3 * nb);
+  s.Minv.setZero(3 * nb, 3 * nb);
+  s.v_free.setZero(3 * nb);
+  for (int k = 0; k < nb; ++k) {
+    s.Minv.block<3, 3>(3 * k, 3 * k) = Matrix3::Identity() / masses(k);
+    s.J.block<3, 3>(3 * k, 3 * k) = Matrix3::Identity();
+    if (k > 0) s.J.block<3, 3>(3 * k, 3 * (k - 1)) = -Matrix3::Identity();
+    s.v_free(3 * k + 2) = -kG * kDt;
+  }
+  s.mu = Eigen::VectorXd::Constant(nb, mu);
+  return finish(s);
+}
+
+// Random J (3nc × (3nc + 3), full row rank almost surely) and diagonal M: G positive definite.
+// The free velocity mostly pushes into the contacts (c_n < 0) with tangential parts of
+// either size, so that open, sticking and sliding contacts all occur.
+Mechanics random_mechanics(std::mt19937& rng, int nc, double mu_max) {
+  std::normal_distribution<double> normal(0.0, 1.0);
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  const int ndof = 3 * nc + 3;
+  Mechanics s;
+  s.J.resize(3 * nc, ndof);
+  for (int i = 0; i < 3 * nc; ++i)
+    for (int j = 0; j < ndof; ++j) s.J(i, j) = normal(rng);
+  s.Minv.setZero(ndof, ndof);
+  for (int j = 0; j < ndof; ++j) s.Minv(j, j) = 1.0 / (0.5 + 2.0 * uniform(rng));
+  s.G = s.J * s.Minv * s.J.transpose();
+  s.c.resize(3 * nc);
+  s.mu.resize(nc);
+  for (int i = 0; i < nc; ++i) {
+    s.mu(i) = mu_max * (0.2 + 0.8 * uniform(rng));
+    const double tangential = uniform(rng) < 0.5 ? 0.1 : 1.5;
+    s.c(3 * i) = tangential * normal(rng);
+    s.c(3 * i + 1) = tangential * normal(rng);
+    s.c(3 * i + 2) = uniform(rng) < 0.8 ? -1.0 - uniform(rng) : 0.5 * uniform(rng);
+  }
+  return s;
+}
+
+// 0 ≤ p_n ⊥ A p_n + q ≥ 0 for small n by trying every active set S (A_SS p_S = −q_S); the
+// solution is unique for A positive definite.
+Eigen::VectorXd lcp_by_enumeration(const Eigen::MatrixXd& A, const Eigen::VectorXd& q) {
+  const int n = static_cast<int>(q.size());
+  for (int mask = 0; mask < (1 << n); ++mask) {
+    Eigen::VectorXi S(n);
+    int m = 0;
+    for (int i = 0; i < n; ++i)
+      if (mask & (1 << i)) S(m++) = i;
+    Eigen::MatrixXd A_SS(m, m);
+    Eigen::VectorXd q_S(m);
+    for (int a = 0; a < m; ++a) {
+      q_S(a) = q(S(a));
+      for (int b = 0; b < m; ++b) A_SS(a, b) = A(S(a), S(b));
+    }
+    const Eigen::VectorXd x_S = m == 0 ? Eigen::VectorXd(0) : A_SS.fullPivLu().solve(-q_S);
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(n);
+    for (int a = 0; a < m; ++a) x(S(a)) = x_S(a);
+    const Eigen::VectorXd w = A * x + q;
+    bool ok = true;
+    for (int i = 0; i < n; ++i) ok = ok && x(i) >= -1e-12 && w(i) >= -1e-12;
+    if (ok) return x;
+  }
+  ADD_FAILURE() << "no active set solves the LCP";
+  return Eigen::VectorXd::Zero(n);
+}
+
+FrictionalContactOptions options_for(ContactSolverMethod method, double tolerance,
+                                     int max_iterations) {
+  FrictionalContactOptions o;
+  o.method = method;
+  o.tolerance = tolerance;
+  o.max_iterations = max_iterations;
+  return o;
+}
+
+// Solves from p = 0.
+struct Solved {
+  Eigen::VectorXd p;
+  Eigen::VectorXd sigma;
+  ContactAccuracy accuracy;
+};
+Solved solve(const Mechanics& s, const FrictionalContactOptions& o) {
+  FrictionalContactSolver solver;
+  Solved r;
+  r.p = Eigen::VectorXd::Zero(s.c.size());
+  r.accuracy = solver.solve(s.G, s.c, s.mu, o, r.p);
+  r.sigma = solver.velocity();
+  return r;
+}
+
+// ----- projections ---------------------------------------------------------------------------
+
+TEST(FrictionCone, CoulombProjectionMatchesItsClosedForm) {
+  // boundary case: t = 5, μ = 0.5: p_n = (1 + 2.5)/1.25 = 2.8, p_t = 0.5·2.8/5 · (3, 4)
+  const Vector3 p = project_to_cone(Vector3(3, 4, 1), 0.5);
+  EXPECT_NEAR(p(0), 0.84, 1e-15);
+  EXPECT_NEAR(p(1), 1.12, 1e-15);
+  EXPECT_NEAR(p(2), 2.8, 1e-15);
+  EXPECT_EQ(project_to_cone(Vector3(0.1, -0.2, 1), 0.5), Vector3(0.1, -0.2, 1));  // inside
+  EXPECT_EQ(project_to_cone(Vector3(1, 0, -3), 0.5), Vector3::Zero());  // in the polar cone
+  EXPECT_EQ(project_to_cone(Vector3(1, 2, 3), 0.0), Vector3(0, 0, 3));  // μ = 0: the ray
+  EXPECT_EQ(project_to_cone(Vector3(1, 2, -3), 0.0), Vector3::Zero());
+}
+
+TEST(FrictionCone, PyramidProjectionMatchesItsClosedForm) {
+  // one clamp active: p_n = (1 + 0.5·3)/1.25 = 2, r = 1
+  Vector3 p = project_to_pyramid(Vector3(3, 1, 1), 0.5);
+  EXPECT_NEAR((p - Vector3(1, 1, 2)).norm(), 0.0, 1e-15);
+  // both clamps active: p_n = 0.5·5/1.5 = 5/3, r = 5/6
+  p = project_to_pyramid(Vector3(3, -2, 0), 0.5);
+  EXPECT_NEAR((p - Vector3(5.0 / 6, -5.0 / 6, 5.0 / 3)).norm(), 0.0, 1e-15);
+  EXPECT_EQ(project_to_pyramid(Vector3(0.4, -0.5, 1), 0.5), Vector3(0.4, -0.5, 1));  // inside
+  EXPECT_EQ(project_to_pyramid(Vector3(1, 1, -2), 0.5), Vector3::Zero());  // μ‖x_t‖₁ ≤ −x_n
+  EXPECT_EQ(project_to_pyramid(Vector3(1, 2, 3), 0.0), Vector3(0, 0, 3));
+}
+
+TEST(FrictionCone, ProjectionsSatisfyMoreauDecomposition) {
+  // x = Π_K(x) + q with Π_K(x) ∈ K, q ∈ −K* and Π_K(x)ᵀ q = 0 characterizes the projection.
+  std::mt19937 rng(11);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  std::uniform_real_distribution<double> uniform(0.0, 1.5);
+  for (FrictionCone cone : {FrictionCone::Coulomb, FrictionCone::Pyramid}) {
+    for (int k = 0; k < 2000; ++k) {
+      const Vector3 x(normal(rng), normal(rng), normal(rng));
+      const double mu = k % 10 == 0 ? 0.0 : uniform(rng);
+      const Vector3 p = project_to_friction_cone(x, mu, cone);
+      const Vector3 q = x - p;
+      const double pt = cone == FrictionCone::Coulomb ? p.head<2>().norm()
+                                                      : p.head<2>().cwiseAbs().maxCoeff();
+      const double qt = cone == FrictionCone::Coulomb ? q.head<2>().norm()
+                                                      : q.head<2>().cwiseAbs().sum();
+      ASSERT_LE(pt, mu * p(2) + 1e-14) << to_string(cone) << " k=" << k;
+      ASSERT_GE(p(2), 0.0);
+      ASSERT_LE(mu * qt, -q(2) + 1e-14) << to_string(cone) << " k=" << k;
+      ASSERT_NEAR(p.dot(q), 0.0, 1e-14) << to_string(cone) << " k=" << k;
+      ASSERT_LE((project_to_friction_cone(p, mu, cone) - p).norm(), 1e-15);  // idempotent
+    }
+  }
+}
+
+// ----- the criteria --------------------------------------------------------------------------
+
+// Three decoupled unit contacts (G = I/m): stick, slide and open, exact impulses.
+struct HandMade {
+  double m = 2.0, mu = 0.5;
+  double v = 0.3, w = 0.4;  // tangential and normal speed scales
+  Eigen::MatrixXd G = Eigen::MatrixXd::Identity(9, 9) / 2.0;
+  Eigen::VectorXd c = Eigen::VectorXd(9), p = Eigen::VectorXd(9), mus;
+  HandMade() {
+    mus = Eigen::VectorXd::Constant(3, mu);
+    c.segment<3>(0) << 0.1, 0.0, -w;  // ‖c_t‖ = 0.1 ≤ μ w = 0.2: sticks, p = −m c
+    p.segment<3>(0) = -m * c.segment<3>(0);
+    c.segment<3>(3) << v, 0.0, -w;  // v > μ w: slides, σ_t = v − μ w
+    p.segment<3>(3) << -mu * m * w, 0.0, m * w;
+    c.segment<3>(6) << 0.2, -0.1, w;  // separating: open
+    p.segment<3>(6).setZero();
+  }
+};
+
+TEST(ContactAccuracy, VanishesOnExactStickSlideAndOpenContacts) {
+  const HandMade h;
+  const ContactAccuracy a = contact_accuracy(h.G, h.c, h.mus, h.p);
+  EXPECT_LE(a.signorini, 1e-16);
+  EXPECT_LE(a.complementarity, 1e-16);
+  EXPECT_LE(a.cone_violation, 0.0);
+  EXPECT_LE(a.dual_violation, 1e-16);
+  EXPECT_LE(a.residual, 1e-16);
+  EXPECT_TRUE(contact_accuracy(h.G, h.c, h.mus, h.p, FrictionCone::Coulomb, 1e-15).converged);
+}
+
+TEST(ContactAccuracy, GivesTheClosedFormsOnPerturbedSolutions) {
+  const double d = 1e-3;
+  {  // open contact with a small impulse δ: σ_n = w + δ/m
+    HandMade h;
+    h.c.segment<2>(6).setZero();
+    h.p(8) = d;
+    const ContactAccuracy a = contact_accuracy(h.G, h.c, h.mus, h.p);
+    EXPECT_NEAR(a.signorini, d, 1e-16);
+    EXPECT_NEAR(a.complementarity, d * (h.w + d / h.m), 1e-16);
+    EXPECT_EQ(a.cone_violation, 0.0);
+    EXPECT_EQ(a.dual_violation, 0.0);
+    EXPECT_NEAR(a.residual, d / h.m, 1e-16);  // p − m σ̃ = −m w e_n projects to 0
+  }
+  {  // sticking contact pressed too hard: σ = (0, 0, δ/m)
+    HandMade h;
+    h.p(2) += d;
+    const ContactAccuracy a = contact_accuracy(h.G, h.c, h.mus, h.p);
+    EXPECT_NEAR(a.signorini, d / h.m, 1e-16);
+    EXPECT_NEAR(a.complementarity, (h.m * h.w + d) * d / h.m, 1e-16);
+    EXPECT_EQ(a.dual_violation, 0.0);
+    EXPECT_NEAR(a.residual, d / h.m, 1e-16);  // p − m σ̃ = exact p, inside K
+  }
+  {  // sticking contact pressed too little: it penetrates, σ_n = −δ/m
+    HandMade h;
+    h.p(2) -= d;
+    const ContactAccuracy a = contact_accuracy(h.G, h.c, h.mus, h.p);
+    EXPECT_NEAR(a.dual_violation, d / h.m, 1e-16);
+    EXPECT_NEAR(a.signorini, d / h.m, 1e-16);
+    EXPECT_NEAR(a.complementarity, (h.m * h.w - d) * d / h.m, 1e-16);
+    EXPECT_EQ(a.cone_violation, 0.0);
+  }
+  {  // sliding contact with (1 + ε) μ p_n of friction: outside the cone by ε μ m w
+    HandMade h;
+    const double e = 0.01;
+    h.p(3) *= 1.0 + e;
+    const double st = h.v - (1.0 + e) * h.mu * h.w;  // σ_t1 > 0 still
+    const ContactAccuracy a = contact_accuracy(h.G, h.c, h.mus, h.p);
+    EXPECT_NEAR(a.cone_violation, e * h.mu * h.m * h.w, 1e-16);
+    EXPECT_NEAR(a.complementarity, e * h.mu * h.m * h.w * st, 1e-16);
+    EXPECT_LE(a.signorini, 1e-16);
+    EXPECT_GT(a.residual, 1e-4);
+  }
+}
+
+// ----- both methods --------------------------------------------------------------------------
+
+class FrictionalContact : public ::testing::TestWithParam<ContactSolverMethod> {};
+
+TEST_P(FrictionalContact, PointMassSticksBelowTheConeAndSlidesAboveIt) {
+  const double m = 2.0, mu = 0.5;
+  const FrictionalContactOptions o = options_for(GetParam(), 1e-14, 10000);
+  {  // 0.9 μ m g dt: sticks, σ = 0, p = −m c
+    const Mechanics s = point_mass(m, mu, 0.9);
+    const Solved r = solve(s, o);
+    ASSERT_TRUE(r.accuracy.converged);
+    EXPECT_LE(r.sigma.norm(), 1e-12);
+    EXPECT_LE((r.p + m * s.c).norm(), 1e-12);
+  }
+  {  // 1.1 μ m g dt: slides, ‖σ_t‖ = 0.1 μ g dt, p_n = m g dt, p_t = −μ p_n σ̂_t
+    const Mechanics s = point_mass(m, mu, 1.1);
+    const Solved r = solve(s, o);
+    ASSERT_TRUE(r.accuracy.converged);
+    const Eigen::Vector2d st = r.sigma.head<2>();
+    EXPECT_NEAR(st.norm(), 0.1 * mu * kG * kDt, 1e-12);
+    EXPECT_NEAR(r.sigma(2), 0.0, 1e-12);
+    EXPECT_NEAR(r.p(2), m * kG * kDt, 1e-12);
+    EXPECT_LE((r.p.head<2>() + mu * r.p(2) * st.normalized()).norm(), 1e-12);
+    // σ_t along the push, in contact-frame axes
+    const Vector3 I_sigma = s.J.transpose() * r.sigma;
+    EXPECT_LE((I_sigma - 0.1 * mu * kG * kDt * push_direction()).norm(), 1e-12);
+  }
+}
+
+TEST_P(FrictionalContact, CubeOnFourCornersRestsSticksAndSlides) {
+  const double m = 2.0, a = 0.2, mu = 0.5;
+  const FrictionalContactOptions o = options_for(GetParam(), 1e-13, 10000);
+  {  // G is 12×12 of rank 6: singular
+    Eigen::FullPivLU<Eigen::MatrixXd> lu(cube(m, a, mu, 0.0).G);
+    lu.setThreshold(1e-10);
+    EXPECT_EQ(lu.rank(), 6);
+  }
+  for (double fraction : {0.0, 0.9}) {  // at rest, and pushed below the friction limit: sticks
+    const Mechanics s = cube(m, a, mu, fraction);
+    const Solved r = solve(s, o);
+    ASSERT_TRUE(r.accuracy.converged) << fraction;
+    EXPECT_LE(s.velocity_after(r.p).norm(), 1e-9) << fraction;
+    EXPECT_LE(r.sigma.norm(), 1e-9) << fraction;
+    double total = 0.0;
+    for (int i = 0; i < 4; ++i) total += r.p(3 * i + 2);
+    EXPECT_NEAR(total, m * kG * kDt, 1e-9 * m * kG * kDt) << fraction;
+    EXPECT_LE(r.accuracy.cone_violation, 1e-15) << fraction;
+  }
+  {  // pushed above it: slides with v⁺ = 0.1 μ g dt along the push, no rotation
+    const Mechanics s = cube(m, a, mu, 1.1);
+    const Solved r = solve(s, o);
+    ASSERT_TRUE(r.accuracy.converged);
+    const Eigen::VectorXd v = s.velocity_after(r.p);
+    const double expected = 0.1 * mu * kG * kDt;
+    EXPECT_NEAR(v.head<3>().norm(), expected, 1e-9 * expected);
+    EXPECT_LE((v.head<3>() - expected * push_direction()).norm(), 1e-9 * expected);
+    EXPECT_LE(v.tail<3>().norm(), 1e-9 * expected / a);
+  }
+}
+
+TEST_P(FrictionalContact, StackWithTheHeaviestBodyAtTheBottomRestsWithTheWeightsAbove) {
+  // 10 point masses, m_k = 10^(6(9−k)/9): 1e6 at the ground down to 1 on top
+  Eigen::VectorXd masses(10);
+  for (int k = 0; k < 10; ++k) masses(k) = std::pow(10.0, 6.0 * (9 - k) / 9.0);
+  const Mechanics s = stack(masses, 0.5);
+  const Solved r = solve(s, options_for(GetParam(), 1e-10, 1000));
+  ASSERT_TRUE(r.accuracy.converged);
+  EXPECT_LE(r.accuracy.residual, 1e-10);
+  EXPECT_LE(r.accuracy.iterations, 50);  // measured: PGS 34, ADMM 22
+  EXPECT_LE(r.sigma.cwiseAbs().maxCoeff(), 1e-10);
+  for (int i = 0; i < 10; ++i) {
+    const double weight = kG * kDt * masses.tail(10 - i).sum();  // impulse of the bodies above
+    EXPECT_NEAR(r.p(3 * i + 2), weight, 1e-8 * weight) << i;
+    EXPECT_LE(r.p.segment<2>(3 * i).norm(), 1e-8 * weight) << i;
+  }
+}
+
+TEST_P(FrictionalContact, FrictionlessProblemsMatchActiveSetEnumeration) {
+  std::mt19937 rng(3);
+  for (int trial = 0; trial < 30; ++trial) {
+    const int nc = 1 + trial % 5;
+    Mechanics s = random_mechanics(rng, nc, 1.0);
+    s.mu.setZero();
+    Eigen::MatrixXd A(nc, nc);
+    Eigen::VectorXd q(nc);
+    for (int i = 0; i < nc; ++i) {
+      q(i) = s.c(3 * i + 2);
+      for (int j = 0; j < nc; ++j) A(i, j) = s.G(3 * i + 2, 3 * j + 2);
+    }
+    const Eigen::VectorXd p_n = lcp_by_enumeration(A, q);
+    const Solved r = solve(s, options_for(GetParam(), 1e-12, 20000));
+    ASSERT_TRUE(r.accuracy.converged) << trial;
+    for (int i = 0; i < nc; ++i) {
+      EXPECT_NEAR(r.p(3 * i + 2), p_n(i), 1e-9) << trial << " contact " << i;
+      EXPECT_EQ(r.p(3 * i), 0.0);
+      EXPECT_EQ(r.p(3 * i + 1), 0.0);
+      EXPECT_NEAR(r.sigma(3 * i + 2), A.row(i).dot(p_n) + q(i), 1e-9) << trial;
+    }
+  }
+}
+
+TEST_P(FrictionalContact, PyramidResistsMoreAlongItsDiagonal) {
+  // Push along the pyramid's diagonal t1 = t2 of a point mass on the plane (G = I/m).
+  const double m = 2.0, mu = 0.5, f = mu * m * kG * kDt;
+  const Eigen::MatrixXd G = Eigen::MatrixXd::Identity(3, 3) / m;
+  const Eigen::VectorXd mus = Eigen::VectorXd::Constant(1, mu);
+  FrictionalContactOptions o = options_for(GetParam(), 1e-14, 10000);
+  FrictionalContactSolver solver;
+  {  // 1.2 f along the diagonal: 1.2 f/√2 < f per axis, so the pyramid sticks; ‖·‖ > f slides
+    const double v = 1.2 * f / std::sqrt(2.0) / m;
+    const Eigen::Vector3d c(v, v, -kG * kDt);
+    Eigen::VectorXd p = Eigen::VectorXd::Zero(3);
+    o.cone = FrictionCone::Pyramid;
+    ASSERT_TRUE(solver.solve(G, c, mus, o, p).converged);
+    EXPECT_LE(solver.velocity().norm(), 1e-12);  // sticks: 1.2 f < √2 f
+    o.cone = FrictionCone::Coulomb;
+    p.setZero();
+    ASSERT_TRUE(solver.solve(G, c, mus, o, p).converged);
+    EXPECT_NEAR(solver.velocity().head<2>().norm(), 0.2 * f / m, 1e-12);  // slides: 1.2 f > f
+  }
+  {  // 1.5 √2 f: the pyramid slides with each tangential component saturated at μ p_n
+    const double v = 1.5 * f / m;
+    const Eigen::Vector3d c(v, v, -kG * kDt);
+    Eigen::VectorXd p = Eigen::VectorXd::Zero(3);
+    o.cone = FrictionCone::Pyramid;
+    ASSERT_TRUE(solver.solve(G, c, mus, o, p).converged);
+    EXPECT_NEAR(p(0), -f, 1e-12);
+    EXPECT_NEAR(p(1), -f, 1e-12);
+    EXPECT_NEAR(p(2), m * kG * kDt, 1e-12);
+    EXPECT_NEAR(solver.velocity()(0), 0.5 * f / m, 1e-12);
+    EXPECT_NEAR(solver.velocity()(1), 0.5 * f / m, 1e-12);
+  }
+}
+
+TEST_P(FrictionalContact, WarmStartFromTheSolutionStopsAtOnce) {
+  const FrictionalContactOptions o = options_for(GetParam(), 1e-12, 10000);
+  const Mechanics s = cube(2.0, 0.2, 0.5, 1.1);
+  FrictionalContactSolver solver;
+  Eigen::VectorXd p = Eigen::VectorXd::Zero(12);
+  const int cold = solver.solve(s.G, s.c, s.mu, o, p).iterations;
+  ASSERT_TRUE(solver.accuracy().converged);
+  EXPECT_GT(cold, 10);
+  const Eigen::VectorXd p_solution = p;
+  ASSERT_TRUE(solver.solve(s.G, s.c, s.mu, o, p).converged);
+  EXPECT_LE(solver.accuracy().iterations, 1);
+  EXPECT_LE((p - p_solution).norm(), 1e-12);
+  // the next step (free velocity changed by 1 %) from this step's impulses: fewer iterations
+  const Eigen::VectorXd c_next = 1.01 * s.c;
+  Eigen::VectorXd p_cold = Eigen::VectorXd::Zero(12);
+  const int cold_next = solver.solve(s.G, c_next, s.mu, o, p_cold).iterations;
+  const int warm_next = solver.solve(s.G, c_next, s.mu, o, p).iterations;
+  ASSERT_TRUE(solver.accuracy().converged);
+  EXPECT_LT(warm_next, cold_next);
+}
+
+TEST_P(FrictionalContact, IterationCapReportsNotConvergedWithTheTrueResidual) {
+  const Mechanics s = cube(2.0, 0.2, 0.5, 1.1);
+  FrictionalContactSolver solver;
+  Eigen::VectorXd p = Eigen::VectorXd::Zero(12);
+  const ContactAccuracy& a = solver.solve(s.G, s.c, s.mu, options_for(GetParam(), 1e-13, 2), p);
+  EXPECT_FALSE(a.converged);
+  EXPECT_EQ(a.iterations, 2);
+  EXPECT_GT(a.residual, 1e-13);
+  // the reported criteria are those of the returned p (audited independently)
+  const ContactAccuracy audit = contact_accuracy(s.G, s.c, s.mu, p);
+  EXPECT_DOUBLE_EQ(a.residual, audit.residual);
+  EXPECT_DOUBLE_EQ(a.complementarity, audit.complementarity);
+  EXPECT_DOUBLE_EQ(a.signorini, audit.signorini);
+  EXPECT_LE((solver.velocity() - (s.G * p + s.c)).norm(), 1e-15);
+}
+
+TEST_P(FrictionalContact, OverRelaxationReachesTheSameVelocity) {
+  const Mechanics s = cube(2.0, 0.2, 0.5, 1.1);
+  FrictionalContactOptions o = options_for(GetParam(), 1e-13, 10000);
+  const Solved plain = solve(s, o);
+  o.relaxation = GetParam() == ContactSolverMethod::Admm ? 1.6 : 1.3;
+  const Solved relaxed = solve(s, o);
+  ASSERT_TRUE(plain.accuracy.converged);
+  ASSERT_TRUE(relaxed.accuracy.converged);
+  EXPECT_LE((s.velocity_after(relaxed.p) - s.velocity_after(plain.p)).norm(), 1e-11);
+}
+
+TEST_P(FrictionalContact, NoHeapAllocationAfterReserve) {
+  const Mechanics big = cube(2.0, 0.2, 0.5, 1.1);     // 4 contacts
+  const Mechanics small = point_mass(2.0, 0.5, 1.1);  // 1 contact
+  FrictionalContactOptions o = options_for(GetParam(), 1e-13, 10000);
+  o.adaptive_rho = true;  // ADMM refactorizes on the way
+  FrictionalContactSolver solver;
+  solver.reserve(5);
+  Eigen::VectorXd p_big = Eigen::VectorXd::Zero(12), p_small = Eigen::VectorXd::Zero(3);
+  {
+    const test::NoAllocGuard guard;
+    solver.solve(big.G, big.c, big.mu, o, p_big);
+    solver.solve(small.G, small.c, small.mu, o, p_small);
+    solver.solve(big.G, big.c, big.mu, o, p_big);
+  }
+  EXPECT_TRUE(solver.accuracy().converged);
+  EXPECT_EQ(solver.velocity().size(), 12);
+}
+
+TEST_P(FrictionalContact, NoContactsIsConvergedAtOnce) {
+  FrictionalContactSolver solver;
+  Eigen::VectorXd p(0);
+  const ContactAccuracy& a = solver.solve(Eigen::MatrixXd(0, 0), Eigen::VectorXd(0),
+                                          Eigen::VectorXd(0), options_for(GetParam(), 1e-9, 10), p);
+  EXPECT_TRUE(a.converged);
+  EXPECT_EQ(a.iterations, 0);
+  EXPECT_EQ(solver.velocity().size(), 0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Methods, FrictionalContact,
+                         ::testing::Values(ContactSolverMethod::ProjectedGaussSeidel,
+                                           ContactSolverMethod::Admm),
+                         [](const ::testing::TestParamInfo<ContactSolverMethod>& method) {
+                           return std::string(to_string(method.param));
+                         });
+
+// ----- the methods against each other, and the hard stack ------------------------------------
+
+TEST(FrictionalContactSolver, PgsAndAdmmAgreeOnRandomFrictionalProblems) {
+  std::mt19937 rng(5);
+  int sliding = 0, sticking = 0, open = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    const int nc = 1 + trial % 6;
+    const Mechanics s = random_mechanics(rng, nc, 0.6);
+    const Solved pgs =
+        solve(s, options_for(ContactSolverMethod::ProjectedGaussSeidel, 1e-12, 100000));
+    const Solved admm = solve(s, options_for(ContactSolverMethod::Admm, 1e-12, 100000));
+    ASSERT_TRUE(pgs.accuracy.converged) << trial;
+    ASSERT_TRUE(admm.accuracy.converged) << trial;
+    EXPECT_LE((pgs.sigma - admm.sigma).cwiseAbs().maxCoeff(), 1e-10) << trial;
+    EXPECT_LE((pgs.p - admm.p).cwiseAbs().maxCoeff(), 1e-9) << trial;
+    for (const Solved* r : {&pgs, &admm}) {
+      EXPECT_LE(r->accuracy.signorini, 1e-11) << trial;
+      EXPECT_LE(r->accuracy.complementarity, 1e-11) << trial;
+      EXPECT_LE(r->accuracy.cone_violation, 1e-14) << trial;
+      EXPECT_LE(r->accuracy.dual_violation, 1e-11) << trial;
+    }
+    for (int i = 0; i < nc; ++i) {
+      if (admm.p(3 * i + 2) < 1e-9) ++open;
+      else if (admm.sigma.segment<3>(3 * i).norm() < 1e-9) ++sticking;
+      else ++sliding;
+    }
+  }
+  // the draws exercised every regime of the Coulomb law
+  EXPECT_GT(open, 5);
+  EXPECT_GT(sticking, 5);
+  EXPECT_GT(sliding, 5);
+}
+
+TEST(FrictionalContactSolver, StackWithTheHeaviestBodyOnTopDefeatsPgsAndSaysSo) {
+  // 10 point masses, m_k = 10^(6k/9): 1 at the ground up to 1e6 on top. Gauss–Seidel on a
+  // light body under a heavy one contracts by about m_top/(m_top + m_light) per sweep.
+  Eigen::VectorXd masses(10);
+  for (int k = 0; k < 10; ++k) masses(k) = std::pow(10.0, 6.0 * k / 9.0);
+  const Mechanics s = stack(masses, 0.5);
+  {  // ADMM: converged, σ ≈ 0 and the weights above each contact
+    const Solved r = solve(s, options_for(ContactSolverMethod::Admm, 1e-10, 1000));
+    ASSERT_TRUE(r.accuracy.converged);
+    EXPECT_LE(r.accuracy.residual, 1e-10);
+    EXPECT_LE(r.accuracy.iterations, 150);  // measured: 77
+    EXPECT_LE(r.sigma.cwiseAbs().maxCoeff(), 1e-10);
+    for (int i = 0; i < 10; ++i) {
+      const double weight = kG * kDt * masses.tail(10 - i).sum();
+      EXPECT_NEAR(r.p(3 * i + 2), weight, 1e-7 * weight) << i;
+    }
+  }
+  {  // PGS: stops at its cap, far from the tolerance, and reports it
+    const Solved r = solve(s, options_for(ContactSolverMethod::ProjectedGaussSeidel, 1e-10, 1000));
+    EXPECT_FALSE(r.accuracy.converged);
+    EXPECT_EQ(r.accuracy.iterations, 1000);
+    EXPECT_GT(r.accuracy.residual, 1e-2);  // measured 7.7e-2 m/s: the stack sinks
+    const ContactAccuracy audit = contact_accuracy(s.G, s.c, s.mu, r.p);
+    EXPECT_DOUBLE_EQ(r.accuracy.residual, audit.residual);
+  }
+}
+
+// ----- bad input -----------------------------------------------------------------------------
+
+template <typename E, typename F>
+void expect_error(F f, const std::string& substring) {
+  try {
+    f();
+    ADD_FAILURE() << "no exception; expected one containing '" << substring << "'";
+  } catch (const E& e) {
+    EXPECT_NE(std::string(e.what()).find(substring), std::string::npos) << e.what();
+  }
+}
+
+TEST(FrictionalContactSolver, RejectsBadInputWithTypedErrors) {
+  const Mechanics s = cube(2.0, 0.2, 0.5, 0.0);
+  FrictionalContactSolver solver;
+  const FrictionalContactOptions o;
+  Eigen::VectorXd p = Eigen::VectorXd::Zero(12);
+  const auto run = [&](const Eigen::MatrixXd& G, const Eigen::VectorXd& c,
+                       const Eigen::VectorXd& mu, const FrictionalContactOptions& opt,
+                       Eigen::VectorXd& p_io) { solver.solve(G, c, mu, opt, p_io); };
+  // sizes
+  expect_error<SizeError>([&] { run(s.G, Eigen::VectorXd::Zero(11), s.mu, o, p); },
+                          "c: expected a length that is a multiple of 3");
+  expect_error<SizeError>([&] { run(s.G.topRows(9), s.c, s.mu, o, p); },
+                          "G rows: expected 12, got 9");
+  expect_error<SizeError>([&] { run(s.G.leftCols(9), s.c, s.mu, o, p); },
+                          "G cols: expected 12, got 9");
+  expect_error<SizeError>([&] { run(s.G, s.c, s.mu.head(3), o, p); }, "mu: expected 4, got 3");
+  Eigen::VectorXd p_short = Eigen::VectorXd::Zero(9);
+  expect_error<SizeError>([&] { run(s.G, s.c, s.mu, o, p_short); }, "p: expected 12, got 9");
+  // values
+  Eigen::MatrixXd G_nan = s.G;
+  G_nan(3, 4) = std::nan("");
+  expect_error<DomainError>([&] { run(G_nan, s.c, s.mu, o, p); }, "G: non-finite value");
+  Eigen::VectorXd c_inf = s.c;
+  c_inf(5) = INFINITY;
+  expect_error<DomainError>([&] { run(s.G, c_inf, s.mu, o, p); }, "c: non-finite value");
+  Eigen::VectorXd p_nan = p;
+  p_nan(0) = std::nan("");
+  expect_error<DomainError>([&] { run(s.G, s.c, s.mu, o, p_nan); }, "p: non-finite value");
+  Eigen::VectorXd mu_neg = s.mu;
+  mu_neg(2) = -0.1;
+  expect_error<DomainError>([&] { run(s.G, s.c, mu_neg, o, p); },
+                            "mu: expected a friction coefficient >= 0 at contact 2, got -0.1");
+  Eigen::MatrixXd G_asym = s.G;
+  G_asym(7, 1) += 1e-3;
+  expect_error<DomainError>([&] { run(G_asym, s.c, s.mu, o, p); }, "G: not symmetric: G(7,1)");
+  Eigen::MatrixXd G_neg = s.G;
+  G_neg(4, 4) = -1.0;
+  expect_error<DomainError>([&] { run(G_neg, s.c, s.mu, o, p); },
+                            "G: negative diagonal entry G(4,4) = -1");
+  // ADMM factorizes G + (ρ + η) I: an indefinite G with a positive diagonal is caught there
+  Eigen::MatrixXd G_indef = Eigen::MatrixXd::Identity(3, 3);
+  G_indef(0, 2) = G_indef(2, 0) = 3.0;
+  Eigen::VectorXd p3 = Eigen::VectorXd::Zero(3);
+  expect_error<DomainError>(
+      [&] { run(G_indef, Eigen::Vector3d(0, 0, -1), Eigen::VectorXd::Constant(1, 0.5), o, p3); },
+      "G: not positive semi-definite");
+  // options
+  const auto with = [&](auto set) {
+    FrictionalContactOptions bad;
+    set(bad);
+    return bad;
+  };
+  expect_error<DomainError>(
+      [&] { run(s.G, s.c, s.mu, with([](auto& b) { b.tolerance = 0.0; }), p); },
+      "FrictionalContactOptions.tolerance: expected a finite value > 0, got 0");
+  expect_error<DomainError>(
+      [&] { run(s.G, s.c, s.mu, with([](auto& b) { b.max_iterations = 0; }), p); },
+      "FrictionalContactOptions.max_iterations: expected an integer >= 1, got 0");
+  expect_error<DomainError>(
+      [&] { run(s.G, s.c, s.mu, with([](auto& b) { b.relaxation = 2.0; }), p); },
+      "FrictionalContactOptions.relaxation: expected a value in (0, 2), got 2");
+  expect_error<DomainError>([&] { run(s.G, s.c, s.mu, with([](auto& b) { b.rho = -1.0; }), p); },
+                            "FrictionalContactOptions.rho: expected a finite value > 0, got -1");
+  expect_error<DomainError>(
+      [&] { run(s.G, s.c, s.mu, with([](auto& b) { b.local_iterations = 0; }), p); },
+      "FrictionalContactOptions.local_iterations");
+  expect_error<DomainError>(
+      [&] { run(s.G, s.c, s.mu, with([](auto& b) { b.rho_update_factor = 1.0; }), p); },
+      "FrictionalContactOptions.rho_update_factor");
+  expect_error<DomainError>([&] { solver.reserve(-1); }, "expected max_contacts >= 0, got -1");
+  // the audit function checks the same
+  expect_error<SizeError>([&] { contact_accuracy(s.G, s.c, s.mu, p_short); },
+                          "p: expected 12, got 9");
+  expect_error<DomainError>([&] { contact_accuracy(s.G, s.c, mu_neg, p); }, "at contact 2");
+}
+
+}  // namespace
+}  // namespace rodyn
