@@ -69,6 +69,7 @@
 #include "rodyn/control/reference.hpp"
 #include "rodyn/control/task_space_dynamics.hpp"
 #include "rodyn/contact/environment.hpp"
+#include "rodyn/contact/frictional_contact_solver.hpp"
 #include "rodyn/contact/penalty_contact.hpp"
 #include "rodyn/sim/diagnostic_statistics.hpp"
 #include "rodyn/sim/integrator.hpp"
