@@ -65,8 +65,8 @@ struct FrictionalContactOptions {
   double relaxation = 1.0;
   /// PGS: passes over the local 3×3 problem per block visit (normal, then tangential
   /// projection), ≥ 1; they stop early once the local impulse no longer changes. 1 is the
-  /// classic PGS; 3 took a third fewer sweeps on 200 random problems (1 to 10 contacts),
-  /// more passes little more (2 %).
+  /// classic PGS; on 200 random problems (1 to 10 contacts, tolerance 1e-12) 3 passes took
+  /// 34 % fewer sweeps than 1, and 20 passes 7 % fewer than 3.
   int local_iterations = 3;
   /// ADMM: initial penalty ρ = rho · ḡ, > 0.
   double rho = 1.0;
@@ -79,8 +79,8 @@ struct FrictionalContactOptions {
   bool adaptive_rho = true;
   double rho_update_ratio = 10.0;  ///< > 1
   double rho_update_factor = 5.0;  ///< > 1
-  /// G must be symmetric: |G(i,j) − G(j,i)| ≤ symmetry_tolerance · max|G| (≥ 0). The solvers
-  /// read the lower triangle only.
+  /// G must be symmetric: |G(i,j) − G(j,i)| ≤ symmetry_tolerance · max|G| (≥ 0). Products
+  /// use G as given; ADMM factorizes its lower triangle.
   double symmetry_tolerance = 1e-9;
 };
 
@@ -96,7 +96,8 @@ struct ContactAccuracy {
   double dual_violation = 0.0;  ///< max_i max(0, μ_i‖σ̃_t,i‖ − σ̃_n,i) = max(0, −σ_n,i)
   /// Fixed-point (natural map) residual that the stopping test uses, velocity units:
   ///   max_i g_i ‖p_i − Π_K(p_i − σ̃_i / g_i)‖₂,   g_i = tr(G_ii)/3
-  /// (Π_K the exact projection onto K_μ_i); with μ = 0 it is max_i |min(g_i p_n,i, σ_n,i)|.
+  /// (Π_K the exact projection onto K_μ_i); with μ = 0 and p ∈ K it is the min-map
+  /// max_i |min(g_i p_n,i, σ_n,i)|.
   double residual = 0.0;
   int iterations = 0;      ///< iterations done (0: the warm start already met the tolerance)
   bool converged = false;  ///< residual ≤ tolerance
@@ -121,7 +122,7 @@ Vector3 project_to_friction_cone(const Vector3& x, double mu, FrictionCone cone)
 
 /// The criteria of ContactAccuracy for any impulses p on (G, c, μ), to audit a solution from
 /// any source; converged = residual ≤ tolerance, iterations = 0. Allocates σ.
-/// @param G  Delassus operator (3nc×3nc), its lower triangle is read
+/// @param G  Delassus operator (3nc×3nc), used as given (symmetry is not checked)
 /// @param c  free velocity (3nc);  @param mu  friction coefficients (nc);  @param p  (3nc)
 /// @throws SizeError on a wrong length, DomainError on a non-finite entry or μ_i < 0
 ContactAccuracy contact_accuracy(const Eigen::Ref<const Eigen::MatrixXd>& G,
@@ -171,7 +172,7 @@ class FrictionalContactSolver {
 
   /// Solves (NCP) for p (in: warm start, out: solution), σ = G p + c, and evaluates the
   /// criteria on the result. nc = c.size()/3; nc = 0 returns at once (converged).
-  /// @param G        Delassus operator (3nc×3nc), symmetric PSD; lower triangle read
+  /// @param G        Delassus operator (3nc×3nc), symmetric positive semi-definite
   /// @param c        free velocity (3nc), contact-frame axes [t1, t2, n] per contact
   /// @param mu       friction coefficients (nc), ≥ 0
   /// @param options  method, cone, stopping test, parameters
