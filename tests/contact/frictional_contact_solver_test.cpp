@@ -42,7 +42,7 @@ Mechanics finish(Mechanics m) {
   return m;
 }
 
-Matrix3 skew(const Vector3& r) {
+Matrix3 cross_matrix(const Vector3& r) {
   Matrix3 S;
   S << 0, -r(2), r(1), r(2), 0, -r(0), -r(1), r(0), 0;
   return S;
@@ -82,7 +82,7 @@ Mechanics cube(double m, double a, double mu, double fraction) {
     const Vector3 r((i & 1) ? a / 2 : -a / 2, (i & 2) ? a / 2 : -a / 2, -a / 2);
     const Matrix3 R = ground_frame(0.4 * i);
     s.J.block<3, 3>(3 * i, 0) = R;
-    s.J.block<3, 3>(3 * i, 3) = -R * skew(r);
+    s.J.block<3, 3>(3 * i, 3) = -R * cross_matrix(r);
   }
   s.v_free.setZero(6);
   s.v_free.head<3>() = fraction * mu * kG * kDt * push_direction() + Vector3(0, 0, -kG * kDt);
