@@ -68,6 +68,8 @@
 #include "rodyn/control/qp_inverse_dynamics.hpp"
 #include "rodyn/control/reference.hpp"
 #include "rodyn/control/task_space_dynamics.hpp"
+#include "rodyn/contact/constrained_dynamics.hpp"
+#include "rodyn/contact/contact_jacobian.hpp"
 #include "rodyn/contact/environment.hpp"
 #include "rodyn/contact/frictional_contact_solver.hpp"
 #include "rodyn/contact/penalty_contact.hpp"
