@@ -79,6 +79,7 @@
 #include "rodyn/sim/plant.hpp"
 #include "rodyn/sim/run.hpp"
 #include "rodyn/sim/simulator.hpp"
+#include "rodyn/sim/time_stepping.hpp"
 #include "rodyn/aerial/fixed_wing/aero.hpp"
 #include "rodyn/aerial/fixed_wing/autopilot.hpp"
 #include "rodyn/aerial/fixed_wing/dynamics.hpp"

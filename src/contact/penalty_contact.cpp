@@ -19,6 +19,10 @@ namespace rodyn {
 
 PenaltyContact::PenaltyContact(const Model& model, const Environment& environment)
     : env_(environment) {
+  if (!env_.spheres.empty() || !env_.boxes.empty())
+    throw DomainError(
+        "penalty contacts act on points only: the environment's spheres and boxes need the "
+        "rigid contact model (contact: rigid)");
   // planes: unit normals, non-negative parameters
   for (ContactPlane& p : env_.planes) {
     const std::string w = "plane '" + p.name + "'";

@@ -45,6 +45,8 @@ struct ContactPlane {
   double slip_velocity = 1e-3;        ///< v_ε of the regularized model, m/s
   double tangential_stiffness = 1e4;  ///< k_t of the stick-slip anchor spring, N/m
   double tangential_damping = 1e2;    ///< d_t of the stick-slip anchor spring, N·s/m
+  /// e of Newton's impact law v_n⁺ = −e v_n⁻ in the rigid (time-stepping) contact model, [0, 1]
+  double restitution = 0.0;
 };
 
 /// A robot point that can touch every plane: given either by a frame name (`frame`, the
@@ -57,6 +59,28 @@ struct ContactPoint {
   Vector3 offset = Vector3::Zero();  ///< F_r_FP (frame axes) or B_r_BP (body axes), m
 };
 
+/// A sphere of radius r on a body, centre C at `offset` (frame or body axes as for
+/// ContactPoint). Against a plane (O, n) its gap is nᵀ(I_r_IC − I_r_IO) − r and it touches at
+/// the material point C − r n. Rigid contact model only.
+struct ContactSphere {
+  std::string name;  ///< label; defaults to the frame/body name
+  std::string frame;
+  std::string body;
+  Vector3 offset = Vector3::Zero();
+  double radius = 0.0;  ///< r > 0, m
+};
+
+/// A box on a body: centre at `offset`, edges along the frame (or body) axes, half extents
+/// (a, b, c). Against a plane it touches with its 8 corners (each a point contact).
+/// Rigid contact model only.
+struct ContactBox {
+  std::string name;
+  std::string frame;
+  std::string body;
+  Vector3 offset = Vector3::Zero();
+  Vector3 half_extents = Vector3::Zero();  ///< > 0, m
+};
+
 /// Planes and contact points. Every (point, plane) pair is a potential contact.
 /// `sensor_frame`, when set, is where the simulator reports the measured contact wrench
 /// RobotState::I_F_contact = [Σ I_F; Σ (I_r_IP − I_r_IS) × I_F] (world axes, moment about the
@@ -64,6 +88,8 @@ struct ContactPoint {
 struct Environment {
   std::vector<ContactPlane> planes;
   std::vector<ContactPoint> points;
+  std::vector<ContactSphere> spheres;  ///< rigid contact model only
+  std::vector<ContactBox> boxes;       ///< rigid contact model only
   std::string sensor_frame;
 };
 

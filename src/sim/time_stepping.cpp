@@ -1,0 +1,356 @@
+// The rigid-contact time stepper (include/rodyn/sim/time_stepping.hpp).
+//   kinematics   M = L Lᵀ, u̇_f = M⁻¹(τ − b − g); per pair (site S, plane (O, n)):
+//                g = nᵀ(I_r_S − O) − r,  P = I_r_S − r n,  J_k = Rᵀ J_P (R = [t1 t2 n]),
+//                v_n = nᵀ J_P u,  a_n = nᵀ I_a_P(u̇_f)                                (1)
+//   impact       touching (g ≤ ε_g), some v_n < −ε_v:  c = J u + e [0 0 min(v_n, 0)]  (2)
+//   time of impact of an open pair: smallest t ∈ (0, rem] with g + v_n t + ½ a_n t² = 0 (3)
+//   sub-step τ   u_f = u + τ u̇_f,  c = J u_f (+ min(0, g + ε_g)/τ on the normal)     (4)
+//   solve        G = Yᵀ Y, Y = L⁻¹ Jᵀ;  K_μ ∋ P ⊥ σ̃, σ = G P + c;  u⁺ = u_f + L⁻ᵀ Y P   (5)
+//   positions    q⁺ = q ⊕ τ (u + u⁺)/2                                               (6)
+#include "rodyn/sim/time_stepping.hpp"
+
+#include <cmath>
+
+#include "rodyn/core/check.hpp"
+#include "rodyn/core/error.hpp"
+#include "rodyn/core/format.hpp"
+#include "rodyn/dynamics/crba.hpp"
+#include "rodyn/dynamics/nonlinear_effects.hpp"
+#include "rodyn/kinematics/forward_kinematics.hpp"
+#include "rodyn/kinematics/frames.hpp"
+#include "rodyn/kinematics/jacobian.hpp"
+#include "rodyn/model/configuration.hpp"
+#include "rodyn/sim/integrator.hpp"
+
+namespace rodyn {
+
+namespace {
+
+// (body, offset in body axes) of a site given by a frame (offset in frame axes) or a body
+ContactSite resolve_site(const Model& model, const std::string& name, const std::string& frame,
+                         const std::string& body, const Vector3& offset, const char* what) {
+  ContactSite s;
+  if (!offset.allFinite())
+    throw DomainError(std::string(what) + " '" + name + "': offset not finite");
+  if (!frame.empty()) {
+    const Frame& f = model.frames[model.frame_id(frame)];
+    s.body = f.body;
+    s.B_r_BS = f.T_BF.act(offset);
+    s.name = name.empty() ? frame : name;
+  } else if (!body.empty()) {
+    s.body = model.body_id(body);
+    s.B_r_BS = offset;
+    s.name = name.empty() ? body : name;
+  } else {
+    throw NameError(std::string(what) + " '" + name + "': give a frame or a body");
+  }
+  return s;
+}
+
+// [t1 t2 n] with t1 ⟂ n picked away from n
+Matrix3 contact_frame(const Vector3& n) {
+  const Vector3 a = std::abs(n.x()) < 0.9 ? Vector3::UnitX() : Vector3::UnitY();
+  const Vector3 t1 = (a - n.dot(a) * n).normalized();
+  Matrix3 R;
+  R << t1, n.cross(t1), n;
+  return R;
+}
+
+// (3): first t in (0, t_max) with g + v t + ½ a t² ≤ 0, or t_max
+double time_of_impact(double g, double v, double a, double t_max) {
+  double t = t_max;
+  auto take = [&](double r) {
+    if (r > 0.0 && r < t) t = r;
+  };
+  if (std::abs(a) < 1e-12) {
+    if (v < 0.0) take(-g / v);
+    return t;
+  }
+  const double disc = v * v - 2.0 * a * g;
+  if (disc < 0.0) return t;
+  const double s = std::sqrt(disc);
+  const double q = -0.5 * (v + std::copysign(s, v));  // stable roots q/(a/2) and g/q
+  if (q != 0.0) {
+    take(q / (0.5 * a));
+    take(g / q);
+  }
+  return t;
+}
+
+}  // namespace
+
+RigidContactStepper::RigidContactStepper(const Model& model, const Environment& environment,
+                                         TimeSteppingOptions options)
+    : model_(model), env_(environment), options_(options), data_(model) {
+  for (ContactPlane& p : env_.planes) {
+    const std::string w = "plane '" + p.name + "'";
+    if (!p.I_r_IO.allFinite()) throw DomainError(w + ": point is not finite");
+    const double nn = p.I_n.norm();
+    if (!(nn > 1e-12) || !std::isfinite(nn)) throw DomainError(w + ": normal must be non-zero");
+    p.I_n /= nn;
+    check_nonnegative(w + ": mu", p.mu);
+    if (!(p.restitution >= 0.0 && p.restitution <= 1.0))
+      throw DomainError(w + ": restitution must be in [0, 1], got " + format_number(p.restitution));
+    R_plane_.push_back(contact_frame(p.I_n));
+  }
+  for (const ContactPoint& c : env_.points)
+    sites_.push_back(resolve_site(model, c.name, c.frame, c.body, c.offset, "contact point"));
+  for (const ContactSphere& c : env_.spheres) {
+    ContactSite s = resolve_site(model, c.name, c.frame, c.body, c.offset, "contact sphere");
+    if (!(c.radius > 0.0) || !std::isfinite(c.radius))
+      throw DomainError("contact sphere '" + s.name + "': radius must be > 0");
+    s.radius = c.radius;
+    sites_.push_back(s);
+  }
+  for (const ContactBox& c : env_.boxes) {
+    const ContactSite centre =
+        resolve_site(model, c.name, c.frame, c.body, c.offset, "contact box");
+    if (!(c.half_extents.minCoeff() > 0.0) || !c.half_extents.allFinite())
+      throw DomainError("contact box '" + centre.name + "': half extents must be > 0");
+    // corners in the frame's (or body's) axes, then in body axes
+    const Matrix3 C_BF = c.frame.empty() ? Matrix3::Identity()
+                                         : model.frames[model.frame_id(c.frame)].T_BF.C;
+    for (int k = 0; k < 8; ++k) {
+      const Vector3 sign((k & 1) ? 1.0 : -1.0, (k & 2) ? 1.0 : -1.0, (k & 4) ? 1.0 : -1.0);
+      ContactSite s = centre;
+      s.name = centre.name + "_corner" + std::to_string(k);
+      s.B_r_BS = centre.B_r_BS + C_BF * sign.cwiseProduct(c.half_extents);
+      sites_.push_back(s);
+    }
+  }
+  if (!(options_.contact_tolerance > 0.0) || !std::isfinite(options_.contact_tolerance))
+    throw DomainError("time stepping: contact_tolerance must be a finite value > 0");
+  check_nonnegative("time stepping: impact_velocity", options_.impact_velocity);
+  check_nonnegative("time stepping: event_resolution", options_.event_resolution);
+  if (options_.max_events < 2) throw DomainError("time stepping: max_events must be >= 2");
+
+  for (int s = 0; s < static_cast<int>(sites_.size()); ++s)
+    for (int j = 0; j < static_cast<int>(env_.planes.size()); ++j) {
+      RigidContactPair p;
+      p.name = sites_[s].name + "@" + env_.planes[j].name;
+      p.site = s;
+      p.plane = j;
+      pairs_.push_back(p);
+    }
+  const int np = static_cast<int>(pairs_.size()), nv = model.nv;
+  llt_M_ = Eigen::LLT<Eigen::MatrixXd>(nv);
+  q_w_ = Eigen::VectorXd::Zero(model.nq);
+  u_w_ = du_free_ = u_f_ = u_plus_ = u_mid_ = Eigen::VectorXd::Zero(nv);
+  J_all_ = Eigen::MatrixXd::Zero(3 * np, nv);
+  gap_ = v_n_ = a_n_ = Eigen::VectorXd::Zero(np);
+  J_ = Eigen::MatrixXd::Zero(3 * np, nv);
+  Y_ = Eigen::MatrixXd::Zero(nv, 3 * np);
+  G_ = Eigen::MatrixXd::Zero(3 * np, 3 * np);
+  c_ = mu_ = p_ = Eigen::VectorXd::Zero(3 * np);
+  mu_ = Eigen::VectorXd::Zero(np);
+  w_ = Eigen::VectorXd::Zero(nv);
+  p_prev_ = P_sum_ = sigma_ = p_try_ = sigma_try_ = Eigen::VectorXd::Zero(3 * np);
+  touching_.reserve(np);
+  active_.assign(np, 0);
+  J6_ = Matrix6X::Zero(6, nv);
+  solver_.reserve(np);
+}
+
+void RigidContactStepper::reset() { p_prev_.setZero(); }
+
+// (1)
+bool RigidContactStepper::kinematics(const Eigen::VectorXd& q, const Eigen::VectorXd& u,
+                                     const Eigen::VectorXd& tau) {
+  crba(model_, data_, q);
+  nonlinear_effects(model_, data_, q, u);
+  llt_M_.compute(data_.M);
+  if (llt_M_.info() != Eigen::Success) return false;
+  du_free_ = tau - data_.nle;
+  llt_M_.solveInPlace(du_free_);
+  forward_kinematics(model_, data_, q, u, du_free_);
+  update_joint_jacobians(model_, data_);
+  for (int k = 0; k < static_cast<int>(pairs_.size()); ++k) {
+    const ContactSite& s = sites_[pairs_[k].site];
+    const ContactPlane& plane = env_.planes[pairs_[k].plane];
+    const Matrix3& R = R_plane_[pairs_[k].plane];
+    const Transform& T = data_.T_IB[s.body];
+    const Vector3 centre = T.act(s.B_r_BS);
+    const Vector3 P = centre - s.radius * plane.I_n;
+    const Vector3 B_r_BP = T.C.transpose() * (P - T.r);
+    gap_[k] = plane.I_n.dot(centre - plane.I_r_IO) - s.radius;
+    pairs_[k].I_r_IP = P;
+    point_jacobian(model_, data_, s.body, B_r_BP, ReferenceFrame::World, J6_);
+    J_all_.middleRows<3>(3 * k).noalias() = R.transpose() * J6_.topRows<3>();
+    v_n_[k] = J_all_.row(3 * k + 2).dot(u);
+    a_n_[k] = plane.I_n.dot(point_acceleration(model_, data_, s.body, B_r_BP));
+  }
+  return true;
+}
+
+void RigidContactStepper::gather_touching(double h) {
+  touching_.clear();
+  const double t_min = options_.event_resolution * h;
+  for (int k = 0; k < static_cast<int>(pairs_.size()); ++k)
+    if (gap_[k] <= options_.contact_tolerance ||
+        time_of_impact(gap_[k], v_n_[k], a_n_[k], t_min) < t_min) {
+      const int i = static_cast<int>(touching_.size());
+      touching_.push_back(k);
+      J_.middleRows<3>(3 * i) = J_all_.middleRows<3>(3 * k);
+      mu_[i] = env_.planes[pairs_[k].plane].mu;
+    }
+}
+
+bool RigidContactStepper::is_touching(int k) const {
+  for (int i : touching_)
+    if (i == k) return true;
+  return false;
+}
+
+// (2), (4), (5): c_ holds J u_ref (+ biases) on entry; u_out = u_ref + M⁻¹ Jᵀ P
+void RigidContactStepper::contact_solve(const Eigen::VectorXd& u_ref, Eigen::VectorXd& u_out,
+                                        bool impact, double substep) {
+  const int n = static_cast<int>(touching_.size()), m = 3 * n;
+  auto J = J_.topRows(m);
+  auto Y = Y_.leftCols(m);
+  auto G = G_.topLeftCorner(m, m);
+  Y = J.transpose();
+  llt_M_.matrixL().solveInPlace(Y);
+  G.noalias() = Y.transpose() * Y;
+  auto c = c_.head(m);
+  c.noalias() = J * u_ref;
+  for (int i = 0; i < n; ++i) {
+    const int k = touching_[i];
+    if (impact) {
+      if (v_n_[k] < -options_.impact_velocity)
+        c[3 * i + 2] += env_.planes[pairs_[k].plane].restitution * v_n_[k];
+    } else if (gap_[k] < -options_.contact_tolerance) {
+      c[3 * i + 2] += (gap_[k] + options_.contact_tolerance) / substep;
+    }
+  }
+  auto p = p_.head(m);
+  auto warm_start = [&] {
+    for (int i = 0; i < n; ++i)
+      p.segment<3>(3 * i) = impact ? Vector3::Zero()
+                                   : Vector3(p_prev_.segment<3>(3 * touching_[i]));
+  };
+  warm_start();
+  ContactAccuracy acc = solver_.solve(G, c, mu_.head(n), options_.solver, p);
+  if (!acc.converged && options_.fallback) {
+    // the other method from the same start (each fails on problems the other solves: ADMM
+    // on some singular G, block Gauss–Seidel on strongly coupled blocks); keep the better
+    p_try_.head(m) = p;
+    FrictionalContactOptions other = options_.solver;
+    other.method = other.method == ContactSolverMethod::Admm
+                       ? ContactSolverMethod::ProjectedGaussSeidel
+                       : ContactSolverMethod::Admm;
+    warm_start();
+    const ContactAccuracy second = solver_.solve(G, c, mu_.head(n), other, p);
+    ++report_.fallbacks;
+    if (second.residual <= acc.residual) {
+      acc = second;
+    } else {
+      p = p_try_.head(m);  // σ below is then recomputed from p
+    }
+  }
+  sigma_try_.head(m) = c;
+  sigma_try_.head(m).noalias() += G * p;
+  ContactAccuracy& worst = report_.accuracy;
+  worst.signorini = std::max(worst.signorini, acc.signorini);
+  worst.complementarity = std::max(worst.complementarity, acc.complementarity);
+  worst.cone_violation = std::max(worst.cone_violation, acc.cone_violation);
+  worst.dual_violation = std::max(worst.dual_violation, acc.dual_violation);
+  worst.residual = std::max(worst.residual, acc.residual);
+  worst.iterations = std::max(worst.iterations, acc.iterations);
+  report_.converged = report_.converged && acc.converged;
+  const auto sigma = sigma_try_.head(m);
+  for (int i = 0; i < n; ++i) {
+    const int k = touching_[i];
+    const Vector3 p_i = p.segment<3>(3 * i);
+    if (!impact) p_prev_.segment<3>(3 * k) = p_i;
+    P_sum_.segment<3>(3 * k) += R_plane_[pairs_[k].plane] * p_i;
+    sigma_.segment<3>(3 * k) = sigma.segment<3>(3 * i);
+  }
+  // u_out = u_ref + L⁻ᵀ Y P
+  w_.noalias() = Y * p;
+  llt_M_.matrixU().solveInPlace(w_);
+  u_out = u_ref + w_;
+}
+
+bool RigidContactStepper::step(Eigen::VectorXd& q, Eigen::VectorXd& u, const Eigen::VectorXd& tau,
+                               double h) {
+  check_vector("time stepping: q", q, model_.nq);
+  check_vector("time stepping: u", u, model_.nv);
+  check_vector("time stepping: tau", tau, model_.nv);
+  if (!(h > 0.0) || !std::isfinite(h))
+    throw DomainError("time stepping: the step h must be a finite value > 0, got " +
+                      format_number(h));
+  report_ = TimeStepReport();
+  P_sum_.setZero();
+  std::fill(active_.begin(), active_.end(), 0);
+  q_w_ = q;
+  u_w_ = u;
+  double remaining = h;
+  int events = 0;
+  while (remaining > 0.0) {
+    if (++events > options_.max_events) return false;
+    if (!kinematics(q_w_, u_w_, tau)) return false;
+    gather_touching(h);
+    bool impact = false;
+    for (int k : touching_) impact = impact || v_n_[k] < -options_.impact_velocity;
+    if (impact) {
+      u_plus_ = u_w_;
+      contact_solve(u_plus_, u_w_, true, 0.0);
+      ++report_.impacts;
+      continue;  // the dynamics at the new velocity
+    }
+    double t = remaining;
+    for (int k = 0; k < static_cast<int>(pairs_.size()); ++k)
+      if (!is_touching(k)) t = time_of_impact(gap_[k], v_n_[k], a_n_[k], t);
+    // a closing pair that lands within rounding of the step end ends the step
+    if (remaining - t < 1e-12 * h) t = remaining;
+    u_f_ = u_w_ + t * du_free_;
+    std::fill(active_.begin(), active_.end(), 0);
+    if (touching_.empty()) {
+      u_plus_ = u_f_;
+    } else {
+      contact_solve(u_f_, u_plus_, false, t);
+      for (int k : touching_) active_[k] = 1;
+    }
+    u_mid_ = 0.5 * (u_w_ + u_plus_);
+    integrate_into(model_, q_w_, u_mid_, t, q_w_);
+    u_w_ = u_plus_;
+    remaining -= t;
+    ++report_.substeps;
+  }
+  q = q_w_;
+  u = u_w_;
+  finish(q, h);
+  return true;
+}
+
+void RigidContactStepper::finish(const Eigen::VectorXd& q, double h) {
+  observe(q);
+  report_.active = 0;
+  for (int k = 0; k < static_cast<int>(pairs_.size()); ++k) {
+    RigidContactPair& p = pairs_[k];
+    const ContactPlane& plane = env_.planes[p.plane];
+    p.active = active_[k] != 0;
+    report_.active += p.active;
+    p.I_F = P_sum_.segment<3>(3 * k) / h;
+    p.normal_force = plane.I_n.dot(p.I_F);
+    const double F_t = (p.I_F - p.normal_force * plane.I_n).norm();
+    p.cone_usage = p.normal_force > 0.0 && plane.mu > 0.0 ? F_t / (plane.mu * p.normal_force) : 0.0;
+    p.sliding = p.active && p.normal_force > 0.0 &&
+                sigma_.segment<2>(3 * k).norm() > options_.impact_velocity;
+    if (!p.active) p_prev_.segment<3>(3 * k).setZero();
+    report_.penetration = std::max(report_.penetration, -p.gap);
+  }
+}
+
+void RigidContactStepper::observe(const Eigen::VectorXd& q) {
+  forward_kinematics(model_, data_, q);
+  for (RigidContactPair& p : pairs_) {
+    const ContactSite& s = sites_[p.site];
+    const ContactPlane& plane = env_.planes[p.plane];
+    const Vector3 centre = data_.T_IB[s.body].act(s.B_r_BS);
+    p.gap = plane.I_n.dot(centre - plane.I_r_IO) - s.radius;
+    p.I_r_IP = centre - s.radius * plane.I_n;
+  }
+}
+
+}  // namespace rodyn

@@ -1,0 +1,214 @@
+// The rigid-contact time stepper (sim/time_stepping.hpp) on the validation scenes of issue 13:
+// a box on an incline below and above atan μ, a cube on four corners pushed at 0.9 and 1.1 μmg,
+// a sphere rolling down a 15° incline, a bouncing ball.
+#include "rodyn/sim/time_stepping.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "rodyn/core/error.hpp"
+#include "rodyn/math/rotation_vector.hpp"
+#include "rodyn/model/builder.hpp"
+#include "rodyn/model/configuration.hpp"
+#include "support/test_models.hpp"
+
+namespace rodyn {
+namespace {
+
+constexpr double kG = 9.81;
+
+// A free rigid body: a box (side a) or a sphere (radius r), mass m, centre at the body origin.
+Model box_body(double m, double a) {
+  ModelBuilder b("box");
+  b.add_joint(0, JointType::FreeFlyer, "root_joint", Transform(), Vector3::Zero(), "box",
+              SpatialInertia::from_com(m, Vector3::Zero(), Matrix3::Identity() * m * a * a / 6));
+  return b.build();
+}
+Model sphere_body(double m, double r) {
+  ModelBuilder b("ball");
+  b.add_joint(0, JointType::FreeFlyer, "root_joint", Transform(), Vector3::Zero(), "ball",
+              SpatialInertia::from_com(m, Vector3::Zero(), Matrix3::Identity() * 0.4 * m * r * r));
+  return b.build();
+}
+
+// q of a free body at I_r with rotation C
+Eigen::VectorXd pose(const Vector3& r, const Matrix3& C) {
+  Eigen::VectorXd q(7);
+  const Eigen::Quaterniond x(C);
+  q << r, x.w(), x.x(), x.y(), x.z();
+  return q;
+}
+
+ContactPlane plane(double slope, double mu, double e = 0.0) {
+  ContactPlane p;
+  p.name = "ground";
+  p.I_n = Vector3(-std::sin(slope), 0.0, std::cos(slope));  // rises along +x
+  p.mu = mu;
+  p.restitution = e;
+  return p;
+}
+
+Environment box_on(const ContactPlane& p, double a) {
+  Environment env;
+  env.planes.push_back(p);
+  ContactBox box;
+  box.body = "box";
+  box.half_extents = Vector3::Constant(a / 2);
+  env.boxes.push_back(box);
+  return env;
+}
+
+TimeSteppingOptions tight() {
+  TimeSteppingOptions o;
+  o.solver.tolerance = 1e-13;
+  o.solver.max_iterations = 2000;
+  return o;
+}
+
+// Below atan μ the box sticks: no slip over 10 s at dt = 1 ms.
+TEST(TimeStepping, BoxOnAnInclineBelowTheFrictionAngleDoesNotMove) {
+  const double a = 0.2, theta = 20.0 * M_PI / 180, mu = 0.5;  // tan θ = 0.364 < μ
+  const Model m = box_body(2.0, a);
+  const ContactPlane p = plane(theta, mu);
+  RigidContactStepper stepper(m, box_on(p, a), tight());
+  const Matrix3 C = exp_so3(Vector3(0, -theta, 0));  // bottom face on the incline
+  Eigen::VectorXd q = pose(p.I_n * (a / 2), C), u = Eigen::VectorXd::Zero(6);
+  const Eigen::VectorXd q0 = q, tau = Eigen::VectorXd::Zero(6);
+  double worst_residual = 0;
+  for (int k = 0; k < 10000; ++k) {
+    ASSERT_TRUE(stepper.step(q, u, tau, 1e-3));
+    ASSERT_TRUE(stepper.report().converged) << k;
+    worst_residual = std::max(worst_residual, stepper.report().accuracy.residual);
+  }
+  const double slip = (q.head<3>() - q0.head<3>()).norm();
+  test::record("incline_stick_slip_10s_m", slip);
+  test::record("incline_stick_solver_residual", worst_residual);
+  EXPECT_LT(slip, 1e-9);
+  EXPECT_LT(u.norm(), 1e-9);
+}
+
+// Above atan μ it slides with a = g (sin θ − μ cos θ).
+TEST(TimeStepping, BoxOnAnInclineAboveTheFrictionAngleSlidesAtTheCoulombAcceleration) {
+  const double a = 0.2, theta = 30.0 * M_PI / 180, mu = 0.3;  // tan θ = 0.577 > μ
+  const Model m = box_body(2.0, a);
+  const ContactPlane p = plane(theta, mu);
+  RigidContactStepper stepper(m, box_on(p, a), tight());
+  Eigen::VectorXd q = pose(p.I_n * (a / 2), exp_so3(Vector3(0, -theta, 0)));
+  Eigen::VectorXd u = Eigen::VectorXd::Zero(6);
+  const Eigen::VectorXd tau = Eigen::VectorXd::Zero(6);
+  const int n = 1000;
+  for (int k = 0; k < n; ++k) ASSERT_TRUE(stepper.step(q, u, tau, 1e-3));
+  const Vector3 down(-std::cos(theta), 0.0, -std::sin(theta));  // down the incline
+  const double acc = kG * (std::sin(theta) - mu * std::cos(theta));
+  const double v = u.head<3>().dot(down), t = n * 1e-3;
+  test::record("incline_slide_acceleration_rel_err", std::abs(v / t - acc) / acc);
+  EXPECT_LT(std::abs(v / t - acc) / acc, 1e-9);
+  EXPECT_LT((u.head<3>() - v * down).norm(), 1e-9 * v);  // along the incline only
+  EXPECT_LT(u.tail<3>().norm(), 1e-9);                   // no tipping
+  // and the distance travelled is exact too (trapezoidal positions)
+  const Vector3 q0 = p.I_n * (a / 2);
+  EXPECT_NEAR((q.head<3>() - q0).dot(down), 0.5 * acc * t * t, 1e-9 * acc * t * t);
+}
+
+// A cube at rest on four corners, pushed at its centre for one step: 0.9 μmg sticks,
+// 1.1 μmg slides with ‖v⁺‖ = 0.1 μ g dt.
+TEST(TimeStepping, CubeOnFourCornersSticksBelowAndSlidesAboveTheCone) {
+  const double a = 0.1, mass = 3.0, mu = 0.4, dt = 1e-3;
+  const Model m = box_body(mass, a);
+  for (double push : {0.9, 1.1}) {
+    RigidContactStepper stepper(m, box_on(plane(0.0, mu), a), tight());
+    Eigen::VectorXd q = pose(Vector3(0, 0, a / 2), Matrix3::Identity());
+    Eigen::VectorXd u = Eigen::VectorXd::Zero(6), tau = Eigen::VectorXd::Zero(6);
+    tau[0] = push * mu * mass * kG;  // world-axes force at the centre
+    ASSERT_TRUE(stepper.step(q, u, tau, dt));
+    ASSERT_TRUE(stepper.report().converged);
+    EXPECT_EQ(stepper.report().active, 4);
+    if (push < 1.0) {
+      test::record("cube_stick_v_plus", u.norm());
+      EXPECT_LT(u.norm(), 1e-9);
+    } else {
+      const double expected = 0.1 * mu * kG * dt;
+      test::record("cube_slide_v_plus_rel_err", std::abs(u.head<3>().norm() - expected) / expected);
+      EXPECT_NEAR(u.head<3>().norm(), expected, 1e-9 * expected);
+      EXPECT_LT(u.tail<3>().norm(), 1e-9);
+      double usage = 0;
+      for (const RigidContactPair& c : stepper.pairs())
+        if (c.normal_force > 0) usage = std::max(usage, c.cone_usage);
+      EXPECT_NEAR(usage, 1.0, 1e-9);  // every pressed corner slides on its cone
+    }
+  }
+}
+
+// A sphere rolls down a 15° incline without slipping: v = √(2 g h / (1 + 2/5)), ω = v / r.
+TEST(TimeStepping, SphereRollsDownAnInclineAtTheRollingSpeed) {
+  const double r = 0.1, mass = 1.5, theta = 15.0 * M_PI / 180, mu = 0.5;
+  const Model m = sphere_body(mass, r);
+  Environment env;
+  env.planes.push_back(plane(theta, mu));
+  ContactSphere s;
+  s.body = "ball";
+  s.radius = r;
+  env.spheres.push_back(s);
+  RigidContactStepper stepper(m, env, tight());
+  const Vector3 c0 = env.planes[0].I_n * r;
+  Eigen::VectorXd q = pose(c0, Matrix3::Identity()), u = Eigen::VectorXd::Zero(6);
+  const Eigen::VectorXd tau = Eigen::VectorXd::Zero(6);
+  for (int k = 0; k < 1000; ++k) ASSERT_TRUE(stepper.step(q, u, tau, 1e-3));
+  const double h = c0.z() - q[2];
+  const double v = u.head<3>().norm(), v_rolling = std::sqrt(2 * kG * h / 1.4);
+  // ω in body axes → world: C ω; rolling about −y ... its magnitude is v / r
+  const double omega = u.tail<3>().norm();
+  test::record("sphere_rolling_speed_rel_err", std::abs(v - v_rolling) / v_rolling);
+  test::record("sphere_rolling_omega_rel_err", std::abs(omega * r - v) / v);
+  EXPECT_GT(h, 0.2);  // a = 5/7 g sin θ: 0.23 m in 1 s
+  EXPECT_LT(std::abs(v - v_rolling) / v_rolling, 1e-5);
+  EXPECT_LT(std::abs(omega * r - v) / v, 1e-9);
+}
+
+// A ball dropped from h₀ with restitution e bounces to e² h₀ (apex of the first bounce).
+TEST(TimeStepping, DroppedBallBouncesToTheHeightItsRestitutionPredicts) {
+  const double r = 0.05, h0 = 1.0, e = 0.8, dt = 1e-3;
+  const Model m = sphere_body(0.2, r);
+  Environment env;
+  env.planes.push_back(plane(0.0, 0.5, e));
+  ContactSphere s;
+  s.body = "ball";
+  s.radius = r;
+  env.spheres.push_back(s);
+  RigidContactStepper stepper(m, env, tight());
+  Eigen::VectorXd q = pose(Vector3(0, 0, r + h0), Matrix3::Identity());
+  Eigen::VectorXd u = Eigen::VectorXd::Zero(6);
+  const Eigen::VectorXd tau = Eigen::VectorXd::Zero(6);
+  double apex = 0, bounced = false;
+  int impacts = 0;
+  for (int k = 0; k < 2500; ++k) {
+    ASSERT_TRUE(stepper.step(q, u, tau, dt));
+    impacts += stepper.report().impacts;
+    if (impacts == 1) bounced = true;
+    if (bounced && impacts == 1) apex = std::max(apex, q[2] - r);
+    EXPECT_GE(stepper.pairs()[0].gap, -1e-9);
+  }
+  // the sampled apex: the top of the parabola falls between two steps, ≤ ½ g (dt/2)² lower
+  test::record("bounce_apex_rel_err", std::abs(apex - e * e * h0) / (e * e * h0));
+  EXPECT_GE(impacts, 2);
+  EXPECT_NEAR(apex, e * e * h0, 1e-5 * h0);
+}
+
+TEST(TimeStepping, BadInputIsATypedError) {
+  const Model m = box_body(1.0, 0.1);
+  Environment env = box_on(plane(0.0, 0.5), 0.1);
+  env.planes[0].restitution = 1.5;
+  EXPECT_THROW(RigidContactStepper(m, env), DomainError);
+  env.planes[0].restitution = 0.0;
+  env.boxes[0].body = "no_such_body";
+  EXPECT_THROW(RigidContactStepper(m, env), NameError);
+  env.boxes[0].body = "box";
+  RigidContactStepper stepper(m, env);
+  Eigen::VectorXd q = pose(Vector3(0, 0, 1), Matrix3::Identity()), u = Eigen::VectorXd::Zero(6);
+  EXPECT_THROW(stepper.step(q, u, Eigen::VectorXd::Zero(6), 0.0), DomainError);
+  EXPECT_THROW(stepper.step(q, u, Eigen::VectorXd::Zero(3), 1e-3), SizeError);
+}
+
+}  // namespace
+}  // namespace rodyn
