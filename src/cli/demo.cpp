@@ -34,7 +34,8 @@ const DemoScenario kScenarios[] = {
     {"panda_computed_torque.yaml", 1.0}, {"panda_osc_circle.yaml", 2.0},
     {"panda_hybrid_table.yaml", 2.0},    {"ur5_qp_torque_limits.yaml", 1.0},
     {"quadrotor_figure8.yaml", 4.0},     {"hexa_motor_failure.yaml", 4.0},
-    {"aerosonde_autopilot.yaml", 20.0},
+    {"aerosonde_autopilot.yaml", 20.0},  {"box_incline.yaml", 0.5},
+    {"anymal_drop.yaml", 0.5},
 };
 
 bool has_scenarios(const fs::path& dir) {

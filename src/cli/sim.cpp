@@ -26,11 +26,18 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::vector<PlotSpec> kRobotPlots{{"q.svg", "q [rad or m]", {"q:"}},
-                                        {"u.svg", "u [rad/s or m/s]", {"u:"}},
-                                        {"tau.svg", "tau [N m or N]", {"tau:"}},
-                                        {"contact_force.svg", "contact force [N]", {"F:"}},
-                                        {"energy.svg", "energy, work [J]", {"energy", "work"}}};
+// a column goes to the first spec it matches: the base height before the other q
+const std::vector<PlotSpec> kRobotPlots{
+    {"base_height.svg", "base height [m]", {"q:root_joint.z"}},
+    {"q.svg", "q [rad or m]", {"q:"}},
+    {"u.svg", "u [rad/s or m/s]", {"u:"}},
+    {"tau.svg", "tau [N m or N]", {"tau:"}},
+    {"contact_force.svg", "contact force [N]", {"F:"}},
+    {"cone_usage.svg", "friction cone usage |F_t|/(mu F_n)", {"cone:"}},
+    {"contact_accuracy.svg",
+     "contact solve: Signorini, De Saxce, residual",
+     {"contact:signorini", "contact:complementarity", "contact:residual"}},
+    {"energy.svg", "energy, work [J]", {"energy", "work"}}};
 
 const std::vector<PlotSpec> kMultirotorPlots{
     {"position.svg", "position [m]", {"r:", "ref:x", "ref:y", "ref:z"}},

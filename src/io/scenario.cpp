@@ -55,9 +55,47 @@ Eigen::VectorXd state_vector(const ConfigNode& n, const Eigen::VectorXd& fallbac
   return n.as_vector(static_cast<Eigen::Index>(names.size()), what);
 }
 
+// exactly one of frame/body, known to the model
+void check_site(const Model& model, const ConfigNode& p, const std::string& frame,
+                const std::string& body) {
+  if (frame.empty() == body.empty()) p.fail("give exactly one of 'frame' or 'body'");
+  try {
+    if (!frame.empty()) (void)model.frame_id(frame);
+    else (void)model.body_id(body);
+  } catch (const NameError& e) {
+    (frame.empty() ? p.at("body") : p.at("frame")).fail(e.what());
+  }
+}
+
+// environment.solver: {method, cone, tolerance, max_iterations, contact_tolerance}
+void parse_rigid_options(const ConfigNode& n, TimeSteppingOptions& o) {
+  if (n.is_null()) return;
+  n.check_keys({"method", "cone", "tolerance", "max_iterations", "contact_tolerance"});
+  if (n.has("method")) {
+    const std::string m = n.at("method").as_string();
+    if (m == "admm") o.solver.method = ContactSolverMethod::Admm;
+    else if (m == "projected_gauss_seidel" || m == "pgs")
+      o.solver.method = ContactSolverMethod::ProjectedGaussSeidel;
+    else n.at("method").fail("unknown method '" + m + "' (known: admm, projected_gauss_seidel)");
+  }
+  if (n.has("cone")) {
+    const std::string c = n.at("cone").as_string();
+    if (c == "coulomb") o.solver.cone = FrictionCone::Coulomb;
+    else if (c == "pyramid") o.solver.cone = FrictionCone::Pyramid;
+    else n.at("cone").fail("unknown cone '" + c + "' (known: coulomb, pyramid)");
+  }
+  o.solver.tolerance = positive_or(n["tolerance"], o.solver.tolerance, false);
+  if (n.has("max_iterations")) {
+    const double k = positive_or(n.at("max_iterations"), 1.0, false);
+    if (k != std::floor(k)) n.at("max_iterations").fail("expected a whole number");
+    o.solver.max_iterations = static_cast<int>(k);
+  }
+  o.contact_tolerance = positive_or(n["contact_tolerance"], o.contact_tolerance, false);
+}
+
 ContactPlane parse_plane(const ConfigNode& n, const ConfigNode& env, std::size_t i) {
   n.check_keys({"name", "point", "normal", "stiffness", "damping", "mu", "friction",
-                "slip_velocity", "tangential_stiffness", "tangential_damping"});
+                "slip_velocity", "tangential_stiffness", "tangential_damping", "restitution"});
   ContactPlane p;
   p.name = n.get("name", "plane" + std::to_string(i));
   if (n.has("point")) p.I_r_IO = n.at("point").as_vector3();
@@ -78,6 +116,10 @@ ContactPlane parse_plane(const ConfigNode& n, const ConfigNode& env, std::size_t
   p.slip_velocity = value("slip_velocity", p.slip_velocity, false);
   p.tangential_stiffness = value("tangential_stiffness", p.tangential_stiffness, false);
   p.tangential_damping = value("tangential_damping", p.tangential_damping, true);
+  p.restitution = value("restitution", p.restitution, true);
+  if (p.restitution > 1.0)
+    (n.has("restitution") ? n.at("restitution") : env.at("restitution"))
+        .fail("restitution must be in [0, 1]");
   const ConfigNode f = n.has("friction") ? n.at("friction") : env["friction"];
   if (!f.is_null()) {
     try {
@@ -211,8 +253,19 @@ Scenario parse_scenario(const ConfigNode& root, const std::string& source,
 
   // environment
   const ConfigNode env = r["environment"];
-  env.check_keys({"planes", "contacts", "sensor_frame", "stiffness", "damping", "mu", "friction",
-                  "slip_velocity", "tangential_stiffness", "tangential_damping"});
+  env.check_keys({"planes", "contacts", "spheres", "boxes", "sensor_frame", "stiffness", "damping",
+                  "mu", "friction", "slip_velocity", "tangential_stiffness", "tangential_damping",
+                  "restitution", "model", "solver"});
+  if (env.has("model")) {
+    try {
+      o.contact_model = parse_contact_model(env.at("model").as_string());
+    } catch (const NameError& e) {
+      env.at("model").fail(e.what());
+    }
+  }
+  parse_rigid_options(env["solver"], o.rigid);
+  if (o.contact_model == ContactModel::Penalty && (env.has("spheres") || env.has("boxes")))
+    env.fail("spheres and boxes need the rigid contact model (model: rigid)");
   const ConfigNode planes = env["planes"];
   if (!planes.is_null() && !planes.is_sequence()) planes.fail("expected a list of planes");
   for (std::size_t i = 0; i < planes.size(); ++i)
@@ -235,6 +288,36 @@ Scenario parse_scenario(const ConfigNode& root, const std::string& source,
     }
     if (p.has("offset")) c.offset = p.at("offset").as_vector3();
     sc.environment.points.push_back(c);
+  }
+  const ConfigNode spheres = env["spheres"];
+  if (!spheres.is_null() && !spheres.is_sequence()) spheres.fail("expected a list of spheres");
+  for (std::size_t i = 0; i < spheres.size(); ++i) {
+    const ConfigNode& p = spheres.at(i);
+    p.check_keys({"name", "frame", "body", "offset", "radius"});
+    ContactSphere c;
+    c.name = p.get("name", "");
+    c.frame = p.get("frame", "");
+    c.body = p.get("body", "");
+    check_site(model, p, c.frame, c.body);
+    if (p.has("offset")) c.offset = p.at("offset").as_vector3();
+    c.radius = positive_or(p.at("radius"), 0.0, false);
+    sc.environment.spheres.push_back(c);
+  }
+  const ConfigNode boxes = env["boxes"];
+  if (!boxes.is_null() && !boxes.is_sequence()) boxes.fail("expected a list of boxes");
+  for (std::size_t i = 0; i < boxes.size(); ++i) {
+    const ConfigNode& p = boxes.at(i);
+    p.check_keys({"name", "frame", "body", "offset", "size"});
+    ContactBox c;
+    c.name = p.get("name", "");
+    c.frame = p.get("frame", "");
+    c.body = p.get("body", "");
+    check_site(model, p, c.frame, c.body);
+    if (p.has("offset")) c.offset = p.at("offset").as_vector3();
+    const Vector3 size = p.at("size").as_vector3();
+    if (!(size.minCoeff() > 0.0)) p.at("size").fail("the box size must be > 0 on every axis");
+    c.half_extents = 0.5 * size;
+    sc.environment.boxes.push_back(c);
   }
   if (env.has("sensor_frame")) {
     sc.environment.sensor_frame = env.at("sensor_frame").as_string();

@@ -33,7 +33,9 @@ RunSummary robot_summary(const Scenario& sc, const std::string& controller,
   s.system = "robot";
   s.model = sc.model_path;
   s.controller = controller;
-  s.integrator = to_string(sc.options.integrator);
+  s.integrator = sc.options.contact_model == ContactModel::Rigid
+                     ? std::string("rigid contact time stepping")
+                     : std::string(to_string(sc.options.integrator));
   s.run = r;
   if (!s.completed())
     s.hint = "scenario settings: dt = " + format_number(sc.options.dt) +

@@ -15,18 +15,37 @@
 #include "rodyn/core/format.hpp"
 #include "rodyn/dynamics/energy.hpp"
 #include "rodyn/dynamics/minverse.hpp"
+#include "rodyn/kinematics/forward_kinematics.hpp"
+#include "rodyn/kinematics/frames.hpp"
 #include "rodyn/model/configuration.hpp"
 
 namespace rodyn {
 
+namespace {
+
+// The plant's share of the environment: everything for penalty contacts; for rigid ones only
+// the sensor frame (the stepper owns the planes and the robot's points and shapes).
+Environment plant_environment(const Environment& environment, ContactModel model) {
+  if (model == ContactModel::Penalty) return environment;
+  Environment e;
+  e.sensor_frame = environment.sensor_frame;
+  return e;
+}
+
+}  // namespace
+
 Simulator::Simulator(SharedModel model, Controller& controller, const Environment& environment,
                      SimulationOptions options)
     : options_(internal::validated(options, checked_model(model, "Simulator"))),
-      plant_(std::move(model), environment, internal::passive_of(options_)),
+      plant_(std::move(model), plant_environment(environment, options_.contact_model),
+             internal::passive_of(options_)),
       data_(plant_.model()),
       controller_(controller),
       ws_(plant_.model()) {
+  if (options_.contact_model == ContactModel::Rigid)
+    stepper_ = std::make_unique<RigidContactStepper>(plant_.model(), environment, options_.rigid);
   const int nv = plant_.model().nv;
+  tau_rigid_ = Eigen::VectorXd::Zero(nv);
   tau_cmd_ = Eigen::VectorXd::Zero(nv);
   tau_ = Eigen::VectorXd::Zero(nv);
   u_prev_ = Eigen::VectorXd::Zero(nv);
@@ -60,6 +79,10 @@ void Simulator::reset(const Eigen::Ref<const Eigen::VectorXd>& q0,
   plant_.set_limit_springs(k_lim, d_lim);
 
   plant_.observe(q_, u_);
+  if (stepper_) {
+    stepper_->reset();
+    stepper_->observe(q_);
+  }
   E0_ = energy();
   // energy gain limit: 10 (1 J + T₀ + m g L)
   if (std::isnan(options_.energy_gain_limit)) {
@@ -87,7 +110,7 @@ RunStatus Simulator::prepare() {
   if (result_.status != RunStatus::Running) return result_.status;
   if (prepared_) return RunStatus::Running;
   // measured contact wrench about the sensor frame origin (world axes)
-  I_F_contact_ = plant_.contact_wrench();
+  I_F_contact_ = stepper_ ? rigid_contact_wrench() : plant_.contact_wrench();
   x_.t = t_;
   x_.q = q_;
   x_.u = u_;
@@ -157,7 +180,24 @@ RunStatus Simulator::advance() {
   u_prev_ = u_;
   bool ok = true;
   try {
-    ok = integrator_step(options_.integrator, m, plant_, ws_, h, q_, u_);
+    if (stepper_) {
+      tau_rigid_ = tau_ + plant_.tau_passive();
+      if (!stepper_->step(q_, u_, tau_rigid_, h))
+        return fail(RunStatus::Diverged,
+                    "rigid contact step failed: M(q) is not positive definite or the step "
+                    "needed more than " +
+                        std::to_string(options_.rigid.max_events) +
+                        " impact and sub-step events (rigid.max_events)");
+      const TimeStepReport& r = stepper_->report();
+      if (!r.converged) ++result_.contact_unconverged_steps;
+      result_.contact_max_residual = std::max(result_.contact_max_residual, r.accuracy.residual);
+      result_.contact_max_cone_violation =
+          std::max(result_.contact_max_cone_violation, r.accuracy.cone_violation);
+      result_.contact_max_penetration = std::max(result_.contact_max_penetration, r.penetration);
+      result_.contact_impacts += r.impacts;
+    } else {
+      ok = integrator_step(options_.integrator, m, plant_, ws_, h, q_, u_);
+    }
   } catch (const Error& e) {
     return fail(RunStatus::Failed, e.what());
   }
@@ -211,6 +251,21 @@ RunStatus Simulator::advance() {
   return RunStatus::Running;
 }
 
+Vector6 Simulator::rigid_contact_wrench() {
+  // [Σ I_F; Σ (I_r_IP − I_r_IS) × I_F] about the sensor frame origin S (world origin if none)
+  Vector3 S = Vector3::Zero();
+  if (plant_.sensor_frame() >= 0) {
+    forward_kinematics(plant_.model(), data_, q_);
+    S = frame_placement(plant_.model(), data_, plant_.sensor_frame()).r;
+  }
+  Vector6 w = Vector6::Zero();
+  for (const RigidContactPair& c : stepper_->pairs()) {
+    w.head<3>() += c.I_F;
+    w.tail<3>() += (c.I_r_IP - S).cross(c.I_F);
+  }
+  return w;
+}
+
 SimulationResult Simulator::run() {
   struct Null : Logger {
     void begin(const std::vector<std::string>&) override {}
@@ -223,9 +278,20 @@ SimulationResult Simulator::run(Logger& log, const std::function<void(double, do
   const Model& m = plant_.model();
   const bool dissipative = (options_.joint_damping && m.damping.cwiseAbs().sum() > 0.0) ||
                            (options_.joint_friction && m.friction.cwiseAbs().sum() > 0.0) ||
-                           !plant_.contacts().empty();
+                           !plant_.contacts().empty() || stepper_ != nullptr;
   run_logged(*this, log, progress);
   result_.work_actuation = W_act_;
+  if (stepper_) {
+    // the rigid contacts' audit, with the other figures of the run (summary, table)
+    result_.figures.push_back({"contact_max_residual", result_.contact_max_residual, "m/s"});
+    result_.figures.push_back({"contact_max_cone_violation", result_.contact_max_cone_violation,
+                               "N s"});
+    result_.figures.push_back({"contact_max_penetration", result_.contact_max_penetration, "m"});
+    result_.figures.push_back({"contact_unconverged_steps",
+                               static_cast<double>(result_.contact_unconverged_steps), ""});
+    result_.figures.push_back({"contact_impacts", static_cast<double>(result_.contact_impacts),
+                               ""});
+  }
   if (dissipative) result_.passive = false;
   return result_;
 }

@@ -2,6 +2,7 @@
 // per logged state k: t, q, u, τ, saturation flags, contact forces and penetrations, energy,
 // work, the controller's diagnostics.
 #include <cmath>
+#include <string>
 #include <limits>
 
 #include "rodyn/sim/simulator.hpp"
@@ -22,6 +23,19 @@ std::vector<std::string> Simulator::log_columns() {
     cols.push_back("F:" + c.name + ".y");
     cols.push_back("F:" + c.name + ".z");
     cols.push_back("pen:" + c.name);
+  }
+  if (stepper_) {
+    // rigid contacts: mean force over the step, gap, cone usage per pair; the step's solve
+    for (const RigidContactPair& c : stepper_->pairs()) {
+      cols.push_back("F:" + c.name + ".x");
+      cols.push_back("F:" + c.name + ".y");
+      cols.push_back("F:" + c.name + ".z");
+      cols.push_back("gap:" + c.name);
+      cols.push_back("cone:" + c.name);
+    }
+    for (const char* k : {"signorini", "complementarity", "cone_violation", "residual",
+                          "iterations", "impacts", "active"})
+      cols.push_back(std::string("contact:") + k);
   }
   cols.push_back("energy");
   cols.push_back("work");
@@ -48,6 +62,23 @@ void Simulator::fill_row(double* row) {
     row[j++] = c.I_F.y();
     row[j++] = c.I_F.z();
     row[j++] = c.penetration;
+  }
+  if (stepper_) {
+    for (const RigidContactPair& c : stepper_->pairs()) {
+      row[j++] = c.I_F.x();
+      row[j++] = c.I_F.y();
+      row[j++] = c.I_F.z();
+      row[j++] = c.gap;
+      row[j++] = c.cone_usage;
+    }
+    const TimeStepReport& r = stepper_->report();
+    row[j++] = r.accuracy.signorini;
+    row[j++] = r.accuracy.complementarity;
+    row[j++] = r.accuracy.cone_violation;
+    row[j++] = r.accuracy.residual;
+    row[j++] = r.accuracy.iterations;
+    row[j++] = r.impacts;
+    row[j++] = r.active;
   }
   row[j++] = std::isfinite(q_.sum() + u_.sum()) ? energy() : std::nan("");
   row[j++] = W_act_;

@@ -4,7 +4,7 @@
 //                v_n = nᵀ J_P u,  a_n = nᵀ I_a_P(u̇_f)                                (1)
 //   impact       touching (g ≤ ε_g), some v_n < −ε_v:  c = J u + e [0 0 min(v_n, 0)]  (2)
 //   time of impact of an open pair: smallest t ∈ (0, rem] with g + v_n t + ½ a_n t² = 0 (3)
-//   sub-step τ   u_f = u + τ u̇_f,  c = J u_f (+ min(0, g + ε_g)/τ on the normal)     (4)
+//   sub-step τ   u_f = u + τ u̇_f,  c = J u_f (+ min(0, g + ε_g)/h on the normal)     (4)
 //   solve        G = Yᵀ Y, Y = L⁻¹ Jᵀ;  K_μ ∋ P ⊥ σ̃, σ = G P + c;  u⁺ = u_f + L⁻ᵀ Y P   (5)
 //   positions    q⁺ = q ⊕ τ (u + u⁺)/2                                               (6)
 #include "rodyn/sim/time_stepping.hpp"
@@ -78,6 +78,16 @@ double time_of_impact(double g, double v, double a, double t_max) {
 }
 
 }  // namespace
+
+const char* to_string(ContactModel model) {
+  return model == ContactModel::Rigid ? "rigid" : "penalty";
+}
+
+ContactModel parse_contact_model(const std::string& name) {
+  if (name == "penalty") return ContactModel::Penalty;
+  if (name == "rigid") return ContactModel::Rigid;
+  throw NameError("unknown contact model '" + name + "' (known: penalty, rigid)");
+}
 
 RigidContactStepper::RigidContactStepper(const Model& model, const Environment& environment,
                                          TimeSteppingOptions options)
@@ -203,7 +213,7 @@ bool RigidContactStepper::is_touching(int k) const {
 
 // (2), (4), (5): c_ holds J u_ref (+ biases) on entry; u_out = u_ref + M⁻¹ Jᵀ P
 void RigidContactStepper::contact_solve(const Eigen::VectorXd& u_ref, Eigen::VectorXd& u_out,
-                                        bool impact, double substep) {
+                                        bool impact, double h) {
   const int n = static_cast<int>(touching_.size()), m = 3 * n;
   auto J = J_.topRows(m);
   auto Y = Y_.leftCols(m);
@@ -219,7 +229,9 @@ void RigidContactStepper::contact_solve(const Eigen::VectorXd& u_ref, Eigen::Vec
       if (v_n_[k] < -options_.impact_velocity)
         c[3 * i + 2] += env_.planes[pairs_[k].plane].restitution * v_n_[k];
     } else if (gap_[k] < -options_.contact_tolerance) {
-      c[3 * i + 2] += (gap_[k] + options_.contact_tolerance) / substep;
+      // a pair found inside the plane (the curvature of the motion within a sub-step) is
+      // pushed out over the whole step h: dividing by a short sub-step would kick it out
+      c[3 * i + 2] += (gap_[k] + options_.contact_tolerance) / h;
     }
   }
   auto p = p_.head(m);
@@ -286,18 +298,22 @@ bool RigidContactStepper::step(Eigen::VectorXd& q, Eigen::VectorXd& u, const Eig
   u_w_ = u;
   double remaining = h;
   int events = 0;
+  bool impacted_here = false;  // one impact event per configuration: a solve that stops
+                               // short of its tolerance does not trigger another
   while (remaining > 0.0) {
     if (++events > options_.max_events) return false;
     if (!kinematics(q_w_, u_w_, tau)) return false;
     gather_touching(h);
     bool impact = false;
     for (int k : touching_) impact = impact || v_n_[k] < -options_.impact_velocity;
-    if (impact) {
+    if (impact && !impacted_here) {
       u_plus_ = u_w_;
       contact_solve(u_plus_, u_w_, true, 0.0);
       ++report_.impacts;
+      impacted_here = true;
       continue;  // the dynamics at the new velocity
     }
+    impacted_here = false;
     double t = remaining;
     for (int k = 0; k < static_cast<int>(pairs_.size()); ++k)
       if (!is_touching(k)) t = time_of_impact(gap_[k], v_n_[k], a_n_[k], t);
@@ -308,7 +324,7 @@ bool RigidContactStepper::step(Eigen::VectorXd& q, Eigen::VectorXd& u, const Eig
     if (touching_.empty()) {
       u_plus_ = u_f_;
     } else {
-      contact_solve(u_f_, u_plus_, false, t);
+      contact_solve(u_f_, u_plus_, false, h);
       for (int k : touching_) active_[k] = 1;
     }
     u_mid_ = 0.5 * (u_w_ + u_plus_);

@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <cmath>
 #include <fstream>
+#include <sstream>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -128,15 +130,45 @@ TEST(DemoCli, QuickDemoRunsEveryScenarioAndPrintsTheTable) {
   const fs::path out = temp_dir("demo");
   const CliResult r = run_cli({"demo", "--quick", "--out", out.string(), "--scenarios", kExamples});
   EXPECT_EQ(r.rc, 0) << r.out << r.err;
-  for (const char* s : {"double_pendulum_swing", "panda_osc_circle", "panda_hybrid_table",
-                        "ur5_qp_torque_limits", "panda_pd_gravity", "panda_computed_torque",
-                        "quadrotor_figure8", "hexa_motor_failure", "aerosonde_autopilot"}) {
+  for (const char* s :
+       {"double_pendulum_swing", "panda_osc_circle", "panda_hybrid_table", "ur5_qp_torque_limits",
+        "panda_pd_gravity", "panda_computed_torque", "quadrotor_figure8", "hexa_motor_failure",
+        "aerosonde_autopilot", "box_incline", "anymal_drop"}) {
     EXPECT_NE(r.out.find(s), std::string::npos) << s;
     EXPECT_TRUE(fs::exists(out / s / "summary.json")) << s;
   }
   for (const char* h : {"scenario", "controller", "status", "steps", "RMS err", "max err",
                         "max|tau|", "sat [s]", "energy", "RTF"})
     EXPECT_NE(r.out.find(h), std::string::npos) << h;
+}
+
+// The rigid-contact scenario: the cube slides down its incline at g (sin θ − μ cos θ), the log
+// has the contact columns and the summary the contact audit.
+TEST(SimCli, RigidContactScenarioSlidesAtTheCoulombAcceleration) {
+  const fs::path out = temp_dir("box_incline");
+  const CliResult r =
+      run_cli({"sim", kExamples + "/box_incline.yaml", "--out", out.string(), "--no-plots"});
+  ASSERT_EQ(r.rc, 0) << r.out << r.err;
+  const nlohmann::json j = summary(out);
+  EXPECT_EQ(j["status"], "completed");
+  EXPECT_LT(j["figures"]["contact_max_residual"].get<double>(), 1e-11);
+  EXPECT_EQ(j["figures"]["contact_unconverged_steps"].get<double>(), 0.0);
+  std::ifstream log(out / "log.csv");
+  std::string header, line, last;
+  std::getline(log, header);
+  for (const char* c :
+       {"F:cube_corner0@incline.z", "gap:cube_corner0@incline", "cone:cube_corner0@incline",
+        "contact:signorini", "contact:complementarity", "contact:residual"})
+    EXPECT_NE(header.find(c), std::string::npos) << c;
+  while (std::getline(log, line)) last = line;
+  // t, then q (7), then u: the speed along the incline after 1 s
+  std::vector<double> row;
+  std::stringstream ss(last);
+  for (std::string x; std::getline(ss, x, ',');) row.push_back(std::stod(x));
+  const double theta = 25.0 * M_PI / 180, a = 9.81 * (std::sin(theta) - 0.3 * std::cos(theta));
+  const double v = std::hypot(row[8], row[10]);
+  EXPECT_NEAR(row[0], 1.0, 1e-12);
+  EXPECT_NEAR(v, a * row[0], 1e-5 * a);  // the yaml's normal and pose have 6 digits
 }
 
 TEST(SimCli, RunsAFlightScenarioWithLogSummaryAndTracking) {

@@ -1,6 +1,6 @@
 // The rigid-contact time stepper (sim/time_stepping.hpp) on the validation scenes of issue 13:
 // a box on an incline below and above atan μ, a cube on four corners pushed at 0.9 and 1.1 μmg,
-// a sphere rolling down a 15° incline, a bouncing ball.
+// a sphere rolling down a 15° incline, a bouncing ball, ANYmal dropped on the ground.
 #include "rodyn/sim/time_stepping.hpp"
 
 #include <gtest/gtest.h>
@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "rodyn/core/error.hpp"
+#include "rodyn/dynamics/energy.hpp"
 #include "rodyn/math/rotation_vector.hpp"
 #include "rodyn/model/builder.hpp"
 #include "rodyn/model/configuration.hpp"
@@ -193,6 +194,68 @@ TEST(TimeStepping, DroppedBallBouncesToTheHeightItsRestitutionPredicts) {
   test::record("bounce_apex_rel_err", std::abs(apex - e * e * h0) / (e * e * h0));
   EXPECT_GE(impacts, 2);
   EXPECT_NEAR(apex, e * e * h0, 1e-5 * h0);
+}
+
+// ANYmal dropped passively (τ = 0) onto the ground, touching with its feet, knees and a box
+// around its base: it lands, folds and comes to rest lying on its base. Its energy T + U_g
+// never exceeds the initial one, nothing sinks in by more than a millimetre and no impulse
+// leaves its cone. (Per step, the trapezoidal update of a free multibody — M(q) varies —
+// moves the energy by O(h²) either way: recorded, not asserted.)
+TEST(TimeStepping, AnymalDroppedOnTheGroundComesToRest) {
+  const Model& m = test::shared_model("anymal");
+  Environment env;
+  env.planes.push_back(plane(0.0, 0.8));
+  for (const char* f : {"LF_FOOT", "LH_FOOT", "RF_FOOT", "RH_FOOT", "LF_SHANK", "LH_SHANK",
+                        "RF_SHANK", "RH_SHANK"}) {
+    ContactPoint c;
+    c.frame = f;
+    env.points.push_back(c);
+  }
+  ContactBox box;
+  box.body = "base";
+  box.half_extents = Vector3(0.3, 0.12, 0.1);
+  env.boxes.push_back(box);
+  RigidContactStepper stepper(m, env);
+  Data d(m);
+  Eigen::VectorXd q = neutral(m), u = Eigen::VectorXd::Zero(m.nv);
+  const double posture[12] = {0, 0.4, -0.8, 0, -0.4, 0.8, 0, 0.4, -0.8, 0, -0.4, 0.8};
+  for (int k = 0; k < 12; ++k) q[7 + k] = posture[k];
+  stepper.observe(q);
+  double lowest = 1e9;
+  for (const RigidContactPair& c : stepper.pairs()) lowest = std::min(lowest, c.gap);
+  q[2] += 0.2 - lowest;  // the feet 20 cm above the ground
+  const Eigen::VectorXd tau = Eigen::VectorXd::Zero(m.nv);
+  auto energy = [&] { return kinetic_energy(m, d, q, u) + potential_energy(m, d, q); };
+  const double E0 = energy();
+  double E = E0, max_rise = 0, max_step_gain = 0, max_pen = 0, max_cone = 0, max_res = 0;
+  int impacts = 0, unconverged = 0;
+  for (int k = 0; k < 2000; ++k) {
+    ASSERT_TRUE(stepper.step(q, u, tau, 1e-3)) << "step " << k;
+    const double E1 = energy();
+    max_step_gain = std::max(max_step_gain, E1 - E);
+    max_rise = std::max(max_rise, E1 - E0);
+    E = E1;
+    const TimeStepReport& r = stepper.report();
+    max_pen = std::max(max_pen, r.penetration);
+    max_cone = std::max(max_cone, r.accuracy.cone_violation);
+    max_res = std::max(max_res, r.accuracy.residual);
+    impacts += r.impacts;
+    unconverged += !r.converged;
+  }
+  test::record("anymal_drop_energy_rise_above_E0_J", max_rise);
+  test::record("anymal_drop_max_energy_gain_per_step_J", max_step_gain);
+  test::record("anymal_drop_energy_lost_J", E0 - E);
+  test::record("anymal_drop_max_penetration_m", max_pen);
+  test::record("anymal_drop_max_cone_violation", max_cone);
+  test::record("anymal_drop_max_solver_residual", max_res);
+  test::record("anymal_drop_unconverged_steps", unconverged);
+  test::record("anymal_drop_final_speed", u.norm());
+  EXPECT_GT(impacts, 4);
+  EXPECT_LT(max_rise, 1e-9 * E0);
+  EXPECT_LT(max_pen, 1e-3);
+  EXPECT_LT(max_cone, 1e-12);
+  EXPECT_LT(u.norm(), 1e-6);    // at rest
+  EXPECT_GT(E0 - E, 0.5 * E0);  // the fall's energy went into the impacts and friction
 }
 
 TEST(TimeStepping, BadInputIsATypedError) {

@@ -43,6 +43,8 @@ class RobotPlant final : public SecondOrderSystem {
 
   const Eigen::VectorXd& tau_passive() const { return tau_p_; }  ///< at the last evaluation
   const std::vector<ContactForce>& contacts() const { return contact_.pairs(); }
+  /// The environment's sensor frame index, −1 when none.
+  int sensor_frame() const { return contact_.sensor_frame(); }
   /// [Σ I_F; Σ (I_r_IP − I_r_IS) × I_F] at the last observe(), world axes, about the
   /// environment's sensor frame origin S (the world origin when none).
   Vector6 contact_wrench();

@@ -3,6 +3,7 @@
 /// with a feedback controller, joint damping/friction/limits and a contact environment.
 
 #include <functional>
+#include <memory>
 #include <limits>
 #include <string>
 #include <vector>
@@ -15,6 +16,7 @@
 #include "rodyn/sim/logger.hpp"
 #include "rodyn/sim/plant.hpp"
 #include "rodyn/sim/run.hpp"
+#include "rodyn/sim/time_stepping.hpp"
 
 namespace rodyn {
 
@@ -22,6 +24,12 @@ namespace rodyn {
 /// The run settings (dt, duration, log_every, settle_time) are RunOptions' (sim/run.hpp).
 struct SimulationOptions : RunOptions {
   IntegratorType integrator = IntegratorType::SemiImplicitEuler;
+  /// How the environment's contacts act: Penalty (spring–dampers in the right-hand side that
+  /// `integrator` steps) or Rigid (unilateral, exact Coulomb, restitution: the whole step is
+  /// RigidContactStepper's, with the joint passive forces held over the step; `integrator`
+  /// is then not used).
+  ContactModel contact_model = ContactModel::Penalty;
+  TimeSteppingOptions rigid;  ///< the stepper's settings (Rigid)
   /// Viscous joint damping τ_d = −d ∘ u with d = model.damping (URDF <dynamics damping>).
   bool joint_damping = true;
   /// Coulomb joint friction, regularized: τ_f = −f ∘ tanh(u / u_ε), f = model.friction.
@@ -57,6 +65,12 @@ struct SimulationResult : RunResult {
   double energy_max_drift = 0.0;  ///< max_t |E − E₀ − W_act|, J
   double work_actuation = 0.0;    ///< W_act = ∫ uᵀ τ dt (trapezoidal), J
   bool passive = true;            ///< τ ≡ 0 and no damping/friction active (energy conserved)
+  // rigid contacts (ContactModel::Rigid; zero otherwise)
+  long contact_unconverged_steps = 0;       ///< steps with a contact solve above its tolerance
+  double contact_max_residual = 0.0;        ///< worst natural-map residual of the solves, m/s
+  double contact_max_cone_violation = 0.0;  ///< worst max(0, ‖p_t‖ − μ p_n), N·s
+  double contact_max_penetration = 0.0;     ///< worst max(0, −gap) at a step's end, m
+  long contact_impacts = 0;                 ///< impact events
 };
 
 /// The simulator. Construction shares the model, resolves the contact
@@ -118,6 +132,8 @@ class Simulator final : public SteppedSystem {
   bool saturated(int k) const { return saturated_[k] != 0; }  ///< actuator k clipped
   bool saturated() const override { return any_saturated_; }  ///< any actuator clipped
   const std::vector<ContactForce>& contacts() const { return plant_.contacts(); }  ///< at (q, u)
+  /// The rigid contact stepper (ContactModel::Rigid), else null.
+  const RigidContactStepper* rigid_contacts() const { return stepper_.get(); }
   /// [Σ I_F; Σ (I_r_IP − I_r_IS) × I_F] at (q, u), world axes (see Environment::sensor_frame).
   const Vector6& contact_wrench() const { return I_F_contact_; }
   /// E = T + U_g + U_springs (contact, anchor and limit springs) at (q, u), J.
@@ -155,10 +171,13 @@ class Simulator final : public SteppedSystem {
   /// Stops the run: status, and the message "t = T s (step N): CAUSE".
   RunStatus fail(RunStatus status, const std::string& cause);
   std::string coordinate_label(bool velocity, int index) const;
+  Vector6 rigid_contact_wrench();
 
   SimulationOptions options_;
   RobotPlant plant_;
-  Data data_;  // the simulator's own (limit-spring set-up)
+  std::unique_ptr<RigidContactStepper> stepper_;  // ContactModel::Rigid
+  Eigen::VectorXd tau_rigid_;                     // τ + τ_p held over a rigid step
+  Data data_;                                     // the simulator's own (limit-spring set-up)
   Controller& controller_;
 
   double t_ = 0.0;

@@ -10,6 +10,8 @@
 ///               g + v_n t + ½ a_n t² = 0 under the free motion), with the touching pairs:
 ///               u_f = u + τ M⁻¹(τ_a − b − g),   σ = J u⁺ = J u_f + G P,  K_μ ∋ P ⊥ σ̃
 ///               u⁺ = u_f + M⁻¹ Jᵀ P,   q⁺ = q ⊕ τ (u + u⁺)/2
+/// A touching pair found inside its plane by more than ε_g (the motion's curvature within a
+/// sub-step) gets the normal target σ_n = v_n⁺ + (g + ε_g)/h ≥ 0: pushed out over one step.
 /// J stacks the point Jacobians of the touching pairs in their contact frames [t1, t2, n]
 /// (normal last) and G = J M⁻¹ Jᵀ is the Delassus operator (frictional_contact_solver.hpp).
 /// The trapezoidal position update integrates constant accelerations exactly (free flight,
@@ -26,6 +28,15 @@
 #include "rodyn/model/model.hpp"
 
 namespace rodyn {
+
+/// How a simulation's contacts act (SimulationOptions::contact_model):
+///   Penalty  compliant spring–dampers with a friction law (contact/penalty_contact.hpp)
+///   Rigid    unilateral rigid contacts, exact Coulomb friction, restitution (this stepper)
+enum class ContactModel { Penalty, Rigid };
+/// "penalty", "rigid".
+const char* to_string(ContactModel model);
+/// @throws NameError listing the known names
+ContactModel parse_contact_model(const std::string& name);
 
 /// Settings of the time stepper.
 struct TimeSteppingOptions {
@@ -104,8 +115,7 @@ class RigidContactStepper {
   bool kinematics(const Eigen::VectorXd& q, const Eigen::VectorXd& u, const Eigen::VectorXd& tau);
   void gather_touching(double h);
   bool is_touching(int pair) const;
-  void contact_solve(const Eigen::VectorXd& u_ref, Eigen::VectorXd& u_out, bool impact,
-                     double substep);
+  void contact_solve(const Eigen::VectorXd& u_ref, Eigen::VectorXd& u_out, bool impact, double h);
   void finish(const Eigen::VectorXd& q, double h);
 
   const Model& model_;
