@@ -57,8 +57,7 @@ void BM_ConstrainedDynamics(benchmark::State& state) {
   Fixture f(kScenes[state.range(0)]);
   for (auto _ : state) {
     benchmark::DoNotOptimize(
-        constrained_forward_dynamics(f.model, f.data, f.contacts, f.cdata, f.q, f.u, f.tau)
-            .data());
+        constrained_forward_dynamics(f.model, f.data, f.contacts, f.cdata, f.q, f.u, f.tau).data());
   }
   state.SetLabel(kScenes[state.range(0)].stem);
 }

@@ -19,6 +19,10 @@ namespace rodyn {
 
 PenaltyContact::PenaltyContact(const Model& model, const Environment& environment)
     : env_(environment) {
+  for (const ContactPlane& p : env_.planes)
+    if (!p.body.empty() || !p.touches.empty())
+      throw DomainError("plane '" + p.name +
+                        "': planes on bodies need the rigid contact model (contact: rigid)");
   if (!env_.spheres.empty() || !env_.boxes.empty())
     throw DomainError(
         "penalty contacts act on points only: the environment's spheres and boxes need the "

@@ -95,7 +95,8 @@ void parse_rigid_options(const ConfigNode& n, TimeSteppingOptions& o) {
 
 ContactPlane parse_plane(const ConfigNode& n, const ConfigNode& env, std::size_t i) {
   n.check_keys({"name", "point", "normal", "stiffness", "damping", "mu", "friction",
-                "slip_velocity", "tangential_stiffness", "tangential_damping", "restitution"});
+                "slip_velocity", "tangential_stiffness", "tangential_damping", "restitution",
+                "body", "touches"});
   ContactPlane p;
   p.name = n.get("name", "plane" + std::to_string(i));
   if (n.has("point")) p.I_r_IO = n.at("point").as_vector3();
@@ -117,6 +118,10 @@ ContactPlane parse_plane(const ConfigNode& n, const ConfigNode& env, std::size_t
   p.tangential_stiffness = value("tangential_stiffness", p.tangential_stiffness, false);
   p.tangential_damping = value("tangential_damping", p.tangential_damping, true);
   p.restitution = value("restitution", p.restitution, true);
+  p.body = n.get("body", "");
+  const ConfigNode touches = n["touches"];
+  if (!touches.is_null() && !touches.is_sequence()) touches.fail("expected a list of site names");
+  for (std::size_t k = 0; k < touches.size(); ++k) p.touches.push_back(touches.at(k).as_string());
   if (p.restitution > 1.0)
     (n.has("restitution") ? n.at("restitution") : env.at("restitution"))
         .fail("restitution must be in [0, 1]");
@@ -268,8 +273,20 @@ Scenario parse_scenario(const ConfigNode& root, const std::string& source,
     env.fail("spheres and boxes need the rigid contact model (model: rigid)");
   const ConfigNode planes = env["planes"];
   if (!planes.is_null() && !planes.is_sequence()) planes.fail("expected a list of planes");
-  for (std::size_t i = 0; i < planes.size(); ++i)
+  for (std::size_t i = 0; i < planes.size(); ++i) {
     sc.environment.planes.push_back(parse_plane(planes.at(i), env, i));
+    const ContactPlane& p = sc.environment.planes.back();
+    if (!p.body.empty()) {
+      if (o.contact_model != ContactModel::Rigid)
+        planes.at(i).at("body").fail(
+            "planes on bodies need the rigid contact model (model: rigid)");
+      try {
+        (void)model.body_id(p.body);
+      } catch (const NameError& e) {
+        planes.at(i).at("body").fail(e.what());
+      }
+    }
+  }
   const ConfigNode points = env["contacts"];
   if (!points.is_null() && !points.is_sequence()) points.fail("expected a list of contact points");
   for (std::size_t i = 0; i < points.size(); ++i) {

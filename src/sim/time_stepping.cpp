@@ -4,9 +4,10 @@
 //                v_n = nᵀ J_P u,  a_n = nᵀ I_a_P(u̇_f)                                (1)
 //   impact       touching (g ≤ ε_g), some v_n < −ε_v:  c = J u + e [0 0 min(v_n, 0)]  (2)
 //   time of impact of an open pair: smallest t ∈ (0, rem] with g + v_n t + ½ a_n t² = 0 (3)
-//   sub-step τ   u_f = u + τ u̇_f,  c = J u_f (+ min(0, g + ε_g)/h on the normal)     (4)
+//   sub-step τ   u_f = u + τ u̇_f,  c = J u_f                                          (4)
 //   solve        G = Yᵀ Y, Y = L⁻¹ Jᵀ;  K_μ ∋ P ⊥ σ̃, σ = G P + c;  u⁺ = u_f + L⁻ᵀ Y P   (5)
-//   positions    q⁺ = q ⊕ τ (u + u⁺)/2                                               (6)
+//   positions    q⁺ = q ⊕ (τ (u + u⁺)/2 + h u_c)                                      (6)
+//   correction   u_c = M⁻¹ Jᵀ P_c,  0 ≤ P_c ⊥ (G P_c)_n + min(0, g + ε_g)/h ≥ 0            (7)
 #include "rodyn/sim/time_stepping.hpp"
 
 #include <cmath>
@@ -102,6 +103,7 @@ RigidContactStepper::RigidContactStepper(const Model& model, const Environment& 
     if (!(p.restitution >= 0.0 && p.restitution <= 1.0))
       throw DomainError(w + ": restitution must be in [0, 1], got " + format_number(p.restitution));
     R_plane_.push_back(contact_frame(p.I_n));
+    plane_body_.push_back(p.body.empty() ? 0 : model.body_id(p.body));
   }
   for (const ContactPoint& c : env_.points)
     sites_.push_back(resolve_site(model, c.name, c.frame, c.body, c.offset, "contact point"));
@@ -134,8 +136,18 @@ RigidContactStepper::RigidContactStepper(const Model& model, const Environment& 
   check_nonnegative("time stepping: event_resolution", options_.event_resolution);
   if (options_.max_events < 2) throw DomainError("time stepping: max_events must be >= 2");
 
+  // a site touches a plane unless both are on one body or the plane names its partners
+  auto touches = [&](const ContactSite& site, int j) {
+    if (site.body == plane_body_[j]) return false;
+    const std::vector<std::string>& names = env_.planes[j].touches;
+    if (names.empty()) return true;
+    for (const std::string& t : names)
+      if (site.name == t || site.name.rfind(t + "_corner", 0) == 0) return true;
+    return false;
+  };
   for (int s = 0; s < static_cast<int>(sites_.size()); ++s)
     for (int j = 0; j < static_cast<int>(env_.planes.size()); ++j) {
+      if (!touches(sites_[s], j)) continue;
       RigidContactPair p;
       p.name = sites_[s].name + "@" + env_.planes[j].name;
       p.site = s;
@@ -157,11 +169,35 @@ RigidContactStepper::RigidContactStepper(const Model& model, const Environment& 
   p_prev_ = P_sum_ = sigma_ = p_try_ = sigma_try_ = Eigen::VectorXd::Zero(3 * np);
   touching_.reserve(np);
   active_.assign(np, 0);
-  J6_ = Matrix6X::Zero(6, nv);
+  J6_ = J6b_ = Matrix6X::Zero(6, nv);
+  u_corr_ = Eigen::VectorXd::Zero(nv);
+  mu_zero_ = Eigen::VectorXd::Zero(np);
+  R_pair_.assign(np, Matrix3::Identity());
   solver_.reserve(np);
 }
 
 void RigidContactStepper::reset() { p_prev_.setZero(); }
+
+// Pair k's plane in world axes at the placements in data_: R_pair_[k] = C_IB [t1 t2 n],
+// gap_[k] = nᵀ(centre − O) − r, the contact point P = centre − r n (returned).
+Vector3 RigidContactStepper::plane_geometry(int k, const Vector3& centre) {
+  const ContactPlane& plane = env_.planes[pairs_[k].plane];
+  const int b = plane_body_[pairs_[k].plane];
+  const double r = sites_[pairs_[k].site].radius;
+  Vector3 n = plane.I_n, o = plane.I_r_IO;
+  R_pair_[k] = R_plane_[pairs_[k].plane];
+  if (b > 0) {
+    const Transform& T_b = data_.T_IB[b];
+    n = T_b.C * n;
+    o = T_b.act(o);
+    R_pair_[k] = T_b.C * R_pair_[k];
+  }
+  gap_[k] = n.dot(centre - o) - r;
+  const Vector3 P = centre - r * n;
+  pairs_[k].gap = gap_[k];
+  pairs_[k].I_r_IP = P;
+  return P;
+}
 
 // (1)
 bool RigidContactStepper::kinematics(const Eigen::VectorXd& q, const Eigen::VectorXd& u,
@@ -176,18 +212,25 @@ bool RigidContactStepper::kinematics(const Eigen::VectorXd& q, const Eigen::Vect
   update_joint_jacobians(model_, data_);
   for (int k = 0; k < static_cast<int>(pairs_.size()); ++k) {
     const ContactSite& s = sites_[pairs_[k].site];
-    const ContactPlane& plane = env_.planes[pairs_[k].plane];
-    const Matrix3& R = R_plane_[pairs_[k].plane];
+    const int b = plane_body_[pairs_[k].plane];
     const Transform& T = data_.T_IB[s.body];
     const Vector3 centre = T.act(s.B_r_BS);
-    const Vector3 P = centre - s.radius * plane.I_n;
+    const Vector3 P = plane_geometry(k, centre);
+    const Matrix3& R = R_pair_[k];
     const Vector3 B_r_BP = T.C.transpose() * (P - T.r);
-    gap_[k] = plane.I_n.dot(centre - plane.I_r_IO) - s.radius;
-    pairs_[k].I_r_IP = P;
     point_jacobian(model_, data_, s.body, B_r_BP, ReferenceFrame::World, J6_);
+    Vector3 a_rel = point_acceleration(model_, data_, s.body, B_r_BP);
+    if (b > 0) {
+      // relative to the plane's body: its material point at P
+      const Transform& T_b = data_.T_IB[b];
+      const Vector3 b_r_bP = T_b.C.transpose() * (P - T_b.r);
+      point_jacobian(model_, data_, b, b_r_bP, ReferenceFrame::World, J6b_);
+      J6_.topRows<3>() -= J6b_.topRows<3>();
+      a_rel -= point_acceleration(model_, data_, b, b_r_bP);
+    }
     J_all_.middleRows<3>(3 * k).noalias() = R.transpose() * J6_.topRows<3>();
     v_n_[k] = J_all_.row(3 * k + 2).dot(u);
-    a_n_[k] = plane.I_n.dot(point_acceleration(model_, data_, s.body, B_r_BP));
+    a_n_[k] = R.col(2).dot(a_rel);
   }
   return true;
 }
@@ -225,14 +268,8 @@ void RigidContactStepper::contact_solve(const Eigen::VectorXd& u_ref, Eigen::Vec
   c.noalias() = J * u_ref;
   for (int i = 0; i < n; ++i) {
     const int k = touching_[i];
-    if (impact) {
-      if (v_n_[k] < -options_.impact_velocity)
-        c[3 * i + 2] += env_.planes[pairs_[k].plane].restitution * v_n_[k];
-    } else if (gap_[k] < -options_.contact_tolerance) {
-      // a pair found inside the plane (the curvature of the motion within a sub-step) is
-      // pushed out over the whole step h: dividing by a short sub-step would kick it out
-      c[3 * i + 2] += (gap_[k] + options_.contact_tolerance) / h;
-    }
+    if (impact && v_n_[k] < -options_.impact_velocity)
+      c[3 * i + 2] += env_.planes[pairs_[k].plane].restitution * v_n_[k];
   }
   auto p = p_.head(m);
   auto warm_start = [&] {
@@ -274,13 +311,37 @@ void RigidContactStepper::contact_solve(const Eigen::VectorXd& u_ref, Eigen::Vec
     const int k = touching_[i];
     const Vector3 p_i = p.segment<3>(3 * i);
     if (!impact) p_prev_.segment<3>(3 * k) = p_i;
-    P_sum_.segment<3>(3 * k) += R_plane_[pairs_[k].plane] * p_i;
+    P_sum_.segment<3>(3 * k) += R_pair_[k] * p_i;
     sigma_.segment<3>(3 * k) = sigma.segment<3>(3 * i);
   }
   // u_out = u_ref + L⁻ᵀ Y P
   w_.noalias() = Y * p;
   llt_M_.matrixU().solveInPlace(w_);
   u_out = u_ref + w_;
+  if (!impact) position_correction(n, h);
+}
+
+// (7) Split-impulse position correction: pairs found inside their plane by more than ε_g (the
+// motion's curvature within a sub-step) are moved out by a displacement h u_c that no
+// velocity keeps (so no kinetic energy is injected and nothing bounces):
+//   0 ≤ P_c ⊥ (G P_c)_n + (g + ε_g)/h ≥ 0  (frictionless, normal rows),  u_c = M⁻¹ Jᵀ P_c
+void RigidContactStepper::position_correction(int n, double h) {
+  u_corr_.setZero();
+  bool any = false;
+  for (int i = 0; i < n; ++i) any = any || gap_[touching_[i]] < -options_.contact_tolerance;
+  if (!any) return;
+  const int m = 3 * n;
+  auto c = c_.head(m);
+  c.setZero();
+  for (int i = 0; i < n; ++i)
+    c[3 * i + 2] = std::min(0.0, gap_[touching_[i]] + options_.contact_tolerance) / h;
+  auto p = p_.head(m);
+  p.setZero();
+  mu_zero_.head(n).setZero();
+  solver_.solve(G_.topLeftCorner(m, m), c, mu_zero_.head(n), options_.solver, p);
+  u_corr_.noalias() = Y_.leftCols(m) * p;
+  llt_M_.matrixU().solveInPlace(u_corr_);
+  ++report_.corrections;
 }
 
 bool RigidContactStepper::step(Eigen::VectorXd& q, Eigen::VectorXd& u, const Eigen::VectorXd& tau,
@@ -327,7 +388,9 @@ bool RigidContactStepper::step(Eigen::VectorXd& q, Eigen::VectorXd& u, const Eig
       contact_solve(u_f_, u_plus_, false, h);
       for (int k : touching_) active_[k] = 1;
     }
+    // (6), plus the split-impulse displacement h u_c of (7)
     u_mid_ = 0.5 * (u_w_ + u_plus_);
+    if (!touching_.empty()) u_mid_ += (h / t) * u_corr_;
     integrate_into(model_, q_w_, u_mid_, t, q_w_);
     u_w_ = u_plus_;
     remaining -= t;
@@ -345,11 +408,12 @@ void RigidContactStepper::finish(const Eigen::VectorXd& q, double h) {
   for (int k = 0; k < static_cast<int>(pairs_.size()); ++k) {
     RigidContactPair& p = pairs_[k];
     const ContactPlane& plane = env_.planes[p.plane];
+    const Vector3 n = R_pair_[k].col(2);
     p.active = active_[k] != 0;
     report_.active += p.active;
     p.I_F = P_sum_.segment<3>(3 * k) / h;
-    p.normal_force = plane.I_n.dot(p.I_F);
-    const double F_t = (p.I_F - p.normal_force * plane.I_n).norm();
+    p.normal_force = n.dot(p.I_F);
+    const double F_t = (p.I_F - p.normal_force * n).norm();
     p.cone_usage = p.normal_force > 0.0 && plane.mu > 0.0 ? F_t / (plane.mu * p.normal_force) : 0.0;
     p.sliding = p.active && p.normal_force > 0.0 &&
                 sigma_.segment<2>(3 * k).norm() > options_.impact_velocity;
@@ -360,12 +424,9 @@ void RigidContactStepper::finish(const Eigen::VectorXd& q, double h) {
 
 void RigidContactStepper::observe(const Eigen::VectorXd& q) {
   forward_kinematics(model_, data_, q);
-  for (RigidContactPair& p : pairs_) {
-    const ContactSite& s = sites_[p.site];
-    const ContactPlane& plane = env_.planes[p.plane];
-    const Vector3 centre = data_.T_IB[s.body].act(s.B_r_BS);
-    p.gap = plane.I_n.dot(centre - plane.I_r_IO) - s.radius;
-    p.I_r_IP = centre - s.radius * plane.I_n;
+  for (int k = 0; k < static_cast<int>(pairs_.size()); ++k) {
+    const ContactSite& s = sites_[pairs_[k].site];
+    plane_geometry(k, data_.T_IB[s.body].act(s.B_r_BS));
   }
 }
 

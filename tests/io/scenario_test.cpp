@@ -77,6 +77,49 @@ TEST(Scenario, ExampleDoublePendulumSwingLoadsAndRuns) {
   EXPECT_LT(r.energy_max_drift / std::abs(r.energy_initial), 1e-6);
 }
 
+// The rigid contact model: shapes, planes on bodies, restitution and solver settings reach
+// the simulation options and the environment; misuse names the field.
+TEST(Scenario, RigidContactEnvironmentIsParsedAndMisuseNamesTheField) {
+  const Scenario sc = parse_scenario(base_scenario(R"(
+environment:
+  model: rigid
+  planes:
+    - {name: ground, normal: [0, 0, 1], mu: 0.7, restitution: 0.5}
+    - {name: face, body: link2, point: [0, 0, 0.1], normal: [0, 0, 1], touches: [tip]}
+  contacts: [{name: tip, body: link1}]
+  spheres: [{body: link2, radius: 0.05}]
+  boxes: [{name: block, body: link1, size: [0.1, 0.2, 0.3]}]
+  solver: {method: projected_gauss_seidel, cone: pyramid, tolerance: 1.0e-9, max_iterations: 50}
+)"),
+                                     "test.yaml", kModelsDir);
+  EXPECT_EQ(sc.options.contact_model, ContactModel::Rigid);
+  EXPECT_EQ(sc.options.rigid.solver.method, ContactSolverMethod::ProjectedGaussSeidel);
+  EXPECT_EQ(sc.options.rigid.solver.cone, FrictionCone::Pyramid);
+  EXPECT_DOUBLE_EQ(sc.options.rigid.solver.tolerance, 1e-9);
+  EXPECT_EQ(sc.options.rigid.solver.max_iterations, 50);
+  ASSERT_EQ(sc.environment.planes.size(), 2u);
+  EXPECT_DOUBLE_EQ(sc.environment.planes[0].restitution, 0.5);
+  EXPECT_EQ(sc.environment.planes[1].body, "link2");
+  ASSERT_EQ(sc.environment.planes[1].touches.size(), 1u);
+  EXPECT_EQ(sc.environment.planes[1].touches[0], "tip");
+  ASSERT_EQ(sc.environment.spheres.size(), 1u);
+  EXPECT_DOUBLE_EQ(sc.environment.spheres[0].radius, 0.05);
+  ASSERT_EQ(sc.environment.boxes.size(), 1u);
+  EXPECT_DOUBLE_EQ(sc.environment.boxes[0].half_extents.z(), 0.15);
+
+  EXPECT_TRUE(contains(
+      error_of(base_scenario("environment: {spheres: [{body: link1, radius: 0.1}]}\n")), "rigid"));
+  EXPECT_TRUE(contains(error_of(base_scenario("environment: {model: stiff}\n")), "penalty, rigid"));
+  EXPECT_TRUE(contains(
+      error_of(base_scenario("environment: {model: rigid, planes: [{body: nope}]}\n")), "nope"));
+  EXPECT_TRUE(
+      contains(error_of(base_scenario("environment: {model: rigid, planes: [{restitution: 2}]}\n")),
+               "restitution"));
+  EXPECT_TRUE(
+      contains(error_of(base_scenario("environment: {model: rigid, solver: {method: newton}}\n")),
+               "newton"));
+}
+
 TEST(Scenario, EnvironmentAndOptionsAreParsed) {
   const Scenario sc = parse_scenario(base_scenario(R"(
 integrator: implicit_euler

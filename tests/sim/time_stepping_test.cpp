@@ -1,6 +1,7 @@
 // The rigid-contact time stepper (sim/time_stepping.hpp) on the validation scenes of issue 13:
 // a box on an incline below and above atan μ, a cube on four corners pushed at 0.9 and 1.1 μmg,
-// a sphere rolling down a 15° incline, a bouncing ball, ANYmal dropped on the ground.
+// a sphere rolling down a 15° incline, a bouncing ball, ANYmal dropped on the ground, a stack
+// of ten cubes with masses spanning 1e6.
 #include "rodyn/sim/time_stepping.hpp"
 
 #include <gtest/gtest.h>
@@ -256,6 +257,88 @@ TEST(TimeStepping, AnymalDroppedOnTheGroundComesToRest) {
   EXPECT_LT(max_cone, 1e-12);
   EXPECT_LT(u.norm(), 1e-6);    // at rest
   EXPECT_GT(E0 - E, 0.5 * E0);  // the fall's energy went into the impacts and friction
+}
+
+// A stack of ten 10 cm cubes, the masses spanning 1e6 (heavy at the bottom, then on top):
+// each cube's corners touch the top face of the cube below (a plane on that body), the
+// bottom one the ground. Released 1 mm apart, they land on each other and come to rest;
+// the ground then carries the whole weight and nothing drifts.
+TEST(TimeStepping, StackOfCubesWithMassesSpanningAMillionComesToRest) {
+  for (const bool heavy_on_top : {false, true}) {
+    const int n = 10;
+    const double a = 0.1;
+    ModelBuilder b("stack");
+    std::vector<double> mass(n);
+    for (int i = 0; i < n; ++i) {
+      mass[i] = std::pow(10.0, 6.0 * (heavy_on_top ? i : n - 1 - i) / (n - 1));
+      b.add_joint(0, JointType::FreeFlyer, "cube" + std::to_string(i) + "_joint", Transform(),
+                  Vector3::Zero(), "cube" + std::to_string(i),
+                  SpatialInertia::from_com(mass[i], Vector3::Zero(),
+                                           Matrix3::Identity() * mass[i] * a * a / 6));
+    }
+    const Model m = b.build();
+    Environment env;
+    ContactPlane ground = plane(0.0, 0.5);
+    ground.touches = {"cube0"};
+    env.planes.push_back(ground);
+    for (int i = 0; i < n; ++i) {
+      ContactBox box;
+      box.name = "cube" + std::to_string(i);
+      box.body = box.name;
+      box.half_extents = Vector3::Constant(a / 2);
+      env.boxes.push_back(box);
+      if (i + 1 < n) {
+        ContactPlane top = plane(0.0, 0.5);
+        top.name = "top" + std::to_string(i);
+        top.body = box.name;
+        top.I_r_IO = Vector3(0, 0, a / 2);
+        top.touches = {"cube" + std::to_string(i + 1)};
+        env.planes.push_back(top);
+      }
+    }
+    TimeSteppingOptions o;
+    o.solver.tolerance = 1e-10;
+    o.solver.max_iterations = 5000;
+    RigidContactStepper stepper(m, env, o);
+    Eigen::VectorXd q(m.nq), u = Eigen::VectorXd::Zero(m.nv);
+    // released with 1 mm between the cubes and above the ground: they fall onto each other
+    for (int i = 0; i < n; ++i)
+      q.segment<7>(7 * i) << 0, 0, a / 2 + (a + 1e-3) * i + 1e-3, 1, 0, 0, 0;
+    const Eigen::VectorXd tau = Eigen::VectorXd::Zero(m.nv);
+    Eigen::VectorXd q0;
+    int unconverged = 0, impacts = 0;
+    double worst_residual = 0;
+    for (int k = 0; k < 300; ++k) {
+      ASSERT_TRUE(stepper.step(q, u, tau, 1e-3)) << k;
+      unconverged += !stepper.report().converged;
+      impacts += stepper.report().impacts;
+      worst_residual = std::max(worst_residual, stepper.report().accuracy.residual);
+      if (k == 149) q0 = q;  // settled: the drift is measured from here
+    }
+    const std::string key = heavy_on_top ? "stack_heavy_on_top_" : "stack_heavy_at_bottom_";
+    test::record(key + "impacts", impacts);
+    test::record(key + "final_speed", u.norm());
+    EXPECT_GT(impacts, 0);
+    EXPECT_LT(u.norm(), 1e-6);
+    test::record(key + "unconverged_steps", unconverged);
+    test::record(key + "worst_residual_m_per_s", worst_residual);
+    double drift = 0;
+    for (int i = 0; i < n; ++i)
+      drift = std::max(drift, (q.segment<3>(7 * i) - q0.segment<3>(7 * i)).norm());
+    test::record(key + "drift_m", drift);
+    // the ground carries the whole stack: Σ m g
+    double total = 0, ground_force = 0;
+    for (double x : mass) total += x;
+    for (const RigidContactPair& c : stepper.pairs())
+      if (c.plane == 0) ground_force += c.normal_force;
+    test::record(key + "ground_force_rel_err", std::abs(ground_force - total * kG) / (total * kG));
+    // the heavy-on-top stack may leave a solve above its tolerance (at an impact); the step
+    // says so (report().converged) and the count is recorded; the light-on-top one may not
+    if (!heavy_on_top) EXPECT_EQ(unconverged, 0);
+    EXPECT_LE(unconverged, 5);
+    EXPECT_LT(drift, 1e-6);
+    EXPECT_NEAR(ground_force, total * kG, 1e-6 * total * kG);
+  }
 }
 
 TEST(TimeStepping, BadInputIsATypedError) {

@@ -47,6 +47,12 @@ struct ContactPlane {
   double tangential_damping = 1e2;    ///< d_t of the stick-slip anchor spring, N·s/m
   /// e of Newton's impact law v_n⁺ = −e v_n⁻ in the rigid (time-stepping) contact model, [0, 1]
   double restitution = 0.0;
+  /// Rigid contact model only: the body the plane moves with (I_r_IO and I_n are then given
+  /// in that body's axes, e.g. the top face of a box); empty: the world.
+  std::string body;
+  /// Rigid contact model only: the sites that can touch the plane (point, sphere or box names;
+  /// a box stands for its corners); empty: every site on another body.
+  std::vector<std::string> touches;
 };
 
 /// A robot point that can touch every plane: given either by a frame name (`frame`, the

@@ -11,7 +11,9 @@
 ///               u_f = u + τ M⁻¹(τ_a − b − g),   σ = J u⁺ = J u_f + G P,  K_μ ∋ P ⊥ σ̃
 ///               u⁺ = u_f + M⁻¹ Jᵀ P,   q⁺ = q ⊕ τ (u + u⁺)/2
 /// A touching pair found inside its plane by more than ε_g (the motion's curvature within a
-/// sub-step) gets the normal target σ_n = v_n⁺ + (g + ε_g)/h ≥ 0: pushed out over one step.
+/// sub-step) is moved out by a split-impulse displacement h M⁻¹ Jᵀ P_c, frictionless, with
+/// (J M⁻¹ Jᵀ P_c)_n ≥ −(g + ε_g)/h: no velocity keeps it (nothing bounces, no kinetic energy
+/// is added; the lift's potential energy is at most m g |g|).
 /// J stacks the point Jacobians of the touching pairs in their contact frames [t1, t2, n]
 /// (normal last) and G = J M⁻¹ Jᵀ is the Delassus operator (frictional_contact_solver.hpp).
 /// The trapezoidal position update integrates constant accelerations exactly (free flight,
@@ -73,6 +75,7 @@ struct TimeStepReport {
   int active = 0;            ///< pairs in the last sub-step's solve
   bool converged = true;     ///< every contact solve reached its tolerance
   int fallbacks = 0;         ///< solves retried with the other method
+  int corrections = 0;       ///< split-impulse position corrections
   ContactAccuracy accuracy;  ///< worst criteria (signorini, complementarity, cone, residual)
   double penetration = 0.0;  ///< max(0, −min gap) at the end of the step, m
 };
@@ -117,13 +120,17 @@ class RigidContactStepper {
   bool is_touching(int pair) const;
   void contact_solve(const Eigen::VectorXd& u_ref, Eigen::VectorXd& u_out, bool impact, double h);
   void finish(const Eigen::VectorXd& q, double h);
+  Vector3 plane_geometry(int pair, const Vector3& centre);
+  void position_correction(int touching, double h);
 
   const Model& model_;
   Environment env_;
   TimeSteppingOptions options_;
   std::vector<ContactSite> sites_;
   std::vector<RigidContactPair> pairs_;
-  std::vector<Matrix3> R_plane_;  // [t1 t2 n] per plane
+  std::vector<Matrix3> R_plane_;  // [t1 t2 n] per plane, in its body's (or the world's) axes
+  std::vector<int> plane_body_;   // the body each plane moves with, 0: the world
+  std::vector<Matrix3> R_pair_;   // per pair: its plane's [t1 t2 n] in world axes, now
   Data data_;
   FrictionalContactSolver solver_;
   TimeStepReport report_;
@@ -138,7 +145,8 @@ class RigidContactStepper {
   Eigen::VectorXd p_try_, sigma_try_;       // the first method's impulses; σ of the kept ones
   std::vector<int> touching_;               // pair index of each touching row block
   std::vector<char> active_;                // per pair: in the last sub-step's solve
-  Matrix6X J6_;
+  Matrix6X J6_, J6b_;
+  Eigen::VectorXd u_corr_, mu_zero_;  // split-impulse velocity u_c; μ = 0 for its solve
 };
 
 }  // namespace rodyn
