@@ -1,8 +1,10 @@
 // The frictional contact solver (contact/frictional_contact_solver.hpp), both methods:
 // closed forms (a point mass and a cube on four corners that stick or slide, a stack at rest
 // with masses spanning 1e6), frictionless LCPs against active-set enumeration, PGS against
-// ADMM on random frictional problems, the De Saxcé criteria on hand-made solutions, the
-// cone projections against Moreau's decomposition, warm starts, the iteration cap, the
+// ADMM on random frictional problems, the exact local solve of PGS (a strongly coupled
+// contact, random coupled and singular blocks: one sweep), the De Saxcé criteria on
+// hand-made solutions, the cone
+// projections against Moreau's decomposition, warm starts, the iteration cap, the
 // no-allocation promise and bad input.
 #include "rodyn/contact/frictional_contact_solver.hpp"
 
@@ -12,6 +14,7 @@
 #include <cmath>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "rodyn/core/error.hpp"
 #include "support/no_alloc.hpp"
@@ -583,6 +586,226 @@ TEST(FrictionalContactSolver, StackWithTheHeaviestBodyOnTopDefeatsPgsAndSaysSo) 
     EXPECT_GT(r.accuracy.residual, 1e-2);  // measured 7.7e-2 m/s: the stack sinks
     const ContactAccuracy audit = contact_accuracy(s.G, s.c, s.mu, r.p);
     EXPECT_DOUBLE_EQ(r.accuracy.residual, audit.residual);
+  }
+}
+
+// ----- the exact local solve of PGS ----------------------------------------------------------
+
+// A problem given by its numbers (G, c, μ).
+struct Instance {
+  Eigen::MatrixXd G;
+  Eigen::VectorXd c, mu;
+};
+
+// One contact whose G couples the tangential and normal rows strongly (G_tn = 2.98 against
+// G_nn = 1.42; eigenvalues 0.209, 2.18, 9.18), μ = 0.8. It slides: p = [0.00107282,
+// 0.000994508, 0.00182859], σ_n = 0. The former local iteration of PGS (alternating normal and
+// tangential projections, step 1/λ_max(G_tt)) cycled back to p = 0 every sweep: 2000 sweeps,
+// residual 4.7e-3.
+Instance coupled_single_contact() {
+  Instance s;
+  s.G.resize(3, 3);
+  s.G << 8.0383830921408634, -0.23995028120802941, 2.9750959255693346, -0.23995028120802941,
+      2.1144144095802528, 0.29109692967820389, 2.9750959255693346, 0.29109692967820389,
+      1.4165619856602447;
+  s.c.resize(3);
+  s.c << -0.07758896831207629, -0.061486674248931748, -0.0060715582765442644;
+  s.mu = Eigen::VectorXd::Constant(1, 0.8);
+  return s;
+}
+
+enum class Regime { Open, Stick, Slide };
+
+// The Coulomb law contact by contact on (p, σ = G p + c), with the Coulomb cone: open (p = 0,
+// σ_n ≥ 0), stick (σ = 0, ‖p_t‖ ≤ μ p_n) or slide (σ_n = 0, ‖p_t‖ = μ p_n and p_t opposite σ_t:
+// p_tᵀσ_t = −μ p_n ‖σ_t‖), within tol_p (impulse) and tol_v (velocity); the regimes found.
+std::vector<Regime> expect_coulomb_law(const Eigen::MatrixXd& G, const Eigen::VectorXd& c,
+                                       const Eigen::VectorXd& mu, const Eigen::VectorXd& p,
+                                       double tol_p, double tol_v, const std::string& label) {
+  const Eigen::VectorXd sigma = G * p + c;
+  std::vector<Regime> regimes;
+  for (int i = 0; i < mu.size(); ++i) {
+    const Vector3 pi = p.segment<3>(3 * i), si = sigma.segment<3>(3 * i);
+    const double pt = pi.head<2>().norm(), st = si.head<2>().norm();
+    EXPECT_GE(pi(2), 0.0) << label << " contact " << i;
+    EXPECT_LE(pt, mu(i) * pi(2) + tol_p) << label << " contact " << i;  // p ∈ K_μ
+    EXPECT_GE(si(2), -tol_v) << label << " contact " << i;              // σ̃ ∈ K*_μ
+    if (pi(2) <= tol_p) {
+      regimes.push_back(Regime::Open);
+      EXPECT_LE(pi.norm(), tol_p) << label << " contact " << i;
+    } else if (si.norm() <= tol_v) {
+      regimes.push_back(Regime::Stick);
+    } else {
+      regimes.push_back(Regime::Slide);
+      EXPECT_LE(std::abs(si(2)), tol_v) << label << " contact " << i;
+      EXPECT_NEAR(pt, mu(i) * pi(2), tol_p) << label << " contact " << i;
+      EXPECT_NEAR(pi.head<2>().dot(si.head<2>()), -mu(i) * pi(2) * st, tol_p * st)
+          << label << " contact " << i;
+    }
+  }
+  return regimes;
+}
+
+TEST(FrictionalContactSolver, PgsSolvesAStronglyCoupledSlidingContactInOneSweep) {
+  const Instance s = coupled_single_contact();
+  const Eigen::Vector3d expected(0.00107282, 0.000994508, 0.00182859);  // measured, ADMM
+  FrictionalContactSolver solver;
+  Eigen::VectorXd p = Eigen::VectorXd::Zero(3);
+  const ContactAccuracy& a =
+      solver.solve(s.G, s.c, s.mu,
+                   options_for(ContactSolverMethod::ProjectedGaussSeidel, 1e-14, 2000), p);
+  ASSERT_TRUE(a.converged);
+  EXPECT_EQ(a.iterations, 1);    // the local solve is exact: one sweep solves one contact
+  EXPECT_LE(a.residual, 1e-16);  // measured 3.7e-18
+  EXPECT_LE((p - expected).cwiseAbs().maxCoeff(), 1e-8);
+  EXPECT_EQ(expect_coulomb_law(s.G, s.c, s.mu, p, 1e-15, 1e-15, "pgs"),
+            std::vector<Regime>{Regime::Slide});
+  const ContactAccuracy audit = contact_accuracy(s.G, s.c, s.mu, p, FrictionCone::Coulomb, 1e-14);
+  EXPECT_TRUE(audit.converged);
+  EXPECT_LE(audit.complementarity, 1e-18);
+  EXPECT_LE(audit.cone_violation, 1e-18);
+  // ADMM reaches the same sliding solution
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(3);
+  ASSERT_TRUE(solver.solve(s.G, s.c, s.mu, options_for(ContactSolverMethod::Admm, 1e-13, 10000), q)
+                  .converged);
+  EXPECT_LE((q - p).cwiseAbs().maxCoeff(), 1e-12);
+  // the pyramid: one sweep too, and ADMM agrees
+  FrictionalContactOptions o = options_for(ContactSolverMethod::ProjectedGaussSeidel, 1e-14, 2000);
+  o.cone = FrictionCone::Pyramid;
+  p.setZero();
+  ASSERT_TRUE(solver.solve(s.G, s.c, s.mu, o, p).converged);
+  EXPECT_EQ(solver.accuracy().iterations, 1);
+  o.method = ContactSolverMethod::Admm;
+  o.tolerance = 1e-13;
+  q.setZero();
+  ASSERT_TRUE(solver.solve(s.G, s.c, s.mu, o, q).converged);
+  EXPECT_LE((q - p).cwiseAbs().maxCoeff(), 1e-12);
+}
+
+// Random SPD W = [W_tt r; rᵀ w] with w = w₀ (1 + ε), w₀ = rᵀ W_tt⁻¹ r, ε ∈ [0.01, 1]: the
+// Schur complement w − w₀ of W_tt is at most w/2, so that the normal row is nearly a
+// combination of the tangential ones (strong coupling; μ‖r‖ > w, the Painlevé-like case, in
+// a quarter of the draws); b random, pushing in (b_n < 0) 85 % of the time.
+Instance random_coupled_contact(std::mt19937& rng) {
+  std::normal_distribution<double> normal(0.0, 1.0);
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  // one draw per statement: the order of evaluation of arguments is unspecified
+  const auto draws = [&](auto& distribution, int count) {
+    Eigen::VectorXd v(count);
+    for (int k = 0; k < count; ++k) v(k) = distribution(rng);
+    return v;
+  };
+  const Eigen::VectorXd a = draws(normal, 4), u = draws(uniform, 6), t = draws(normal, 4);
+  Eigen::Matrix2d A;
+  A << a(0), a(1), a(2), a(3);
+  const Eigen::Matrix2d Wtt = A * A.transpose() + 0.5 * Eigen::Matrix2d::Identity();
+  const Eigen::Vector2d r = (0.3 + 2.7 * u(0)) * t.head<2>();
+  const double w0 = r.dot(Wtt.ldlt().solve(r));
+  Instance s;
+  s.G.resize(3, 3);
+  s.G.topLeftCorner<2, 2>() = Wtt;
+  s.G.block<2, 1>(0, 2) = r;
+  s.G.block<1, 2>(2, 0) = r.transpose();
+  s.G(2, 2) = w0 * (1.0 + std::pow(10.0, -2.0 * u(1)));
+  s.c = Eigen::Vector3d(t(2), t(3), u(2) < 0.85 ? -u(3) : u(3));
+  s.mu = Eigen::VectorXd::Constant(1, u(4) < 0.1 ? 0.0 : 1.5 * u(5));
+  return s;
+}
+
+TEST(FrictionalContactSolver, PgsSolvesRandomStronglyCoupledContactsInOneSweep) {
+  for (FrictionCone cone : {FrictionCone::Coulomb, FrictionCone::Pyramid}) {
+    std::mt19937 rng(17);
+    int painleve = 0, open = 0, stick = 0, slide = 0, admm_failures = 0;
+    FrictionalContactSolver solver(1);
+    for (int trial = 0; trial < 300; ++trial) {
+      const Instance s = random_coupled_contact(rng);
+      const std::string label = std::string(to_string(cone)) + " trial " + std::to_string(trial);
+      if (s.mu(0) * s.G.block<2, 1>(0, 2).norm() > s.G(2, 2)) ++painleve;
+      FrictionalContactOptions o =
+          options_for(ContactSolverMethod::ProjectedGaussSeidel, 1e-11, 100);
+      o.cone = cone;
+      Eigen::VectorXd p = Eigen::VectorXd::Zero(3);
+      const ContactAccuracy& a = solver.solve(s.G, s.c, s.mu, o, p);
+      ASSERT_TRUE(a.converged) << label << " residual " << a.residual;
+      EXPECT_LE(a.iterations, 1) << label;  // 0: p = 0 is already the solution (open)
+      const Eigen::Vector3d sigma = solver.velocity();
+      const double scale = 1.0 + p.norm();
+      if (cone == FrictionCone::Coulomb) {
+        const Regime regime =
+            expect_coulomb_law(s.G, s.c, s.mu, p, 1e-10 * scale, 1e-10, label).front();
+        open += regime == Regime::Open;
+        stick += regime == Regime::Stick;
+        slide += regime == Regime::Slide;
+      }
+      // ADMM from p = 0 finds the same solution (PGS takes the least p_n when there are
+      // several; ADMM was seen to reach that one)
+      o.method = ContactSolverMethod::Admm;
+      o.max_iterations = 20000;
+      Eigen::VectorXd q = Eigen::VectorXd::Zero(3);
+      if (!solver.solve(s.G, s.c, s.mu, o, q).converged) {
+        ++admm_failures;  // ADMM's De Saxcé iteration on σ(z) = G z + c
+        continue;
+      }
+      if ((q - p).cwiseAbs().maxCoeff() > 1e-8 * scale) {
+        ++admm_failures;  // another solution of the same law (it is not unique)
+        EXPECT_TRUE(contact_accuracy(s.G, s.c, s.mu, q, cone, 1e-11).converged) << label;
+        continue;
+      }
+      EXPECT_LE((solver.velocity() - sigma).cwiseAbs().maxCoeff(), 1e-9) << label;
+    }
+    EXPECT_GT(painleve, 40) << to_string(cone);      // μ‖r‖ > w
+    EXPECT_LE(admm_failures, 3) << to_string(cone);  // measured 1 and 1
+    if (cone == FrictionCone::Coulomb) {
+      EXPECT_GT(open, 20);
+      EXPECT_GT(stick, 10);
+      EXPECT_GT(slide, 100);
+    }
+  }
+}
+
+TEST(FrictionalContactSolver, PgsSolvesSingularContactBlocksInOneSweep) {
+  // W = J Jᵀ with J 3×2 (rank 2) or 3×1 (rank 1): the contact moves in fewer than 3
+  // directions; b = W v is reachable (the velocity of some motion), pushing in mostly
+  std::mt19937 rng(23);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  for (FrictionCone cone : {FrictionCone::Coulomb, FrictionCone::Pyramid}) {
+    for (int trial = 0; trial < 200; ++trial) {
+      const int rank = 1 + trial % 2;
+      Eigen::MatrixXd J(3, rank);
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < rank; ++j) J(i, j) = normal(rng);
+      const Eigen::MatrixXd W = J * J.transpose();
+      Eigen::VectorXd b = W * Eigen::Vector3d(normal(rng), normal(rng), normal(rng));
+      if ((b(2) > 0.0) == (uniform(rng) < 0.85)) b = -b;
+      const Eigen::VectorXd mu = Eigen::VectorXd::Constant(1, 1.5 * uniform(rng));
+      FrictionalContactOptions o =
+          options_for(ContactSolverMethod::ProjectedGaussSeidel, 1e-11, 100);
+      o.cone = cone;
+      FrictionalContactSolver solver;
+      Eigen::VectorXd p = Eigen::VectorXd::Zero(3);
+      const std::string label = std::string(to_string(cone)) + " trial " + std::to_string(trial);
+      ASSERT_TRUE(solver.solve(W, b, mu, o, p).converged) << label;
+      EXPECT_LE(solver.accuracy().iterations, 1) << label;
+      if (cone == FrictionCone::Coulomb)
+        expect_coulomb_law(W, b, mu, p, 1e-10 * (1.0 + p.norm()), 1e-10, label);
+    }
+  }
+}
+
+TEST(FrictionalContactSolver, ExactLocalSolvesAllocateNothing) {
+  const Instance one = coupled_single_contact();  // the several-roots path of the local solve
+  FrictionalContactSolver solver(1);
+  for (FrictionCone cone : {FrictionCone::Coulomb, FrictionCone::Pyramid}) {
+    FrictionalContactOptions o =
+        options_for(ContactSolverMethod::ProjectedGaussSeidel, 1e-12, 1000);
+    o.cone = cone;
+    Eigen::VectorXd p1 = Eigen::VectorXd::Zero(3);
+    {
+      const test::NoAllocGuard guard;
+      solver.solve(one.G, one.c, one.mu, o, p1);
+    }
+    EXPECT_TRUE(solver.accuracy().converged) << to_string(cone);
   }
 }
 

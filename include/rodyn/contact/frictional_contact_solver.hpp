@@ -60,13 +60,13 @@ struct FrictionalContactOptions {
   int max_iterations = 1000;
   /// Stop once ContactAccuracy::residual ≤ tolerance (> 0; velocity units, m/s).
   double tolerance = 1e-10;
-  /// Relaxation ω ∈ (0, 2). PGS: p_i ← Π_K(p_i + ω (p_i,local − p_i)), ω > 1 over-relaxes.
+  /// Relaxation ω ∈ (0, 2). PGS: p_i ← Π_K(p_i + ω (p_i,local − p_i)), ω > 1 over-relaxes,
+  /// ω < 1 damps sweeps that cycle.
   /// ADMM: λ̂ = ω λ + (1 − ω) z (over-relaxed ADMM [Boyd et al. 2011, 3.4.3]).
   double relaxation = 1.0;
-  /// PGS: passes over the local 3×3 problem per block visit (normal, then tangential
-  /// projection), ≥ 1; they stop early once the local impulse no longer changes. 1 is the
-  /// classic PGS; on 200 random problems (1 to 10 contacts, tolerance 1e-12) 3 passes took
-  /// 34 % fewer sweeps than 1, and 20 passes 7 % fewer than 3.
+  /// PGS with the pyramid only: passes of the former local iteration (alternating normal and
+  /// tangential projections), the last resort when no mode of the exact enumeration holds
+  /// (a degenerate, singular block), ≥ 1. The Coulomb local solve is exact and ignores it.
   int local_iterations = 3;
   /// ADMM: initial penalty ρ = rho · ḡ, > 0.
   double rho = 1.0;
@@ -135,15 +135,44 @@ ContactAccuracy contact_accuracy(const Eigen::Ref<const Eigen::MatrixXd>& G,
 /// problem sizes; the caller keeps p between steps for the warm start).
 ///
 /// ProjectedGaussSeidel: sweep the contacts i = 1..nc, each time solving the local problem
-/// of contact i with the others fixed,
-///   σ_i = G_ii p_i + b_i,  b_i = c_i + Σ_{j≠i} G_ij p_j,   K_μ ∋ p_i ⊥ σ̃_i ∈ K*_μ,
-/// by alternating the exact normal and tangential projections
-///   p_n ← max(0, p_n − σ_n / G_ii,nn),   p_t ← Π_{D(μ p_n)}(p_t − σ_t / λ_max(G_ii,tt))
-/// (D(r) the disc ‖p_t‖ ≤ r, or the square ‖p_t‖∞ ≤ r for the pyramid), whose fixed point is
-/// the Coulomb law (exact in one pass when G_ii is diagonal), then relaxing
-/// p_i ← Π_K(p_i + ω (p_i,local − p_i)). Needs only positive diagonal blocks: singular G is
-/// fine; its rate degrades with the mass ratio (see the tests). Cost O((3nc)²) per sweep.
+/// of contact i with the others fixed, exactly (to rounding), then relaxing
+///   p_i ← Π_K(p_i + ω (p_i,local − p_i)),     σ_i = W p_i + b,  W = G_ii,
+///   b = c_i + Σ_{j≠i} G_ij p_j.
+/// Needs only positive diagonal blocks: singular G (and singular W) is fine; the rate of the
+/// sweeps degrades with the mass ratio (see the tests). Cost O((3nc)²) per sweep.
 /// Ref: [Jourdan, Alart & Jean 1998], [Acary & Brogliato 2008, 13.7].
+///
+/// The local problem: one contact, K_μ ∋ p ⊥ σ̃ ∈ K*_μ, σ = W p + b, W symmetric PSD.
+/// Write W = [W_tt r; rᵀ w] (w = W_nn > 0, r = W_tn the tangential–normal coupling).
+///   open    b_n ≥ 0  ⇒  p = 0 (then σ = b, σ_n ≥ 0: the law holds; taken first).
+/// Otherwise p_n > 0, so σ_n = 0, which eliminates p_n (Schur complement of w):
+///   p_n = −(b_n + rᵀp_t)/w,   σ_t = S p_t + β,   S = W_tt − r rᵀ/w ⪰ 0,   β = b_t − r b_n/w.
+/// Stick (σ_t = 0, ‖p_t‖ ≤ μ p_n) and slide (σ_t = −α p_t with α = ‖σ_t‖/‖p_t‖ > 0,
+/// ‖p_t‖ = μ p_n) are one family: a tangential "damping" α ≥ 0,
+///   (S + α I) p_t(α) = −β,   F(α) = ‖p_t(α)‖ − μ p_n(α),
+///   stick  ⇔  F(0) ≤ 0,         slide  ⇔  F(α) = 0 at some α > 0.
+/// ‖p_t(α)‖ ≤ ‖β‖/α and p_n(α) ≥ (|b_n| − ‖r‖‖p_t‖)/w give F(α₁) < 0 at
+///   α₁ = 2 ‖β‖ (w + μ‖r‖) / (μ |b_n|),
+/// so if stick fails (F(0) > 0), F has a root in (0, α₁) by the intermediate value theorem:
+/// the local problem always has a solution, and bracketing finds one. With S = Q diag(s) Qᵀ
+/// (one 2×2 Jacobi rotation) p_t(α) = −Q (Qᵀβ ./ (s + α)) is explicit; F's real roots are
+/// among those of a quartic in α (F · (‖p_t‖ + μ p_n) · Π_k (s_k + α)²): when Descartes'
+/// rule of signs allows at most one root on (0, α₁) (or p_n(α) is monotone), one safeguarded
+/// Newton solve on the secular form ψ(α) = 1/‖p_t‖ − 1/(μ p_n) brackets it to rounding
+/// [Moré & Sorensen 1983]; otherwise the critical points of the quartic cut (0, α₁) into
+/// pieces with one root at most, and every sign change of F is solved.
+/// Uniqueness does not hold in general: strong coupling (μ‖r‖ of the order of w or more, as
+/// in a Painlevé-like configuration) can give one contact a stick and two slides at once.
+/// Among them the local solve takes the least p_n: the one ADMM from p = 0 reached on all
+/// of 23000 random strongly coupled contacts where it converged (all but 2 with the pyramid). A null direction
+/// of S (singular W) is handled as a pseudo-inverse when β has no component along it, else
+/// stick is ruled out.
+/// Pyramid: with p_n > 0 each tangential k sticks (σ_tk = 0, |p_tk| ≤ μ p_n) or slides
+/// (p_tk = −m μ p_n, m σ_tk ≥ 0, m = ±1): 3² = 9 linear 3×3 systems, exact, and the valid one
+/// with the least p_n wins (a degenerate block falls back on local_iterations passes of
+/// alternating projections). Example: G_ii eigenvalues 0.21, 2.2, 9.2 with G_tn = 2.98 against
+/// G_nn = 1.42 and μ = 0.8: the former alternating projections cycled at p = 0 for 2000
+/// sweeps (residual 4.7e-3), the exact solve ends in one sweep (residual 4e-18, sliding).
 ///
 /// Admm: ADMM on the CCP with the splitting λ = z, z ∈ K_μ, dual y (→ −σ̃), k = 0, 1, …
 ///   (G + (ρ + η) I) λ = ρ z + η λ⁻ − y − c − s       (linear step, Cholesky factor kept)
