@@ -24,9 +24,10 @@
 // ADMM on  min_{p ∈ K} ½ pᵀGp + (c + s)ᵀp  split as λ = z ∈ K (dual y, penalty ρ, prox η):
 //   (G + (ρ + η) I) λ = ρ z + η λ⁻ − y − c − s                                     (12)
 //   λ̂ = ω λ + (1 − ω) z,  z = Π_K(λ̂ + y/ρ),  y ← y + ρ (λ̂ − z)                     (13)
-//   σ = G z + c,  s_i = [0, 0, μ_i φ(σ_t,i)]                                         (14)
+//   s_i = [0, 0, μ_i φ(y_t,i)]   (the dual: −y ∈ K*_μ, −yᵀz = 0 after (13))          (14)
 // At a fixed point λ = z, y = −(G z + c + s) = −σ̃ and z = Π_K(z − σ̃/ρ): (3).
-// Residual balancing [Boyd et al. 2011, 3.4.1]: primal r_p = ḡ‖λ − z‖∞, dual r_d = ρ‖z − z⁻‖∞.
+// Residual balancing [Boyd et al. 2011, 3.4.1]: primal r_p = ḡ‖λ − z‖∞, dual r_d = ρ‖z − z⁻‖∞,
+// at most max_rho_updates changes of ρ.
 // Ref: [De Saxcé & Feng 1998], [Jourdan, Alart & Jean 1998], [Le Lidec et al. 2024],
 //      [Moré & Sorensen 1983].
 #include "rodyn/contact/frictional_contact_solver.hpp"
@@ -205,6 +206,7 @@ void check_options(const FrictionalContactOptions& o) {
     fail("rho_update_ratio", "a finite value > 1", o.rho_update_ratio);
   if (!(o.rho_update_factor > 1.0) || !std::isfinite(o.rho_update_factor))
     fail("rho_update_factor", "a finite value > 1", o.rho_update_factor);
+  if (o.max_rho_updates < 0) fail("max_rho_updates", "an integer >= 0", o.max_rho_updates);
   if (!(o.symmetry_tolerance >= 0.0) || !std::isfinite(o.symmetry_tolerance))
     fail("symmetry_tolerance", "a finite value >= 0", o.symmetry_tolerance);
 }
@@ -732,12 +734,12 @@ void FrictionalContactSolver::solve_admm(const Eigen::Ref<const Eigen::MatrixXd>
   double rho = std::clamp(o.rho * g_bar, rho_min, rho_max);
   factorize(G, rho + eta);
 
-  // σ = G z + c and s of (14)
+  // σ = G z + c (for the stopping test) and s of (14) from the dual: s_i = μ_i φ(y_t,i)
   const auto update_velocity = [&]() {
     sigma.noalias() = G * z;
     sigma += c;
     for (Eigen::Index i = 0; i < nc; ++i)
-      s(3 * i + 2) = mu(i) * tangential_norm(sigma.segment<3>(3 * i), o.cone);
+      s(3 * i + 2) = mu(i) * tangential_norm(y.segment<3>(3 * i), o.cone);
   };
 
   // warm start: z = λ = Π_K(p), y = −σ̃(z)
@@ -745,9 +747,13 @@ void FrictionalContactSolver::solve_admm(const Eigen::Ref<const Eigen::MatrixXd>
   for (Eigen::Index i = 0; i < nc; ++i)
     z.segment<3>(3 * i) = project_to_friction_cone(p.segment<3>(3 * i), mu(i), o.cone);
   lambda = z;
-  update_velocity();
+  sigma.noalias() = G * z;
+  sigma += c;
+  for (Eigen::Index i = 0; i < nc; ++i)
+    s(3 * i + 2) = mu(i) * tangential_norm(sigma.segment<3>(3 * i), o.cone);
   y = -(sigma + s);
   double r = residual(z, sigma, mu, scale, o.cone);
+  int updates = 0;  // changes of ρ so far (at most max_rho_updates)
   int k = 0;
   while (r > o.tolerance && k < o.max_iterations) {
     // (12): rhs, then the two triangular solves L Lᵀ λ = rhs in place
@@ -771,8 +777,8 @@ void FrictionalContactSolver::solve_admm(const Eigen::Ref<const Eigen::MatrixXd>
     update_velocity();
     r = residual(z, sigma, mu, scale, o.cone);
     ++k;
-    if (!o.adaptive_rho || r <= o.tolerance) continue;
-    // residual balancing; every change of ρ refactorizes (12)
+    if (!o.adaptive_rho || updates >= o.max_rho_updates || r <= o.tolerance) continue;
+    // residual balancing, max_rho_updates times at most; each change refactorizes (12)
     const double r_primal = g_bar * (lambda - z).cwiseAbs().maxCoeff();
     const double r_dual = rho * (z - z_prev).cwiseAbs().maxCoeff();
     double rho_new = rho;
@@ -782,6 +788,7 @@ void FrictionalContactSolver::solve_admm(const Eigen::Ref<const Eigen::MatrixXd>
       rho_new = std::max(rho / o.rho_update_factor, rho_min);
     if (rho_new != rho) {
       rho = rho_new;
+      ++updates;
       factorize(G, rho + eta);
     }
   }

@@ -2,8 +2,8 @@
 // closed forms (a point mass and a cube on four corners that stick or slide, a stack at rest
 // with masses spanning 1e6), frictionless LCPs against active-set enumeration, PGS against
 // ADMM on random frictional problems, the exact local solve of PGS (a strongly coupled
-// contact, random coupled and singular blocks: one sweep), the De Saxcé criteria on
-// hand-made solutions, the cone
+// contact, random coupled and singular blocks: one sweep), ADMM on a singular G that defeated
+// its former De Saxcé update, the De Saxcé criteria on hand-made solutions, the cone
 // projections against Moreau's decomposition, warm starts, the iteration cap, the
 // no-allocation promise and bad input.
 #include "rodyn/contact/frictional_contact_solver.hpp"
@@ -589,7 +589,7 @@ TEST(FrictionalContactSolver, StackWithTheHeaviestBodyOnTopDefeatsPgsAndSaysSo) 
   }
 }
 
-// ----- the exact local solve of PGS ----------------------------------------------------------
+// ----- the exact local solve of PGS, ADMM on a singular G ------------------------------------
 
 // A problem given by its numbers (G, c, μ).
 struct Instance {
@@ -611,6 +611,34 @@ Instance coupled_single_contact() {
   s.c.resize(3);
   s.c << -0.07758896831207629, -0.061486674248931748, -0.0060715582765442644;
   s.mu = Eigen::VectorXd::Constant(1, 0.8);
+  return s;
+}
+
+// Two contacts, μ = 0.8, G of rank 5 (eigenvalues −8e-17, 0.093, 0.127, 0.665, 1.03, 9.2),
+// symmetrised: both slide, p = [−0.0242245 −0.0408634 0.0593802 0.0181242 −0.0273312
+// 0.0409932]. The former ADMM (De Saxcé correction on σ(z) = G z + c) did not converge:
+// residual balancing set ρ = 0.2 ḡ at iteration 8, below the threshold (about 0.25 ḡ) under
+// which that fixed point is unstable; residual near 5e-3 after 200000 iterations.
+Instance singular_two_contacts() {
+  Instance s;
+  s.G.resize(6, 6);
+  s.G << 3.1551087621391072, -3.788673284694156, -1.5943488285828042, 0.2812590201566279,
+      0.026814306669707848, 0.07397597740316833,  //
+      -3.788673284694156, 5.5845711533826137, 2.1035233334547616, 0.38659196129000267,
+      0.041248579359306467, 0.13702072769005078,  //
+      -1.5943488285828042, 2.1035233334547616, 0.98048228611747412, 0.02704351078440748,
+      -0.049129637725540548, -0.11700262281429806,  //
+      0.2812590201566279, 0.38659196129000267, 0.02704351078440748, 0.61628006085953202,
+      -0.058201758003194791, 0.059285577373412279,  //
+      0.026814306669707862, 0.041248579359306467, -0.049129637725540555, -0.058201758003194798,
+      0.15412037249167632, 0.15652265240151109,  //
+      0.073975977403168316, 0.13702072769005078, -0.11700262281429807, 0.059285577373412307,
+      0.15652265240151109, 0.62027670941994573;
+  s.G = (0.5 * (s.G + s.G.transpose())).eval();
+  s.c.resize(6);
+  s.c << 0.010951077619054339, 0.003501944293760384, -0.0079229455429397945, -0.028667210414799693,
+      0.05610151481751266, -0.0078848558200231636;
+  s.mu = Eigen::VectorXd::Constant(2, 0.8);
   return s;
 }
 
@@ -682,6 +710,63 @@ TEST(FrictionalContactSolver, PgsSolvesAStronglyCoupledSlidingContactInOneSweep)
   EXPECT_LE((q - p).cwiseAbs().maxCoeff(), 1e-12);
 }
 
+TEST(FrictionalContactSolver, AdmmConvergesOnASingularTwoContactProblem) {
+  const Instance s = singular_two_contacts();
+  {
+    Eigen::FullPivLU<Eigen::MatrixXd> lu(s.G);
+    lu.setThreshold(1e-10);
+    EXPECT_EQ(lu.rank(), 5);
+  }
+  const double tol = 1e-10;
+  const Eigen::VectorXd expected =
+      (Eigen::VectorXd(6) << -0.0242245, -0.0408634, 0.0593802, 0.0181242, -0.0273312, 0.0409932)
+          .finished();  // measured, PGS
+  FrictionalContactSolver solver;
+  Eigen::VectorXd p = Eigen::VectorXd::Zero(6);
+  const ContactAccuracy& a =
+      solver.solve(s.G, s.c, s.mu, options_for(ContactSolverMethod::Admm, tol, 100000), p);
+  ASSERT_TRUE(a.converged);
+  EXPECT_LE(a.residual, tol);
+  EXPECT_LE(a.iterations, 300);  // measured 129 (200000 did not suffice before)
+  EXPECT_LE((p - expected).cwiseAbs().maxCoeff(), 1e-6);
+  EXPECT_EQ(expect_coulomb_law(s.G, s.c, s.mu, p, 1e-9, 1e-9, "admm"),
+            (std::vector<Regime>{Regime::Slide, Regime::Slide}));
+  EXPECT_TRUE(contact_accuracy(s.G, s.c, s.mu, p, FrictionCone::Coulomb, tol).converged);
+  const Eigen::VectorXd sigma = solver.velocity();
+  // PGS: the same solution (G is singular, but the sliding law pins p here)
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(6);
+  const ContactAccuracy& b =
+      solver.solve(s.G, s.c, s.mu,
+                   options_for(ContactSolverMethod::ProjectedGaussSeidel, tol, 10000), q);
+  ASSERT_TRUE(b.converged);
+  EXPECT_LE(b.iterations, 50);  // measured 12 (63 with the former local iteration)
+  EXPECT_LE((solver.velocity() - sigma).cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_LE((q - p).cwiseAbs().maxCoeff(), 1e-8);
+  // the pyramid: ADMM converges; PGS's sweeps 2-cycle at ω = 1 (residual 3.5e-4, the former
+  // local iteration too: 1.4e-2), each local solve being exact; under-relaxation ends it
+  FrictionalContactOptions pyramid = options_for(ContactSolverMethod::Admm, tol, 100000);
+  pyramid.cone = FrictionCone::Pyramid;
+  p.setZero();
+  ASSERT_TRUE(solver.solve(s.G, s.c, s.mu, pyramid, p).converged);
+  EXPECT_LE(solver.accuracy().iterations, 600);  // measured 261
+  const Eigen::VectorXd sigma_pyramid = solver.velocity();
+  pyramid.method = ContactSolverMethod::ProjectedGaussSeidel;
+  pyramid.relaxation = 0.7;
+  q.setZero();
+  ASSERT_TRUE(solver.solve(s.G, s.c, s.mu, pyramid, q).converged);
+  EXPECT_LE(solver.accuracy().iterations, 100);  // measured 21
+  EXPECT_LE((solver.velocity() - sigma_pyramid).cwiseAbs().maxCoeff(), 1e-9);
+  // the cause: ρ = 0.2 ḡ, where balancing had left the former iteration, now converges
+  FrictionalContactOptions fixed = options_for(ContactSolverMethod::Admm, tol, 100000);
+  fixed.adaptive_rho = false;
+  for (double rho : {0.01, 0.2, 1.0, 3.0}) {
+    fixed.rho = rho;
+    p.setZero();
+    EXPECT_TRUE(solver.solve(s.G, s.c, s.mu, fixed, p).converged) << "rho " << rho;
+    EXPECT_LE(solver.accuracy().iterations, 5000) << "rho " << rho;  // measured ≤ 1341
+  }
+}
+
 // Random SPD W = [W_tt r; rᵀ w] with w = w₀ (1 + ε), w₀ = rᵀ W_tt⁻¹ r, ε ∈ [0.01, 1]: the
 // Schur complement w − w₀ of W_tt is at most w/2, so that the normal row is nearly a
 // combination of the tangential ones (strong coupling; μ‖r‖ > w, the Painlevé-like case, in
@@ -715,7 +800,7 @@ Instance random_coupled_contact(std::mt19937& rng) {
 TEST(FrictionalContactSolver, PgsSolvesRandomStronglyCoupledContactsInOneSweep) {
   for (FrictionCone cone : {FrictionCone::Coulomb, FrictionCone::Pyramid}) {
     std::mt19937 rng(17);
-    int painleve = 0, open = 0, stick = 0, slide = 0, admm_failures = 0;
+    int painleve = 0, open = 0, stick = 0, slide = 0;
     FrictionalContactSolver solver(1);
     for (int trial = 0; trial < 300; ++trial) {
       const Instance s = random_coupled_contact(rng);
@@ -742,19 +827,11 @@ TEST(FrictionalContactSolver, PgsSolvesRandomStronglyCoupledContactsInOneSweep) 
       o.method = ContactSolverMethod::Admm;
       o.max_iterations = 20000;
       Eigen::VectorXd q = Eigen::VectorXd::Zero(3);
-      if (!solver.solve(s.G, s.c, s.mu, o, q).converged) {
-        ++admm_failures;  // ADMM's De Saxcé iteration on σ(z) = G z + c
-        continue;
-      }
-      if ((q - p).cwiseAbs().maxCoeff() > 1e-8 * scale) {
-        ++admm_failures;  // another solution of the same law (it is not unique)
-        EXPECT_TRUE(contact_accuracy(s.G, s.c, s.mu, q, cone, 1e-11).converged) << label;
-        continue;
-      }
+      ASSERT_TRUE(solver.solve(s.G, s.c, s.mu, o, q).converged) << label;
+      EXPECT_LE((q - p).cwiseAbs().maxCoeff(), 1e-8 * scale) << label;
       EXPECT_LE((solver.velocity() - sigma).cwiseAbs().maxCoeff(), 1e-9) << label;
     }
-    EXPECT_GT(painleve, 40) << to_string(cone);      // μ‖r‖ > w
-    EXPECT_LE(admm_failures, 3) << to_string(cone);  // measured 1 and 1
+    EXPECT_GT(painleve, 40) << to_string(cone);  // μ‖r‖ > w
     if (cone == FrictionCone::Coulomb) {
       EXPECT_GT(open, 20);
       EXPECT_GT(stick, 10);
@@ -795,17 +872,22 @@ TEST(FrictionalContactSolver, PgsSolvesSingularContactBlocksInOneSweep) {
 
 TEST(FrictionalContactSolver, ExactLocalSolvesAllocateNothing) {
   const Instance one = coupled_single_contact();  // the several-roots path of the local solve
-  FrictionalContactSolver solver(1);
+  const Instance two = singular_two_contacts();
+  FrictionalContactSolver solver(2);
+  Eigen::VectorXd p1 = Eigen::VectorXd::Zero(3), p2 = Eigen::VectorXd::Zero(6);
   for (FrictionCone cone : {FrictionCone::Coulomb, FrictionCone::Pyramid}) {
     FrictionalContactOptions o =
         options_for(ContactSolverMethod::ProjectedGaussSeidel, 1e-12, 1000);
     o.cone = cone;
-    Eigen::VectorXd p1 = Eigen::VectorXd::Zero(3);
+    o.relaxation = 0.7;  // the pyramid's sweeps 2-cycle on `two` at ω = 1 (see above)
     {
       const test::NoAllocGuard guard;
       solver.solve(one.G, one.c, one.mu, o, p1);
+      solver.solve(two.G, two.c, two.mu, o, p2);
     }
     EXPECT_TRUE(solver.accuracy().converged) << to_string(cone);
+    p1.setZero();
+    p2.setZero();
   }
 }
 
@@ -890,6 +972,9 @@ TEST(FrictionalContactSolver, RejectsBadInputWithTypedErrors) {
   expect_error<DomainError>(
       [&] { run(s.G, s.c, s.mu, with([](auto& b) { b.rho_update_factor = 1.0; }), p); },
       "FrictionalContactOptions.rho_update_factor");
+  expect_error<DomainError>(
+      [&] { run(s.G, s.c, s.mu, with([](auto& b) { b.max_rho_updates = -1; }), p); },
+      "FrictionalContactOptions.max_rho_updates: expected an integer >= 0, got -1");
   expect_error<DomainError>([&] { solver.reserve(-1); }, "expected max_contacts >= 0, got -1");
   // the audit function checks the same
   expect_error<SizeError>([&] { contact_accuracy(s.G, s.c, s.mu, p_short); },

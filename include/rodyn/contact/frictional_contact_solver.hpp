@@ -79,6 +79,9 @@ struct FrictionalContactOptions {
   bool adaptive_rho = true;
   double rho_update_ratio = 10.0;  ///< > 1
   double rho_update_factor = 5.0;  ///< > 1
+  /// ADMM: most changes of ρ in one solve (≥ 0); ρ stays fixed after the last one, so that
+  /// the fixed-ρ iteration, which converges, is what runs in the end (see the class notes).
+  int max_rho_updates = 20;
   /// G must be symmetric: |G(i,j) − G(j,i)| ≤ symmetry_tolerance · max|G| (≥ 0). Products
   /// use G as given; ADMM factorizes its lower triangle.
   double symmetry_tolerance = 1e-9;
@@ -173,15 +176,37 @@ ContactAccuracy contact_accuracy(const Eigen::Ref<const Eigen::MatrixXd>& G,
 /// alternating projections). Example: G_ii eigenvalues 0.21, 2.2, 9.2 with G_tn = 2.98 against
 /// G_nn = 1.42 and μ = 0.8: the former alternating projections cycled at p = 0 for 2000
 /// sweeps (residual 4.7e-3), the exact solve ends in one sweep (residual 4e-18, sliding).
+/// Exact local solves do not make the sweeps converge: with the pyramid, the 2-contact
+/// example under Admm below 2-cycles at ω = 1 (residual 3.5e-4, 1.4e-2 with the former local
+/// iteration), and ω = 0.7 converges in 21 sweeps.
 ///
 /// Admm: ADMM on the CCP with the splitting λ = z, z ∈ K_μ, dual y (→ −σ̃), k = 0, 1, …
 ///   (G + (ρ + η) I) λ = ρ z + η λ⁻ − y − c − s       (linear step, Cholesky factor kept)
 ///   λ̂ = ω λ + (1 − ω) z,   z ← Π_K(λ̂ + y/ρ),   y ← y + ρ (λ̂ − z)
-///   σ = G z + c,   s_i = [0, 0, μ_i ‖σ_t,i‖]          (De Saxcé correction update)
-/// with ρ adapted by residual balancing. G + (ρ + η) I is positive definite for singular G.
-/// Returns p = z ∈ K_μ. Cost O((3nc)²) per iteration, O((3nc)³/3) per factorization (at the
-/// start and after each ρ change).
+///   s_i = [0, 0, μ_i φ(y_t,i)]                        (De Saxcé correction, on the dual)
+/// with ρ adapted by residual balancing at most max_rho_updates times. G + (ρ + η) I is
+/// positive definite for singular G. Returns p = z ∈ K_μ; σ = G z + c serves the stopping
+/// test only. Cost O((3nc)²) per iteration, O((3nc)³/3) per factorization (at the start and
+/// after each ρ change).
 /// Ref: [Le Lidec et al. 2024], [Carpentier et al. 2021], [Boyd et al. 2011, 3.4.1].
+/// Why the correction is taken on the dual and ρ settles: with s from the primal velocity
+/// σ(z) = G z + c (the former update), the De Saxcé fixed point is not a monotone operator
+/// and converges only for ρ above a problem-dependent threshold, and on a singular or strongly
+/// coupled G residual balancing takes ρ below it and the iterates wander. Example: 2
+/// contacts, μ = 0.8, G of rank 5 (eigenvalues 0, 0.093, 0.13, 0.66, 1.0, 9.2): balancing set
+/// ρ = 0.2 ḡ at iteration 8 and kept it, and the residual oscillated near 5e-3 for 200000
+/// iterations, while any fixed ρ ≥ 0.3 ḡ converged and, with μ = 0 or G + I in place of G,
+/// every ρ did.
+/// On the dual, −y ∈ K*_μ is complementary to z after every projection (Moreau) and moves by
+/// ρ (λ̂ − z) per iteration, so the correction follows the iterates smoothly: that problem then
+/// converges for every fixed ρ in ḡ·[0.01, 3] and, with balancing, in 129 iterations.
+/// Balancing at every iteration can still cycle (3 % of 600 random strongly coupled single
+/// contacts, 8 % with the pyramid); the convergence theory of ADMM with a varying penalty
+/// holds once ρ stays fixed after finitely many changes [Boyd et al. 2011, 3.4.1], hence
+/// max_rho_updates. Measured on 3600 random problems (1 to 8 contacts, full-rank, singular
+/// and rigid-body G, both cones, μ ≤ 1.2, tolerance 1e-10): 114 failures in 20000
+/// iterations before, none after. The De Saxcé iteration has no general convergence proof:
+/// a failure is reported (converged = false), not hidden.
 ///
 /// Warm start: p holds the previous impulses on entry (zeros for a cold start); it is
 /// projected onto K_μ first. ADMM also starts its dual at y = −σ̃(p), so that re-solving from
