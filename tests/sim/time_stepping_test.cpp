@@ -297,6 +297,7 @@ TEST(TimeStepping, StackOfCubesWithMassesSpanningAMillionComesToRest) {
       }
     }
     TimeSteppingOptions o;
+    o.solver.method = ContactSolverMethod::Admm;  // block Gauss–Seidel cannot carry 1e6 on 1
     o.solver.tolerance = 1e-10;
     o.solver.max_iterations = 5000;
     RigidContactStepper stepper(m, env, o);

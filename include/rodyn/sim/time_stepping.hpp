@@ -42,7 +42,13 @@ ContactModel parse_contact_model(const std::string& name);
 
 /// Settings of the time stepper.
 struct TimeSteppingOptions {
-  FrictionalContactOptions solver;  ///< method, cone, tolerance of each contact solve
+  /// Method, cone and tolerance of each contact solve. Default: projected Gauss–Seidel with
+  /// exact local solves (a few sweeps for feet on the ground; ADMM as the fallback).
+  FrictionalContactOptions solver = [] {
+    FrictionalContactOptions o;
+    o.method = ContactSolverMethod::ProjectedGaussSeidel;
+    return o;
+  }();
   double contact_tolerance = 1e-9;  ///< ε_g: a pair whose gap is ≤ ε_g touches, m (> 0)
   double impact_velocity = 1e-6;    ///< ε_v: touching and closing faster is an impact, m/s
   int max_events = 100;             ///< impacts and sub-steps resolved in one step (≥ 2)
