@@ -23,8 +23,19 @@ JointImpedanceGains JointImpedanceGains::uniform(int nv, double K_p, double K_d,
 }
 
 namespace {
-void validate(const Model& model, JointImpedanceGains& g, const char* who) {
-  internal::require_fixed_base(model, who);
+// A free-flyer root whose other joints have one coordinate each: q = [q_b (7); q_j],
+// u = [u_b (6); q̇_j] with q_j, q̇_j of one size.
+bool joints_after_free_flyer(const Model& model) {
+  if (!model.floating_base || model.nq - 7 != model.nv - 6) return false;
+  for (std::size_t i = 2; i < model.joint_type.size(); ++i)
+    if (model.joint_type[i] == JointType::FreeFlyer) return false;
+  return true;
+}
+
+void validate(const Model& model, JointImpedanceGains& g, const char* who,
+              bool floating_allowed = false) {
+  if (!(floating_allowed && joints_after_free_flyer(model)))
+    internal::require_fixed_base(model, who);
   internal::check_gain("K_p", g.K_p, model.nv);
   internal::check_gain("K_d", g.K_d, model.nv);
   if (g.K_i.size() == 0) g.K_i = Eigen::VectorXd::Zero(model.nv);
@@ -38,10 +49,11 @@ JointImpedanceController::JointImpedanceController(SharedModel model,
     : shared_model_(std::move(model)),
       model_(checked_model(shared_model_, "JointImpedanceController")),
       gains_(gains) {
-  validate(model_, gains_, "JointImpedanceController");
+  validate(model_, gains_, "JointImpedanceController", true);
   integral_ = (gains_.K_i.array() > 0.0).any();
   reference_.set_point(neutral(model_));
-  ref_ = JointSample(model_.nv);
+  ref_ = JointSample(model_.nq);  // configuration-shaped (nq = nv on a fixed base)
+  base_ = model_.floating_base ? 6 : 0;
   e_.setZero(model_.nv);
   de_.setZero(model_.nv);
   int_e_.setZero(model_.nv);
@@ -56,8 +68,17 @@ void JointImpedanceController::reset() {
 const Eigen::VectorXd& JointImpedanceController::compute(const RobotState& x) {
   internal::check_state(model_, x);
   reference_.sample(x.t, ref_);
-  e_ = ref_.q - x.q;
-  de_ = ref_.u - x.u;
+  if (base_ == 0) {
+    e_ = ref_.q - x.q;
+    de_ = ref_.u - x.u;
+  } else {
+    // the joints only: q_j = q.tail(n_j), q̇_j = u.tail(n_j); no error on the base
+    const Eigen::Index nj = model_.nv - base_;
+    e_.head(base_).setZero();
+    de_.head(base_).setZero();
+    e_.tail(nj) = ref_.q.tail(nj) - x.q.tail(nj);
+    de_.tail(nj) = ref_.u.tail(nj) - x.u.tail(nj);
+  }
   // (1) integral by the rectangle rule over the step since the previous call, clamped
   if (integral_) {
     if (has_prev_ && x.t > t_prev_) {

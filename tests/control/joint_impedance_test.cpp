@@ -9,6 +9,7 @@
 #include "rodyn/core/error.hpp"
 #include "rodyn/dynamics/aba.hpp"
 #include "rodyn/dynamics/nonlinear_effects.hpp"
+#include "rodyn/model/configuration.hpp"
 #include "rodyn/model/urdf.hpp"
 #include "support/no_alloc.hpp"
 #include "support/closed_loop.hpp"
@@ -153,6 +154,22 @@ TEST(JointControllers, ComputeDoesNotAllocate) {
   const test::NoAllocGuard guard;
   pid.compute(x);
   pdg.compute(x);
+}
+
+// On a floating base the law acts on the joints: τ_b = 0, τ_j = K_p (q*_j − q_j) − K_d q̇_j.
+TEST(JointControllers, PdOnAFloatingBaseActsOnTheJointsOnly) {
+  const Model ff = load_urdf(test::shared_model_path("solo12"), RootJoint::FreeFlyer);
+  JointImpedanceController pd(ff, JointImpedanceGains::uniform(ff.nv, 7.0, 0.5));
+  Eigen::VectorXd q_ref = neutral(ff);
+  q_ref.tail(12).setConstant(0.3);
+  pd.reference().set_point(q_ref);
+  RobotState x;
+  x.q = random_configuration(ff, 3);
+  x.u = Eigen::VectorXd::LinSpaced(ff.nv, -1.0, 1.0);
+  const Eigen::VectorXd& tau = pd.compute(x);
+  EXPECT_EQ(tau.head(6).cwiseAbs().maxCoeff(), 0.0);
+  for (int j = 0; j < 12; ++j)
+    EXPECT_NEAR(tau[6 + j], 7.0 * (0.3 - x.q[7 + j]) - 0.5 * x.u[6 + j], 1e-14);
 }
 
 TEST(JointControllers, RejectBadModelsGainsAndStates) {

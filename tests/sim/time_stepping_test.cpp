@@ -9,10 +9,14 @@
 #include <cmath>
 
 #include "rodyn/core/error.hpp"
+#include "rodyn/control/joint_impedance.hpp"
 #include "rodyn/dynamics/energy.hpp"
+#include "rodyn/kinematics/forward_kinematics.hpp"
+#include "rodyn/kinematics/frames.hpp"
 #include "rodyn/math/rotation_vector.hpp"
 #include "rodyn/model/builder.hpp"
 #include "rodyn/model/configuration.hpp"
+#include "rodyn/sim/simulator.hpp"
 #include "support/test_models.hpp"
 
 namespace rodyn {
@@ -340,6 +344,58 @@ TEST(TimeStepping, StackOfCubesWithMassesSpanningAMillionComesToRest) {
     EXPECT_LT(drift, 1e-6);
     EXPECT_NEAR(ground_force, total * kG, 1e-6 * total * kG);
   }
+}
+
+// Solo12 standing for 10 s under joint PD (the law on its 12 joints) on rigid feet: once it
+// has settled (2 s) its feet do not move, without any Baumgarte stabilisation.
+TEST(TimeStepping, Solo12StandsUnderJointPdWithoutFootDrift) {
+  const Model& m = test::shared_model("solo12");
+  Environment env;
+  env.planes.push_back(plane(0.0, 0.8));
+  const char* feet[] = {"FL_FOOT", "FR_FOOT", "HL_FOOT", "HR_FOOT"};
+  for (const char* f : feet) {
+    ContactPoint c;
+    c.frame = f;
+    env.points.push_back(c);
+  }
+  Eigen::VectorXd q0 = neutral(m);
+  const double posture[12] = {0, 0.8, -1.6, 0, 0.8, -1.6, 0, -0.8, 1.6, 0, -0.8, 1.6};
+  for (int k = 0; k < 12; ++k) q0[7 + k] = posture[k];
+  {
+    RigidContactStepper probe(m, env);
+    probe.observe(q0);
+    double lowest = 1e9;
+    for (const RigidContactPair& c : probe.pairs()) lowest = std::min(lowest, c.gap);
+    q0[2] -= lowest;  // feet on the ground
+  }
+  JointImpedanceGains g = JointImpedanceGains::uniform(m.nv, 5.0, 0.1);
+  JointImpedanceController pd(m, g);
+  pd.reference().set_point(q0);
+  SimulationOptions o;
+  o.contact_model = ContactModel::Rigid;
+  o.dt = 1e-3;
+  o.duration = 10.0;
+  Simulator sim(m, pd, env, o);
+  sim.reset(q0, Eigen::VectorXd::Zero(m.nv));
+  Data d(m);
+  std::vector<Vector3> at2(4);
+  double drift = 0;
+  while (sim.t() < 10.0 - 1e-9) {
+    ASSERT_EQ(sim.step(), RunStatus::Running) << sim.result().message;
+    if (sim.steps() < 2000) continue;
+    forward_kinematics(m, d, sim.q());
+    for (int k = 0; k < 4; ++k) {
+      const Vector3 p = frame_placement(m, d, m.frame_id(feet[k])).r;
+      if (sim.steps() == 2000) at2[k] = p;
+      drift = std::max(drift, (p - at2[k]).norm());
+    }
+  }
+  test::record("solo12_stand_foot_drift_2_to_10s_m", drift);
+  test::record("solo12_stand_unconverged_steps", sim.result().contact_unconverged_steps);
+  EXPECT_LT(drift, 1e-6);
+  EXPECT_EQ(sim.result().contact_unconverged_steps, 0);
+  EXPECT_LT(sim.result().contact_max_penetration, 1e-6);
+  EXPECT_GT(sim.q()[2], 0.15);  // standing, not lying
 }
 
 TEST(TimeStepping, BadInputIsATypedError) {

@@ -31,13 +31,17 @@ struct JointImpedanceGains {
 ///   τ = K_p (q* − q) + K_d (u* − u) + K_i ∫₀ᵗ (q* − q) dt
 /// e = q* − q, ė = u* − u, the reference (q*, u*) from a set-point or JointTrajectory at x.t.
 /// The integral uses the time step between successive calls (rectangle rule, clamped by
-/// integral_limit); reset() clears it. Fixed-base models only (nq = nv).
+/// integral_limit); reset() clears it.
+/// Floating base (a free-flyer root, every other joint one coordinate): the law acts on the
+/// actuated joints only, e and ė are 0 on the 6 base rows (τ_b = 0), and the reference is a
+/// configuration-shaped vector (nq: its 7 base entries are ignored; u*, u̇* the same shape).
 /// Ref: [RD: 5.1 Joint impedance control].
 /// compute(): no heap allocation. Diagnostics: "joint_error_norm" ‖e‖₂, "integral_norm".
 class JointImpedanceController final : public Controller {
  public:
   /// Reference = q* = neutral configuration (set another with reference().set_point(...)).
-  /// @throws ModelError (floating base), SizeError/DomainError (gains)
+  /// @throws ModelError (a floating base other than a free-flyer root with 1-coordinate
+  ///         joints), SizeError/DomainError (gains)
   JointImpedanceController(SharedModel model, const JointImpedanceGains& gains);
   /// Same, on a private copy of the model.
   JointImpedanceController(const Model& model, const JointImpedanceGains& gains)
@@ -61,6 +65,7 @@ class JointImpedanceController final : public Controller {
   JointReference reference_;
   JointSample ref_;
   Eigen::VectorXd e_, de_, int_e_, tau_;
+  Eigen::Index base_ = 0;  // 6 on a floating base: the rows without a joint law
   double t_prev_ = 0.0;
   bool has_prev_ = false;
 };
