@@ -1,5 +1,8 @@
 #include "rodyn/contact/environment.hpp"
 
+#include <cmath>
+
+#include "rodyn/core/check.hpp"
 #include "rodyn/core/error.hpp"
 
 namespace rodyn {
@@ -18,6 +21,36 @@ FrictionModel parse_friction_model(const std::string& name) {
   if (name == "regularized") return FrictionModel::Regularized;
   if (name == "stick_slip") return FrictionModel::StickSlip;
   throw NameError("unknown friction model '" + name + "' (known: none, regularized, stick_slip)");
+}
+
+ContactSite resolve_contact_site(const Model& model, const std::string& name,
+                                 const std::string& frame, const std::string& body,
+                                 const Vector3& offset, const char* what) {
+  ContactSite s;
+  if (!frame.empty()) {
+    const Frame& f = model.frames[model.frame_id(frame)];
+    s.body = f.body;
+    s.B_r_BS = f.T_BF.act(offset);
+    s.name = name.empty() ? frame : name;
+  } else if (!body.empty()) {
+    s.body = model.body_id(body);
+    s.B_r_BS = offset;
+    s.name = name.empty() ? body : name;
+  } else {
+    throw NameError(std::string(what) + " '" + name + "': give a frame or a body");
+  }
+  if (!offset.allFinite())
+    throw DomainError(std::string(what) + " '" + s.name + "': offset not finite");
+  return s;
+}
+
+void normalize_plane(ContactPlane& p) {
+  const std::string w = "plane '" + p.name + "'";
+  if (!p.I_r_IO.allFinite()) throw DomainError(w + ": point is not finite");
+  const double nn = p.I_n.norm();
+  if (!(nn > 1e-12) || !std::isfinite(nn)) throw DomainError(w + ": normal must be non-zero");
+  p.I_n /= nn;
+  check_nonnegative(w + ": mu", p.mu);
 }
 
 }  // namespace rodyn

@@ -29,14 +29,10 @@ PenaltyContact::PenaltyContact(const Model& model, const Environment& environmen
         "rigid contact model (contact: rigid)");
   // planes: unit normals, non-negative parameters
   for (ContactPlane& p : env_.planes) {
+    normalize_plane(p);
     const std::string w = "plane '" + p.name + "'";
-    if (!p.I_r_IO.allFinite()) throw DomainError(w + ": point is not finite");
-    const double nn = p.I_n.norm();
-    if (!(nn > 1e-12) || !std::isfinite(nn)) throw DomainError(w + ": normal must be non-zero");
-    p.I_n /= nn;
     check_nonnegative(w + ": stiffness", p.stiffness);
     check_nonnegative(w + ": damping", p.damping);
-    check_nonnegative(w + ": mu", p.mu);
     check_nonnegative(w + ": tangential_stiffness", p.tangential_stiffness);
     check_nonnegative(w + ": tangential_damping", p.tangential_damping);
     if (!(p.slip_velocity > 0.0)) throw DomainError(w + ": slip_velocity must be > 0");
@@ -45,23 +41,11 @@ PenaltyContact::PenaltyContact(const Model& model, const Environment& environmen
   }
   // points: frame (+ offset in frame axes) or body (+ offset in body axes)
   for (ContactPoint& c : env_.points) {
-    ResolvedPoint r;
-    if (!c.frame.empty()) {
-      const Frame& f = model.frames[model.frame_id(c.frame)];
-      r.body = f.body;
-      r.B_r_BP = f.T_BF.act(c.offset);
-      if (c.name.empty()) c.name = c.frame;
-    } else if (!c.body.empty()) {
-      r.body = model.body_id(c.body);
-      r.B_r_BP = c.offset;
-      if (c.name.empty()) c.name = c.body;
-    } else {
-      throw NameError("contact point '" + c.name + "': give a frame or a body");
-    }
-    if (!c.offset.allFinite())
-      throw DomainError("contact point '" + c.name + "': offset not finite");
-    points_.push_back(r);
+    points_.push_back(resolve_contact_site(model, c.name, c.frame, c.body, c.offset,
+                                           "contact point"));
+    c.name = points_.back().name;
   }
+
   if (!env_.sensor_frame.empty()) sensor_frame_ = model.frame_id(env_.sensor_frame);
   for (std::size_t ip = 0; ip < env_.points.size(); ++ip)
     for (std::size_t jp = 0; jp < env_.planes.size(); ++jp) {
@@ -89,10 +73,10 @@ void PenaltyContact::evaluate(const Model& model, Data& data, const Eigen::Vecto
   compute_joint_jacobians(model, data, q);
   for (std::size_t c = 0; c < pairs_.size(); ++c) {
     ContactForce& cf = pairs_[c];
-    const ResolvedPoint& pt = points_[cf.point];
+    const ContactSite& pt = points_[cf.point];
     const ContactPlane& pl = env_.planes[cf.plane];
     const Vector3& n = pl.I_n;
-    cf.I_r_IP = point_position(model, data, pt.body, pt.B_r_BP);
+    cf.I_r_IP = point_position(model, data, pt.body, pt.B_r_BS);
     cf.penetration = -n.dot(cf.I_r_IP - pl.I_r_IO);
     cf.active = false;
     cf.sticking = false;
@@ -103,7 +87,7 @@ void PenaltyContact::evaluate(const Model& model, Data& data, const Eigen::Vecto
       if (advance) state.anchored[c] = 0;
       continue;
     }
-    point_jacobian(model, data, pt.body, pt.B_r_BP, ReferenceFrame::World, J_);
+    point_jacobian(model, data, pt.body, pt.B_r_BS, ReferenceFrame::World, J_);
     const auto J_P = J_.topRows<3>();
     cf.I_v_P.noalias() = J_P * u;
     const double pen_rate = -n.dot(cf.I_v_P);

@@ -27,27 +27,6 @@ namespace rodyn {
 
 namespace {
 
-// (body, offset in body axes) of a site given by a frame (offset in frame axes) or a body
-ContactSite resolve_site(const Model& model, const std::string& name, const std::string& frame,
-                         const std::string& body, const Vector3& offset, const char* what) {
-  ContactSite s;
-  if (!offset.allFinite())
-    throw DomainError(std::string(what) + " '" + name + "': offset not finite");
-  if (!frame.empty()) {
-    const Frame& f = model.frames[model.frame_id(frame)];
-    s.body = f.body;
-    s.B_r_BS = f.T_BF.act(offset);
-    s.name = name.empty() ? frame : name;
-  } else if (!body.empty()) {
-    s.body = model.body_id(body);
-    s.B_r_BS = offset;
-    s.name = name.empty() ? body : name;
-  } else {
-    throw NameError(std::string(what) + " '" + name + "': give a frame or a body");
-  }
-  return s;
-}
-
 // [t1 t2 n] with t1 ⟂ n picked away from n
 Matrix3 contact_frame(const Vector3& n) {
   const Vector3 a = std::abs(n.x()) < 0.9 ? Vector3::UnitX() : Vector3::UnitY();
@@ -94,21 +73,19 @@ RigidContactStepper::RigidContactStepper(const Model& model, const Environment& 
                                          TimeSteppingOptions options)
     : model_(model), env_(environment), options_(options), data_(model) {
   for (ContactPlane& p : env_.planes) {
+    normalize_plane(p);
     const std::string w = "plane '" + p.name + "'";
-    if (!p.I_r_IO.allFinite()) throw DomainError(w + ": point is not finite");
-    const double nn = p.I_n.norm();
-    if (!(nn > 1e-12) || !std::isfinite(nn)) throw DomainError(w + ": normal must be non-zero");
-    p.I_n /= nn;
-    check_nonnegative(w + ": mu", p.mu);
     if (!(p.restitution >= 0.0 && p.restitution <= 1.0))
       throw DomainError(w + ": restitution must be in [0, 1], got " + format_number(p.restitution));
     R_plane_.push_back(contact_frame(p.I_n));
     plane_body_.push_back(p.body.empty() ? 0 : model.body_id(p.body));
   }
   for (const ContactPoint& c : env_.points)
-    sites_.push_back(resolve_site(model, c.name, c.frame, c.body, c.offset, "contact point"));
+    sites_.push_back(resolve_contact_site(model, c.name, c.frame, c.body, c.offset,
+                                          "contact point"));
   for (const ContactSphere& c : env_.spheres) {
-    ContactSite s = resolve_site(model, c.name, c.frame, c.body, c.offset, "contact sphere");
+    ContactSite s =
+        resolve_contact_site(model, c.name, c.frame, c.body, c.offset, "contact sphere");
     if (!(c.radius > 0.0) || !std::isfinite(c.radius))
       throw DomainError("contact sphere '" + s.name + "': radius must be > 0");
     s.radius = c.radius;
@@ -116,7 +93,7 @@ RigidContactStepper::RigidContactStepper(const Model& model, const Environment& 
   }
   for (const ContactBox& c : env_.boxes) {
     const ContactSite centre =
-        resolve_site(model, c.name, c.frame, c.body, c.offset, "contact box");
+        resolve_contact_site(model, c.name, c.frame, c.body, c.offset, "contact box");
     if (!(c.half_extents.minCoeff() > 0.0) || !c.half_extents.allFinite())
       throw DomainError("contact box '" + centre.name + "': half extents must be > 0");
     // corners in the frame's (or body's) axes, then in body axes

@@ -18,11 +18,7 @@ namespace {
 namespace fs = std::filesystem;
 using test::rel_err;
 
-Eigen::VectorXd vec(const nlohmann::json& a) {
-  Eigen::VectorXd x(a.size());
-  for (size_t i = 0; i < a.size(); ++i) x[i] = a[i].get<double>();
-  return x;
-}
+Eigen::VectorXd vec(const nlohmann::json& a) { return test::json_vector(a); }
 
 // [[3 or 6] per contact] → stacked
 Eigen::VectorXd stacked(const nlohmann::json& rows) {
@@ -50,12 +46,7 @@ class EvalContactsCli : public ::testing::Test {
 };
 
 TEST_F(EvalContactsCli, MatchesPinocchioForPointAndSurfaceContacts) {
-  struct Case {
-    std::string stem;
-    bool surface;
-  };
-  for (const Case& c : {Case{"anymal", false}, Case{"solo12", false}, Case{"talos_reduced", false},
-                        Case{"talos_reduced", true}}) {
+  for (const test::ContactRefCase& c : test::contact_reference_cases()) {
     const Model& m = test::shared_model(c.stem);
     const test::ContactRef ref = test::load_contact_reference(c.stem, m, c.surface);
     nlohmann::json samples = nlohmann::json::array();

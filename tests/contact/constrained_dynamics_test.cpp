@@ -26,12 +26,7 @@ namespace {
 
 using test::rel_err;
 
-struct RefCase {
-  std::string stem;
-  bool surface;
-};
-const RefCase kRefCases[] = {
-    {"solo12", false}, {"anymal", false}, {"talos_reduced", false}, {"talos_reduced", true}};
+const auto& kRefCases = test::contact_reference_cases();
 
 ContactType type_of(bool surface) { return surface ? ContactType::Surface : ContactType::Point; }
 
@@ -49,7 +44,7 @@ Eigen::VectorXd world_axes(const Model& m, const Data& d, const ContactSet& c,
 }
 
 TEST(ConstrainedDynamics, MatchesPinocchioConstraintDynamics) {
-  for (const RefCase& rc : kRefCases) {
+  for (const test::ContactRefCase& rc : kRefCases) {
     const Model& m = test::shared_model(rc.stem);
     const test::ContactRef ref = test::load_contact_reference(rc.stem, m, rc.surface);
     const ContactSet contacts(m, ref.frames, type_of(rc.surface));
@@ -73,7 +68,7 @@ TEST(ConstrainedDynamics, MatchesPinocchioConstraintDynamics) {
 }
 
 TEST(ImpulseDynamics, MatchesPinocchioImpulseDynamics) {
-  for (const RefCase& rc : kRefCases) {
+  for (const test::ContactRefCase& rc : kRefCases) {
     const Model& m = test::shared_model(rc.stem);
     const test::ContactRef ref = test::load_contact_reference(rc.stem, m, rc.surface);
     const ContactSet contacts(m, ref.frames, type_of(rc.surface));
@@ -104,7 +99,7 @@ TEST(ImpulseDynamics, MatchesPinocchioImpulseDynamics) {
 TEST(ConstrainedDynamics, KktAndProjectedFormulationsAgree) {
   std::mt19937_64 rng(3);
   double e_kkt = 0, e_proj = 0, e_projected_eq = 0, e_JN = 0, e_NN = 0;
-  for (const RefCase& rc : kRefCases) {
+  for (const test::ContactRefCase& rc : kRefCases) {
     const Model& m = test::shared_model(rc.stem);
     const test::ContactRef ref = test::load_contact_reference(rc.stem, m, rc.surface);
     const ContactSet contacts(m, ref.frames, type_of(rc.surface));

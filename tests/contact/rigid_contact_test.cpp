@@ -17,15 +17,10 @@ namespace {
 
 using test::rel_err;
 
-struct RefCase {
-  std::string stem;
-  bool surface;
-};
-const RefCase kRefCases[] = {
-    {"solo12", false}, {"anymal", false}, {"talos_reduced", false}, {"talos_reduced", true}};
+const auto& kRefCases = test::contact_reference_cases();
 
 TEST(ContactJacobian, MatchesPinocchioOnTheLeggedModels) {
-  for (const RefCase& rc : kRefCases) {
+  for (const test::ContactRefCase& rc : kRefCases) {
     const Model& m = test::shared_model(rc.stem);
     const test::ContactRef ref = test::load_contact_reference(rc.stem, m, rc.surface);
     const ContactSet contacts(m, ref.frames,

@@ -9,18 +9,8 @@ namespace test {
 
 namespace {
 
-Eigen::VectorXd vec(const nlohmann::json& a) {
-  Eigen::VectorXd x(a.size());
-  for (size_t i = 0; i < a.size(); ++i) x[i] = a[i].get<double>();
-  return x;
-}
-
-Eigen::MatrixXd mat(const nlohmann::json& a) {
-  Eigen::MatrixXd A(a.size(), a.empty() ? 0 : a[0].size());
-  for (size_t i = 0; i < a.size(); ++i)
-    for (size_t j = 0; j < a[i].size(); ++j) A(i, j) = a[i][j].get<double>();
-  return A;
-}
+Eigen::VectorXd vec(const nlohmann::json& a) { return json_vector(a); }
+Eigen::MatrixXd mat(const nlohmann::json& a) { return json_matrix(a); }
 
 // nc×d rows → stacked vector; surface rows [F; T] in frame axes → world axes
 Eigen::VectorXd stacked(const nlohmann::json& rows, bool surface,
@@ -47,6 +37,12 @@ nlohmann::json read(const std::string& stem) {
 }
 
 }  // namespace
+
+const std::vector<ContactRefCase>& contact_reference_cases() {
+  static const std::vector<ContactRefCase> cases = {
+      {"solo12", false}, {"anymal", false}, {"talos_reduced", false}, {"talos_reduced", true}};
+  return cases;
+}
 
 bool has_contact_reference(const std::string& stem, bool surface) {
   const nlohmann::json ref = read(stem);

@@ -30,6 +30,14 @@ struct ContactRef {
   std::vector<ContactRefSample> samples;
 };
 
+/// The reference cases: solo12, anymal, talos_reduced with point feet/soles, talos with 6-D
+/// soles.
+struct ContactRefCase {
+  std::string stem;
+  bool surface;
+};
+const std::vector<ContactRefCase>& contact_reference_cases();
+
 /// True when ../shared/refs-ext/<stem>.json holds contact values (legged models); `surface`
 /// asks for the 6-D ones (humanoids).
 bool has_contact_reference(const std::string& stem, bool surface);

@@ -10,20 +10,23 @@
 namespace rodyn {
 namespace test {
 
-namespace {
-
-Eigen::VectorXd vec(const nlohmann::json& a) {
+Eigen::VectorXd json_vector(const nlohmann::json& a) {
   Eigen::VectorXd x(a.size());
   for (size_t i = 0; i < a.size(); ++i) x[i] = a[i].get<double>();
   return x;
 }
 
-Eigen::MatrixXd mat(const nlohmann::json& a) {
+Eigen::MatrixXd json_matrix(const nlohmann::json& a) {
   Eigen::MatrixXd A(a.size(), a.empty() ? 0 : a[0].size());
   for (size_t i = 0; i < a.size(); ++i)
     for (size_t j = 0; j < a[i].size(); ++j) A(i, j) = a[i][j].get<double>();
   return A;
 }
+
+namespace {
+
+Eigen::VectorXd vec(const nlohmann::json& a) { return json_vector(a); }
+Eigen::MatrixXd mat(const nlohmann::json& a) { return json_matrix(a); }
 
 Transform placement(const nlohmann::json& p) {
   return {Matrix3(mat(p["rotation"])), Vector3(vec(p["translation"]))};

@@ -4,6 +4,7 @@
 // angle. Joints are matched by name.
 
 #include <map>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,10 @@ struct RefModel {
   std::vector<std::string> joint_order;  ///< Pinocchio joint names (no universe)
   std::vector<RefSample> samples;
 };
+
+/// A JSON array of numbers as a vector; a JSON array of rows as a matrix (A[i][j]).
+Eigen::VectorXd json_vector(const nlohmann::json& a);
+Eigen::MatrixXd json_matrix(const nlohmann::json& a);
 
 /// Loads ../shared/refs/<stem>.json converted for `model` (a model loaded from the same URDF).
 RefModel load_reference(const std::string& stem, const Model& model);

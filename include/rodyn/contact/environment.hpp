@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "rodyn/math/types.hpp"
+#include "rodyn/model/model.hpp"
 
 namespace rodyn {
 
@@ -111,5 +112,25 @@ struct ContactForce {
   Vector3 I_v_P = Vector3::Zero();   ///< point velocity
   Vector3 I_F = Vector3::Zero();     ///< total force on the robot F_n n + F_t
 };
+
+/// A point of the robot that can touch the planes (a ContactPoint, a box corner, a sphere's
+/// centre with radius > 0), resolved to its body: I_r_IS = T_IB · B_r_BS.
+struct ContactSite {
+  std::string name;
+  int body = 0;
+  Vector3 B_r_BS = Vector3::Zero();  ///< site (sphere centre) in body axes
+  double radius = 0.0;
+};
+
+/// The site of a frame (offset F_r_FS in its axes: B_r_BS = T_BF · F_r_FS) or of a body (offset
+/// in body axes); the name defaults to the frame or body name. `what` names the kind in errors.
+/// @throws NameError (unknown frame/body, or neither given), DomainError (offset not finite)
+ContactSite resolve_contact_site(const Model& model, const std::string& name,
+                                 const std::string& frame, const std::string& body,
+                                 const Vector3& offset, const char* what);
+
+/// Checks a plane (finite point, non-zero normal, μ ≥ 0) and makes its normal unit.
+/// @throws DomainError naming the plane
+void normalize_plane(ContactPlane& plane);
 
 }  // namespace rodyn

@@ -58,12 +58,8 @@ class PenaltyContact {
   Vector6 wrench(const Vector3& I_r_IS) const;
 
  private:
-  struct ResolvedPoint {
-    int body = 0;
-    Vector3 B_r_BP = Vector3::Zero();
-  };
   Environment env_;
-  std::vector<ResolvedPoint> points_;
+  std::vector<ContactSite> points_;
   std::vector<ContactForce> pairs_;
   int sensor_frame_ = -1;
   Matrix6X J_;                                   // point Jacobian (6×nv)

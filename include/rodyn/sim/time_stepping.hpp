@@ -86,14 +86,6 @@ struct TimeStepReport {
   double penetration = 0.0;  ///< max(0, −min gap) at the end of the step, m
 };
 
-/// A point of the robot that can touch the planes: a ContactPoint, a box corner or a sphere
-/// (radius > 0), resolved to its body.
-struct ContactSite {
-  std::string name;
-  int body = 0;
-  Vector3 B_r_BS = Vector3::Zero();  ///< site (sphere centre) in body axes
-  double radius = 0.0;
-};
 
 /// The time stepper of a model in an environment (planes; points, spheres and boxes on the
 /// robot). Holds only its workspace, the sites and the previous impulses (warm start); the
