@@ -5,7 +5,8 @@
 //   BM_ConstrainedDynamics/<model>, BM_ImpulseDynamics/<model>: one call per iteration
 //   BM_RigidContactStepAnymalStanding: RigidContactStepper::step, dt = 1 ms, τ = g holding it
 // Goals (issue 13): the anymal contact solve ≤ 3 µs, the full step ≤ 10 µs on this machine;
-// MuJoCo's mj_step on the same scene goes beside it in bench/peers (not yet written).
+// MuJoCo's mj_step on this scene (sphere feet, soft contacts, a joint PD instead of τ = 0) goes
+// beside it: bench/peers/contact_peers_bench.cpp.
 #include <benchmark/benchmark.h>
 
 #include <random>

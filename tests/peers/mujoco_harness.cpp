@@ -41,12 +41,11 @@ void principal_axes(const Matrix3& I, Vector3& d, Eigen::Quaterniond& q) {
   q.normalize();
 }
 
-}  // namespace
-
-MjPeer make_mujoco(const Model& model, const std::string& urdf_path) {
+// The URDF compiled by MuJoCo (no <visual>/<collision>, a floating root when the model has one,
+// tiny lower bounds so massless links compile; the exact values are written by adopt_model).
+mjModel* compile_urdf(const Model& model, const std::string& urdf_path) {
   std::string xml = strip_visual_collision(read_text(urdf_path));
   if (model.floating_base) xml = add_floating_root(xml, model.body_name[1]);
-  // Tiny lower bounds so massless links compile; the exact values are written afterwards.
   const std::size_t robot = xml.find("<robot");
   xml.insert(xml.find('>', robot) + 1,
              "\n  <mujoco><compiler balanceinertia=\"true\" boundmass=\"1e-6\" "
@@ -54,10 +53,15 @@ MjPeer make_mujoco(const Model& model, const std::string& urdf_path) {
   const std::string path = write_temp(xml, model.name, ".urdf");
 
   char err[1000] = "";
-  MjPeer p;
-  p.m = mj_loadXML(path.c_str(), nullptr, err, sizeof(err));
+  mjModel* m = mj_loadXML(path.c_str(), nullptr, err, sizeof(err));
   std::remove(path.c_str());
-  if (!p.m) throw std::runtime_error("MuJoCo cannot compile " + urdf_path + ": " + err);
+  if (!m) throw std::runtime_error("MuJoCo cannot compile " + urdf_path + ": " + err);
+  return m;
+}
+
+// The part of make_mujoco common to every peer model in p.m: the index maps, rodyn's exact
+// inertias, no damping/armature/friction loss/stiffness/limits, the model's gravity.
+void adopt_model(const Model& model, MjPeer& p) {
   mjModel* m = p.m;
 
   // ---- coordinates, by joint name -------------------------------------------------------
@@ -125,11 +129,119 @@ MjPeer make_mujoco(const Model& model, const std::string& urdf_path) {
     m->jnt_limited[j] = 0;
     m->jnt_stiffness[j] = 0.0;
   }
-  m->opt.disableflags |= mjDSBL_CONSTRAINT;
   for (int k = 0; k < 3; ++k) m->opt.gravity[k] = model.gravity[k];
+}
 
+}  // namespace
+
+MjPeer make_mujoco(const Model& model, const std::string& urdf_path) {
+  MjPeer p;
+  p.m = compile_urdf(model, urdf_path);
+  adopt_model(model, p);
+  p.m->opt.disableflags |= mjDSBL_CONSTRAINT;
+  p.d = mj_makeData(p.m);
+  if (!p.d) throw std::runtime_error("mj_makeData failed");
+  return p;
+}
+
+namespace {
+
+// Inserts `text` right after the opening tag of the first element that starts with `open`.
+void insert_after_tag(std::string& xml, const std::string& open, const std::string& text) {
+  const std::size_t at = xml.find(open);
+  if (at == std::string::npos) throw std::runtime_error("no " + open + " in MuJoCo's MJCF");
+  xml.insert(xml.find('>', at) + 1, text);
+}
+
+std::string num(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.17g", x);
+  return buf;
+}
+
+}  // namespace
+
+MjPeer make_mujoco_with_contacts(const Model& model, const std::string& urdf_path,
+                                 const std::vector<std::string>& foot_frames, double foot_radius,
+                                 double mu) {
+  // The robot alone, compiled from the URDF: its bodies and joints are the reference.
+  MjPeer ref;
+  ref.m = compile_urdf(model, urdf_path);
+  adopt_model(model, ref);  // the body map of the feet
+  char err[1000] = "";
+  const std::string saved = write_temp("", model.name, ".xml");
+  if (!mj_saveLastXML(saved.c_str(), ref.m, err, sizeof(err))) {
+    std::remove(saved.c_str());
+    throw std::runtime_error(std::string("mj_saveLastXML: ") + err);
+  }
+  std::string xml = read_text(saved);
+  std::remove(saved.c_str());
+
+  // ---- the contact geometry: a plane z = 0 in the world, a sphere centred at each foot ------
+  const std::size_t compiler = xml.find("<compiler");  // the 6-digit inertias must compile
+  if (compiler == std::string::npos) throw std::runtime_error("no <compiler> in MuJoCo's MJCF");
+  xml.insert(compiler + 9, " balanceinertia=\"true\" boundmass=\"1e-6\" boundinertia=\"1e-9\"");
+  const std::string friction = "\" friction=\"" + num(mu) + " 0.005 0.0001\"";
+  insert_after_tag(xml, "<worldbody>",
+                   "\n    <geom name=\"floor\" type=\"plane\" size=\"0 0 1\" contype=\"0\" "
+                   "conaffinity=\"1\" condim=\"3" +
+                       friction + "/>");
+  std::vector<int> foot_body;
+  for (const std::string& f : foot_frames) {
+    const Frame& F = model.frames[static_cast<std::size_t>(model.frame_id(f))];
+    if (F.body == 0) throw std::runtime_error("foot frame " + f + " is on the world body");
+    const int b = ref.body_of[static_cast<std::size_t>(F.body)];
+    foot_body.push_back(b);
+    insert_after_tag(xml, std::string("<body name=\"") + mj_id2name(ref.m, mjOBJ_BODY, b) + "\"",
+                     "\n      <geom name=\"" + f + "\" type=\"sphere\" size=\"" + num(foot_radius) +
+                         "\" pos=\"" + num(F.T_BF.r[0]) + " " + num(F.T_BF.r[1]) + " " +
+                         num(F.T_BF.r[2]) + "\" contype=\"1\" conaffinity=\"0\" condim=\"3" +
+                         friction + "/>");
+  }
+  const std::string path = write_temp(xml, model.name, ".xml");
+  MjPeer p;
+  p.m = mj_loadXML(path.c_str(), nullptr, err, sizeof(err));
+  std::remove(path.c_str());
+  if (!p.m)
+    throw std::runtime_error("MuJoCo cannot compile the contact scene: " + std::string(err));
+  mjModel* m = p.m;
+
+  // ---- undo the round trip's 6 digits: placements and axes from the URDF compile -----------
+  if (m->nbody != ref.m->nbody || m->njnt != ref.m->njnt || m->nq != ref.m->nq)
+    throw std::runtime_error("the contact scene has another tree than the URDF");
+  for (int b = 0; b < m->nbody; ++b) {
+    if (std::string(mj_id2name(m, mjOBJ_BODY, b)) != mj_id2name(ref.m, mjOBJ_BODY, b))
+      throw std::runtime_error("the contact scene has another body order than the URDF");
+    for (int k = 0; k < 3; ++k) m->body_pos[3 * b + k] = ref.m->body_pos[3 * b + k];
+    for (int k = 0; k < 4; ++k) m->body_quat[4 * b + k] = ref.m->body_quat[4 * b + k];
+  }
+  for (int j = 0; j < m->njnt; ++j)
+    for (int k = 0; k < 3; ++k) {
+      m->jnt_pos[3 * j + k] = ref.m->jnt_pos[3 * j + k];
+      m->jnt_axis[3 * j + k] = ref.m->jnt_axis[3 * j + k];
+    }
+  for (int k = 0; k < m->nq; ++k) {
+    m->qpos0[k] = ref.m->qpos0[k];
+    m->qpos_spring[k] = ref.m->qpos_spring[k];
+  }
+  for (std::size_t i = 0; i < foot_frames.size(); ++i) {
+    const int g = mj_name2id(m, mjOBJ_GEOM, foot_frames[i].c_str());
+    if (g < 0 || m->geom_bodyid[g] != foot_body[i])
+      throw std::runtime_error("foot geom " + foot_frames[i] + " is not on its body");
+    const Frame& F = model.frames[static_cast<std::size_t>(model.frame_id(foot_frames[i]))];
+    for (int k = 0; k < 3; ++k) m->geom_pos[3 * g + k] = F.T_BF.r[k];
+    m->geom_size[3 * g] = foot_radius;
+  }
+
+  adopt_model(model, p);
+  m->opt.disableflags &= ~mjDSBL_CONSTRAINT;
+  m->opt.solver = mjSOL_NEWTON;
+  m->opt.cone = mjCONE_ELLIPTIC;
+  m->opt.noslip_iterations = 0;
   p.d = mj_makeData(m);
   if (!p.d) throw std::runtime_error("mj_makeData failed");
+  mj_setConst(m, p.d);  // invweight0 and the mean inertia (solver scaling) of the exact inertias
+  mj_resetData(m, p.d);
   return p;
 }
 

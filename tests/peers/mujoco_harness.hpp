@@ -41,6 +41,20 @@ struct MjPeer {
 /// @throws std::runtime_error on a compile error or a body/joint that cannot be mapped
 MjPeer make_mujoco(const Model& model, const std::string& urdf_path);
 
+/// The same robot with contacts, for contact simulations side by side: make_mujoco's model
+/// written out (mj_saveLastXML) with a plane z = 0 (geom `floor`) in the world and a sphere of
+/// radius `foot_radius` centred at each foot frame (geom named after the frame, on the MuJoCo
+/// body its rodyn body maps to), compiled again; the round trip's 6-digit body placements and
+/// joint axes are replaced by the URDF compile's, then the rest as make_mujoco (exact inertias,
+/// no damping/armature/limits), mj_setConst for the exact inertias. Only feet-floor pairs
+/// collide (spheres contype 1 conaffinity 0, the plane contype 0 conaffinity 1), condim 3,
+/// sliding friction mu on both geoms; constraints enabled, Newton solver, elliptic cones,
+/// no noslip, MuJoCo's default solref/solimp. opt.timestep is left at MuJoCo's 2 ms.
+/// @throws std::runtime_error as make_mujoco, or for a foot frame on the world body
+MjPeer make_mujoco_with_contacts(const Model& model, const std::string& urdf_path,
+                                 const std::vector<std::string>& foot_frames, double foot_radius,
+                                 double mu);
+
 /// Writes q (nq) and u (nv) into d->qpos / d->qvel.
 void set_state(const Model& model, MjPeer& p, const Eigen::Ref<const Eigen::VectorXd>& q,
                const Eigen::Ref<const Eigen::VectorXd>& u);
