@@ -1,12 +1,15 @@
-// Rigid contacts: the support-consistent dynamics solve (kinematics, CRBA, b + g, Cholesky of M
-// and of J_c M⁻¹ J_cᵀ, λ and u̇) and the impulse solve on the legged robots with their feet or
-// soles, and one full rigid-contact simulation step (kinematics, CRBA, Delassus, the NCP with
-// exact Coulomb friction, integration) of ANYmal standing on its four feet.
-//   BM_ConstrainedDynamics/<model>, BM_ImpulseDynamics/<model>: one call per iteration
-//   BM_RigidContactStepAnymalStanding: RigidContactStepper::step, dt = 1 ms, τ = g holding it
-// Goals (issue 13): the anymal contact solve ≤ 3 µs, the full step ≤ 10 µs on this machine;
-// MuJoCo's mj_step on this scene (sphere feet, soft contacts, a joint PD instead of τ = 0) goes
-// beside it: bench/peers/contact_peers_bench.cpp.
+// Rigid contacts: the support-consistent dynamics (kinematics, CRBA, b + g, Cholesky of M and
+// of J_c M⁻¹ J_cᵀ, λ and u̇), its solve stage alone (from M, b + g, J_c, J̇_c u already at the
+// state) and the impulse solve on the legged robots with their feet or soles, and one full
+// rigid-contact simulation step (kinematics, CRBA, Delassus, the NCP with exact Coulomb
+// friction, integration, the energy bound) of ANYmal standing on its four feet.
+//   BM_ConstrainedDynamics/<model>, BM_ContactSolve/<model>, BM_ImpulseDynamics/<model>
+//   BM_RigidContactStepAnymalStanding: RigidContactStepper::step with the PD (included) of
+//   bench/support/anymal_standing_scene.hpp, back to the settled state every 50 steps; the same
+//   step runs beside MuJoCo's mj_step on the same scene in peers_bench
+//   (bench/peers/contact_peers_bench.cpp).
+// Goals (issue 13): the anymal contact solve ≤ 3 µs, the full step ≤ 10 µs on this machine and
+// faster than mj_step.
 #include <benchmark/benchmark.h>
 
 #include <random>
@@ -16,6 +19,7 @@
 #include "rodyn/model/configuration.hpp"
 #include "rodyn/model/urdf.hpp"
 #include "rodyn/sim/time_stepping.hpp"
+#include "support/anymal_standing_scene.hpp"
 
 namespace {
 
@@ -64,6 +68,17 @@ void BM_ConstrainedDynamics(benchmark::State& state) {
 }
 BENCHMARK(BM_ConstrainedDynamics)->DenseRange(0, 2);
 
+void BM_ContactSolve(benchmark::State& state) {
+  Fixture f(kScenes[state.range(0)]);
+  constrained_forward_dynamics(f.model, f.data, f.contacts, f.cdata, f.q, f.u, f.tau);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(
+        solve_constrained_dynamics(f.model, f.data, f.contacts, f.cdata, f.tau).data());
+  }
+  state.SetLabel(kScenes[state.range(0)].stem);
+}
+BENCHMARK(BM_ContactSolve)->DenseRange(0, 2);
+
 void BM_ImpulseDynamics(benchmark::State& state) {
   Fixture f(kScenes[state.range(0)]);
   for (auto _ : state) {
@@ -75,43 +90,19 @@ void BM_ImpulseDynamics(benchmark::State& state) {
 BENCHMARK(BM_ImpulseDynamics)->DenseRange(0, 2);
 
 void BM_RigidContactStepAnymalStanding(benchmark::State& state) {
-  const Model model =
-      load_urdf(std::string(RODYN_SHARED_MODELS_DIR) + "/anymal.urdf", RootJoint::FreeFlyer);
-  Environment env;
-  ContactPlane ground;
-  ground.mu = 0.8;
-  env.planes.push_back(ground);
-  for (const char* f : {"LF_FOOT", "LH_FOOT", "RF_FOOT", "RH_FOOT"}) {
-    ContactPoint c;
-    c.frame = f;
-    env.points.push_back(c);
-  }
-  RigidContactStepper stepper(model, env);
-  Eigen::VectorXd q0 = neutral(model);
-  const double posture[12] = {0, 0.4, -0.8, 0, -0.4, 0.8, 0, 0.4, -0.8, 0, -0.4, 0.8};
-  for (int k = 0; k < 12; ++k) q0[7 + k] = posture[k];
-  stepper.observe(q0);
-  double lowest = 1e9;
-  for (const RigidContactPair& c : stepper.pairs()) lowest = std::min(lowest, c.gap);
-  q0[2] -= lowest;  // feet on the ground
-  // settle for 1 s with the joints locked by stiff PD-free torques: τ = 0 lets it sag, so run
-  // the timed steps from the settled standing state of a first pass
-  Eigen::VectorXd q = q0, u = Eigen::VectorXd::Zero(model.nv);
-  const Eigen::VectorXd tau = Eigen::VectorXd::Zero(model.nv);
-  for (int k = 0; k < 20; ++k) stepper.step(q, u, tau, 1e-3);
-  const Eigen::VectorXd qs = q, us = u;
+  bench::AnymalStanding s(RODYN_SHARED_MODELS_DIR);
   long n = 0;
   for (auto _ : state) {
-    stepper.step(q, u, tau, 1e-3);
-    if (++n % 50 == 0) {  // back to the early stance before the legs fold far
+    s.step();
+    if (++n % 50 == 0) {  // back to the settled stance
       state.PauseTiming();
-      q = qs;
-      u = us;
+      s.reset();
       state.ResumeTiming();
     }
   }
   state.SetItemsProcessed(n);
-  state.counters["active"] = stepper.report().active;
+  state.counters["active"] = s.stepper.report().active;
+  state.counters["substeps"] = s.stepper.report().substeps;
 }
 BENCHMARK(BM_RigidContactStepAnymalStanding);
 

@@ -15,9 +15,10 @@
 // (base height change) and creep_1s (largest horizontal displacement of a foot sphere's centre)
 // over 1 s of standing from the settled state, checked before timing (an error unless the robot
 // stands on 4 contacts with |z_drift_1s| ≤ 2 cm).
-// Items/s = steps/s. Note: rodyn's benchmark holds the joints with τ = 0 (rigid point feet, no
-// PD), so its steps differ in controller, contact model (point vs sphere, hard vs soft) and
-// solver; both are "one standing step of this robot".
+// Items/s = steps/s. BM_RodynStepAnymalStanding steps the same scene (spheres, PD, settling,
+// resets; bench/support/anymal_standing_scene.hpp) with rodyn's rigid contacts and exact
+// Coulomb friction (hard vs MuJoCo's soft contacts), with the same counters:
+// ratio = BM_RodynStepAnymalStanding ns / BM_MjStepAnymalStanding/0 ns.
 
 #include <benchmark/benchmark.h>
 
@@ -27,8 +28,11 @@
 #include <vector>
 
 #include "mujoco_harness.hpp"
+#include "rodyn/kinematics/forward_kinematics.hpp"
+#include "rodyn/kinematics/frames.hpp"
 #include "rodyn/model/configuration.hpp"
 #include "rodyn/model/urdf.hpp"
+#include "support/anymal_standing_scene.hpp"
 
 namespace {
 
@@ -37,17 +41,17 @@ using peers::MjPeer;
 using peers::make_mujoco_with_contacts;
 using peers::set_state;
 
-constexpr double kDt = 1e-3;
-constexpr double kKp = 80.0, kKd = 2.0;
-constexpr double kMu = 0.8;
-constexpr double kFootRadius = 0.031;  // the URDF's foot collision sphere (centred 23.25 mm higher)
+constexpr double kDt = bench::kStandDt;
+constexpr double kKp = bench::kStandKp, kKd = bench::kStandKd;
+constexpr double kMu = bench::kStandMu;
+constexpr double kFootRadius = bench::kStandFootRadius;  // the URDF's foot collision sphere
 constexpr int kSettleSteps = 1000;
 constexpr int kCheckSteps = 1000;
 constexpr int kResetEvery = 50;
 // Standing: 4 contacts at every step and the base within 2 cm of the settled height after 1 s.
 // Not tighter: MuJoCo's soft friction lets loaded feet creep (about 1 cm/s here, legs splaying).
 constexpr double kMaxDrift = 0.02;
-const double kPosture[12] = {0, 0.4, -0.8, 0, -0.4, 0.8, 0, 0.4, -0.8, 0, -0.4, 0.8};
+const double* const kPosture = bench::kStandPosture;
 
 struct StandingScene {
   Model model;
@@ -172,5 +176,59 @@ void BM_MjStepAnymalStanding(benchmark::State& state) {
   state.counters["creep_1s"] = r.creep;
 }
 BENCHMARK(BM_MjStepAnymalStanding)->Arg(0)->Arg(1);
+
+// rodyn's RigidContactStepper on the same scene (bench/support/anymal_standing_scene.hpp),
+// with the same counters: z_drift_1s, creep_1s (largest horizontal displacement of a foot
+// frame over 1 s from the settled state).
+void BM_RodynStepAnymalStanding(benchmark::State& state) {
+  bench::AnymalStanding s(RODYN_SHARED_MODELS_DIR);
+  const char* feet[] = {"LF_FOOT", "LH_FOOT", "RF_FOOT", "RH_FOOT"};
+  Data d(s.model);
+  auto feet_xy = [&](std::vector<double>& xy) {
+    forward_kinematics(s.model, d, s.q);
+    xy.clear();
+    for (const char* f : feet) {
+      const Vector3 p = frame_placement(s.model, d, s.model.frame_id(f)).r;
+      xy.push_back(p.x());
+      xy.push_back(p.y());
+    }
+  };
+  s.reset();
+  std::vector<double> xy0, xy1;
+  feet_xy(xy0);
+  const double z0 = s.q[2];
+  int active_min = 4;
+  for (int k = 0; k < kCheckSteps; ++k) {
+    s.step();
+    active_min = std::min(active_min, s.stepper.report().active);
+  }
+  feet_xy(xy1);
+  double creep = 0.0;
+  for (std::size_t f = 0; f < 4; ++f)
+    creep = std::max(creep, std::hypot(xy1[2 * f] - xy0[2 * f], xy1[2 * f + 1] - xy0[2 * f + 1]));
+  const double z_drift = s.q[2] - z0;
+  if (active_min != 4 || std::abs(z_drift) > kMaxDrift) {
+    state.SkipWithError("rodyn's ANYmal does not stand on its 4 feet");
+    return;
+  }
+  s.reset();
+  long n = 0, iterations = 0;
+  for (auto _ : state) {
+    s.step();
+    iterations += s.stepper.report().accuracy.iterations;
+    if (++n % kResetEvery == 0) {
+      state.PauseTiming();
+      s.reset();
+      state.ResumeTiming();
+    }
+  }
+  state.SetItemsProcessed(n);
+  state.SetLabel("rigid, exact Coulomb");
+  state.counters["ncon"] = s.stepper.report().active;
+  state.counters["solver_iter"] = static_cast<double>(iterations) / static_cast<double>(n);
+  state.counters["z_drift_1s"] = z_drift;
+  state.counters["creep_1s"] = creep;
+}
+BENCHMARK(BM_RodynStepAnymalStanding);
 
 }  // namespace

@@ -1,8 +1,8 @@
 // Support-consistent dynamics and impacts (include/rodyn/contact/constrained_dynamics.hpp).
-//   M = L Lᵀ,  Y = L⁻¹ J_cᵀ,  G = Yᵀ Y = J_c M⁻¹ J_cᵀ                              (1)
+//   M = Lᵀ D L (branch-sparse), M⁻¹ = Bᵀ B,  Z = J_c Bᵀ,  G = Z Zᵀ = J_c M⁻¹ J_cᵀ     (1)
 //   dynamics:  w = M⁻¹ (τ − b − g),  r = J_c w + J̇_c u − a*,  G λ = −r,
-//              u̇ = w + L⁻ᵀ Y λ                                                     (2)
-//   impact:    r = (1 + e) J_c u⁻,  G Λ = −r,  u⁺ = u⁻ + L⁻ᵀ Y Λ,
+//              u̇ = w + Bᵀ Zᵀ λ                                                     (2)
+//   impact:    r = (1 + e) J_c u⁻,  G Λ = −r,  u⁺ = u⁻ + Bᵀ Zᵀ Λ,
 //              KE⁻ − KE⁺ = ½ (1 − e²) ṙ⁻ᵀ Λ_c ṙ⁻ = −½ (1 − e) ṙ⁻ᵀ Λ                  (3)
 //   G λ = −r directly (one Cholesky) or by the proximal point iteration
 //              (G + μ I) λ_{k+1} = μ λ_k − r                                          (4)
@@ -51,13 +51,16 @@ void factor(const Model& model, const Data& data, const ContactSet& contacts, Co
             double proximal) {
   ContactData::Workspace& w = cdata.work;
   cdata.factored = false;
-  w.llt_M.compute(data.M);
-  if (w.llt_M.info() != Eigen::Success)
-    throw SingularInertiaError("contact dynamics: the mass matrix M(q) is not positive definite",
-                               "");
-  w.Y = cdata.J_c.transpose();
-  w.llt_M.matrixL().solveInPlace(w.Y);
-  cdata.G.noalias() = w.Y.transpose() * w.Y;
+  if (!w.M_factor.compute(data.M)) {
+    const int k = w.M_factor.singular_coordinate();
+    const std::string joint = model.joint_name[model.dof_body[k]];
+    throw SingularInertiaError(
+        "contact dynamics: the mass matrix M(q) is not positive definite "
+        "(pivot of coordinate " +
+            std::to_string(k) + ", joint '" + joint + "')",
+        joint);
+  }
+  w.M_factor.delassus(cdata.J_c, w.Z, cdata.G);
   if (cdata.m == 0) {
     cdata.factored = true;
     return;
@@ -133,6 +136,27 @@ void check_data(const Model& model, const ContactSet& contacts, const ContactDat
   check_size("contact data (rows)", cdata.m, contacts.dim());
 }
 
+// (2) from data.M, data.nle, cdata.J_c, dJ_c_u, a_des
+const Eigen::VectorXd& solve_stage(const Model& model, const Data& data, const ContactSet& contacts,
+                                   ContactData& cdata, const Eigen::Ref<const Eigen::VectorXd>& tau,
+                                   const ContactSolveOptions& options) {
+  factor(model, data, contacts, cdata, options.proximal);
+  ContactData::Workspace& w = cdata.work;
+  w.w = tau - data.nle;
+  w.M_factor.solve_in_place(w.w);
+  w.r = cdata.dJ_c_u - cdata.a_des;
+  w.r.noalias() += cdata.J_c * w.w;
+  cdata.iterations = solve_delassus(cdata, options, cdata.lambda);
+  cdata.du.noalias() = w.Z.transpose() * cdata.lambda;
+  w.M_factor.apply_Bt(cdata.du);
+  cdata.du += w.w;
+  w.s = cdata.dJ_c_u - cdata.a_des;
+  w.s.noalias() += cdata.J_c * cdata.du;
+  cdata.residual = cdata.m ? w.s.lpNorm<Eigen::Infinity>() : 0.0;
+  return cdata.du;
+}
+
+
 }  // namespace
 
 const Eigen::VectorXd& constrained_forward_dynamics(const Model& model, Data& data,
@@ -148,22 +172,21 @@ const Eigen::VectorXd& constrained_forward_dynamics(const Model& model, Data& da
   baumgarte_target(model, data, contacts, cdata, u, options);
   crba(model, data, q);
   nonlinear_effects(model, data, q, u);
-  factor(model, data, contacts, cdata, options.solve.proximal);
-  // (2)
-  ContactData::Workspace& w = cdata.work;
-  w.w = tau - data.nle;
-  w.llt_M.solveInPlace(w.w);
-  w.r = cdata.dJ_c_u - cdata.a_des;
-  w.r.noalias() += cdata.J_c * w.w;
-  cdata.iterations = solve_delassus(cdata, options.solve, cdata.lambda);
-  cdata.du.noalias() = w.Y * cdata.lambda;
-  w.llt_M.matrixU().solveInPlace(cdata.du);
-  cdata.du += w.w;
-  w.s = cdata.dJ_c_u - cdata.a_des;
-  w.s.noalias() += cdata.J_c * cdata.du;
-  cdata.residual = cdata.m ? w.s.lpNorm<Eigen::Infinity>() : 0.0;
-  return cdata.du;
+  return solve_stage(model, data, contacts, cdata, tau, options.solve);
 }
+
+const Eigen::VectorXd& solve_constrained_dynamics(const Model& model, const Data& data,
+                                                  const ContactSet& contacts, ContactData& cdata,
+                                                  const Eigen::Ref<const Eigen::VectorXd>& tau,
+                                                  const ContactSolveOptions& options) {
+  check_data(model, contacts, cdata);
+  check_options(options);
+  check_vector("constrained dynamics: tau", tau, model.nv);
+  check_size("constrained dynamics: data.M", data.M.rows(), model.nv);
+  check_size("constrained dynamics: data.nle", data.nle.size(), model.nv);
+  return solve_stage(model, data, contacts, cdata, tau, options);
+}
+
 
 const Eigen::VectorXd& impulse_dynamics(const Model& model, Data& data, const ContactSet& contacts,
                                         ContactData& cdata,
@@ -184,8 +207,8 @@ const Eigen::VectorXd& impulse_dynamics(const Model& model, Data& data, const Co
   ContactData::Workspace& w = cdata.work;
   w.r.noalias() = (1.0 + e) * (cdata.J_c * u_minus);
   cdata.iterations = solve_delassus(cdata, options.solve, cdata.impulse);
-  cdata.u_plus.noalias() = w.Y * cdata.impulse;
-  w.llt_M.matrixU().solveInPlace(cdata.u_plus);
+  cdata.u_plus.noalias() = w.Z.transpose() * cdata.impulse;
+  w.M_factor.apply_Bt(cdata.u_plus);
   cdata.u_plus += u_minus;
   cdata.energy_loss = cdata.m ? -0.5 * (1.0 - e) / (1.0 + e) * w.r.dot(cdata.impulse) : 0.0;
   w.s.noalias() = cdata.J_c * cdata.u_plus;
@@ -209,9 +232,9 @@ Eigen::MatrixXd contact_inertia(const ContactData& cdata) {
 
 Eigen::MatrixXd dynamically_consistent_projector(const ContactData& cdata) {
   const Eigen::MatrixXd Lambda = contact_inertia(cdata);
-  // M⁻¹ J_cᵀ = L⁻ᵀ Y
-  Eigen::MatrixXd Minv_JT = cdata.work.Y;
-  cdata.work.llt_M.matrixU().solveInPlace(Minv_JT);
+  // M⁻¹ J_cᵀ = Bᵀ Zᵀ
+  Eigen::MatrixXd Minv_JT = cdata.work.Z.transpose();
+  for (Eigen::Index c = 0; c < Minv_JT.cols(); ++c) cdata.work.M_factor.apply_Bt(Minv_JT.col(c));
   return Eigen::MatrixXd::Identity(cdata.nv, cdata.nv) - Minv_JT * Lambda * cdata.J_c;
 }
 

@@ -14,9 +14,9 @@ ContactData::ContactData(const Model& model, const ContactSet& contacts)
       u_plus(Eigen::VectorXd::Zero(nv)),
       impulse(Eigen::VectorXd::Zero(m)),
       T_ref(contacts.size()) {
-  work.llt_M = Eigen::LLT<Eigen::MatrixXd>(nv);
+  work.M_factor = TreeFactorization(model);
   work.llt_G = Eigen::LLT<Eigen::MatrixXd>(m);
-  work.Y = Eigen::MatrixXd::Zero(nv, m);
+  work.Z = Eigen::MatrixXd::Zero(m, nv);
   work.r = Eigen::VectorXd::Zero(m);
   work.w = Eigen::VectorXd::Zero(nv);
   work.s = Eigen::VectorXd::Zero(m);

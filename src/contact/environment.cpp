@@ -53,4 +53,22 @@ void normalize_plane(ContactPlane& p) {
   check_nonnegative(w + ": mu", p.mu);
 }
 
+// Outside: the nearest point c = clamp(p, −h, h), d = ‖p − c‖, n = (p − c)/d. Inside (or on
+// the surface): the face of largest |p_k| − h_k, d = that value, n = sign(p_k) e_k.
+double box_signed_distance(const Vector3& p, const Vector3& h, Vector3& n) {
+  const Vector3 q = p.cwiseAbs() - h;
+  const Vector3 outside = q.cwiseMax(0.0);
+  const double d = outside.norm();
+  if (d > 0.0) {
+    const Vector3 c = p.cwiseMax(-h).cwiseMin(h);
+    n = (p - c) / d;
+    return d;
+  }
+  Eigen::Index k = 0;
+  const double inside = q.maxCoeff(&k);
+  n = Vector3::Zero();
+  n[k] = p[k] < 0.0 ? -1.0 : 1.0;
+  return inside;
+}
+
 }  // namespace rodyn

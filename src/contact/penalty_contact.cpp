@@ -23,10 +23,10 @@ PenaltyContact::PenaltyContact(const Model& model, const Environment& environmen
     if (!p.body.empty() || !p.touches.empty())
       throw DomainError("plane '" + p.name +
                         "': planes on bodies need the rigid contact model (contact: rigid)");
-  if (!env_.spheres.empty() || !env_.boxes.empty())
+  if (!env_.spheres.empty() || !env_.boxes.empty() || !env_.obstacles.empty())
     throw DomainError(
-        "penalty contacts act on points only: the environment's spheres and boxes need the "
-        "rigid contact model (contact: rigid)");
+        "penalty contacts act on points and planes only: the environment's spheres, boxes and "
+        "obstacles need the rigid contact model (contact: rigid)");
   // planes: unit normals, non-negative parameters
   for (ContactPlane& p : env_.planes) {
     normalize_plane(p);

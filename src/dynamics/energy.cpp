@@ -20,6 +20,10 @@ double kinetic_energy(const Model& model, Data& data, const Eigen::Ref<const Eig
 double potential_energy(const Model& model, Data& data,
                         const Eigen::Ref<const Eigen::VectorXd>& q) {
   forward_kinematics(model, data, q);
+  return potential_energy(model, data);
+}
+
+double potential_energy(const Model& model, const Data& data) {
   // (2)
   double U = 0.0;
   for (int i = 1; i < model.nbodies; ++i) {
@@ -40,12 +44,7 @@ double potential_energy(const Model& model, Data& data, const Eigen::Ref<const E
 double mechanical_energy(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& q,
                          const Eigen::Ref<const Eigen::VectorXd>& u) {
   const double T = kinetic_energy(model, data, q, u);
-  double U = 0.0;
-  for (int i = 1; i < model.nbodies; ++i) {
-    const SpatialInertia& I = model.inertia[i];
-    U -= model.gravity.dot(I.mass() * data.T_IB[i].r + data.T_IB[i].C * I.first_moment());
-  }
-  return T + U;
+  return T + potential_energy(model, data);
 }
 
 }  // namespace rodyn

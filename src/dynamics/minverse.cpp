@@ -6,7 +6,7 @@
 // no fill-in. Written for the lower triangle; the code keeps L in the upper one (L_ki at
 // P(i, k), by symmetry) so that the updates of (2) run down columns.
 //   M_jk = crba(q) for j ∈ anc(k) ∪ {k}, written into the upper triangle of Minv        (1)
-// LTDL, leaves to root, in place (L_ki over M_ki, D_k over M_kk):
+// LTDL, leaves to root, in place (L_ki over M_ki, D_k over M_kk; internal/ltdl_kernel.hpp):
 //   for k = nv−1 … 0, for i ∈ anc(k):  a = M_ki / M_kk,
 //     M_ij −= a M_kj  for j ∈ anc(i) ∪ {i},   M_ki = a                                  (2)
 // D_k is the Schur complement of the subtree of k, i.e. the articulated-body D_k = S_kᵀ IA S_k
@@ -23,6 +23,7 @@
 #include <string>
 
 #include "dynamics/internal/crba_kernel.hpp"
+#include "dynamics/internal/ltdl_kernel.hpp"
 #include "dynamics/internal/recursive_kernels.hpp"
 #include "rodyn/model/configuration.hpp"
 
@@ -41,10 +42,6 @@ void check_pivot(const Model& model, int k, double D, double M_kk) {
   }
 }
 
-/// y[0 … n) += α x[0 … n) for non-overlapping x, y (contiguous column segments).
-inline void axpy(int n, double alpha, const double* __restrict x, double* __restrict y) {
-  for (int r = 0; r < n; ++r) y[r] += alpha * x[r];
-}
 /// y[0 … n) = α x[0 … n) for non-overlapping x, y.
 inline void scale(int n, double alpha, const double* __restrict x, double* __restrict y) {
   for (int r = 0; r < n; ++r) y[r] = alpha * x[r];
@@ -64,32 +61,13 @@ const Eigen::MatrixXd& compute_minverse(const Model& model, Data& data,
   // (1): the upper triangle's ancestor entries are all that (2) reads
   internal::crba_passes(model, data, q.data(), P, internal::CrbaOutput::UpperStructural);
 
-  // Coordinates 0 … n0−1 form one chain from the root (λ(j) = j − 1; the free-flyer's six and
-  // a first limb): for j < n0, anc(j) ∪ {j} = [0, j], a contiguous column segment.
-  int n0 = 0;
-  while (n0 < nv && lambda[n0] == n0 - 1) ++n0;
-
+  const int n0 = internal::leading_chain(model.dof_parent);
   // M_kk before (2) changes it: the scale of the pivot check
   Eigen::VectorXd& D_inv_all = data.minverse.D_inv;
   D_inv_all = P.diagonal();
-
-  // (2): LTDL, by symmetry in the upper triangle (U = Lᵀ: L_ki at P(i, k), column k), so the
-  // updates M_ji −= a M_jk run down columns
-  for (int k = nv - 1; k >= 0; --k) {
-    double* const P_k = p + static_cast<Eigen::Index>(k) * nv;
-    const double D = P_k[k];
-    check_pivot(model, k, D, D_inv_all[k]);
-    const double D_inv = 1.0 / D;
-    D_inv_all[k] = D_inv;
-    for (int i = lambda[k]; i >= 0; i = lambda[i]) {
-      double* const P_i = p + static_cast<Eigen::Index>(i) * nv;
-      const double a = P_k[i] * D_inv;
-      int j = i;
-      for (; j >= n0; j = lambda[j]) P_i[j] -= a * P_k[j];
-      axpy(j + 1, -a, P_k, P_i);  // the contiguous rest [0, j]
-      P_k[i] = a;
-    }
-  }
+  // (2); a failed pivot k leaves D_inv[k] = M_kk
+  const int bad = internal::ltdl_in_place(model.dof_parent, n0, p, D_inv_all.data());
+  if (bad >= 0) check_pivot(model, bad, P(bad, bad), D_inv_all[bad]);
 
   // (3)-(5): P = M⁻¹, column a from the columns of anc(a)
   for (int a = 0; a < nv; ++a) {
@@ -106,7 +84,7 @@ const Eigen::MatrixXd& compute_minverse(const Model& model, Data& data,
     // (3): rows 0 … a−1
     scale(a, -P(a, m0), p + static_cast<Eigen::Index>(m0) * nv, P_a);
     for (int m = lambda[m0]; m >= 0; m = lambda[m])
-      axpy(a, -P(a, m), p + static_cast<Eigen::Index>(m) * nv, P_a);
+      internal::axpy(a, -P(a, m), p + static_cast<Eigen::Index>(m) * nv, P_a);
     // (4)
     double P_aa = 1.0 / P_a[a];
     for (int m = m0; m >= 0; m = lambda[m]) P_aa -= P(a, m) * P_a[m];

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "rodyn/core/error.hpp"
+#include "rodyn/math/euler.hpp"
 #include "rodyn/model/builder.hpp"
 #include "rodyn/model/configuration.hpp"
 #include "rodyn/io/controller_registry.hpp"
@@ -91,6 +92,36 @@ void parse_rigid_options(const ConfigNode& n, TimeSteppingOptions& o) {
     o.solver.max_iterations = static_cast<int>(k);
   }
   o.contact_tolerance = positive_or(n["contact_tolerance"], o.contact_tolerance, false);
+}
+
+// A world box: centre `position`, orientation `rpy` (roll, pitch, yaw in rad, as URDF: C =
+// C_z(y) C_y(p) C_x(r)), full `size`, μ and e (else the environment's, else the defaults).
+ContactObstacle parse_obstacle(const ConfigNode& n, const ConfigNode& env, std::size_t i) {
+  n.check_keys({"name", "position", "rpy", "size", "mu", "restitution", "touches"});
+  ContactObstacle o;
+  o.name = n.get("name", "obstacle" + std::to_string(i));
+  o.I_r_IO = n.at("position").as_vector3();
+  if (n.has("rpy")) {
+    const Vector3 rpy = n.at("rpy").as_vector3();
+    o.C_IO = rotation_from_euler(EulerSequence::ZYX, Vector3(rpy.z(), rpy.y(), rpy.x()));
+  }
+  const Vector3 size = n.at("size").as_vector3();
+  if (!(size.minCoeff() > 0.0)) n.at("size").fail("the obstacle size must be > 0 on every axis");
+  o.half_extents = 0.5 * size;
+  auto value = [&](const char* key, double fallback) {
+    if (n.has(key)) return positive_or(n.at(key), fallback, true);
+    if (env.has(key)) return positive_or(env.at(key), fallback, true);
+    return fallback;
+  };
+  o.mu = value("mu", o.mu);
+  o.restitution = value("restitution", o.restitution);
+  if (o.restitution > 1.0)
+    (n.has("restitution") ? n.at("restitution") : env.at("restitution"))
+        .fail("restitution must be in [0, 1]");
+  const ConfigNode touches = n["touches"];
+  if (!touches.is_null() && !touches.is_sequence()) touches.fail("expected a list of site names");
+  for (std::size_t k = 0; k < touches.size(); ++k) o.touches.push_back(touches.at(k).as_string());
+  return o;
 }
 
 ContactPlane parse_plane(const ConfigNode& n, const ConfigNode& env, std::size_t i) {
@@ -258,9 +289,9 @@ Scenario parse_scenario(const ConfigNode& root, const std::string& source,
 
   // environment
   const ConfigNode env = r["environment"];
-  env.check_keys({"planes", "contacts", "spheres", "boxes", "sensor_frame", "stiffness", "damping",
-                  "mu", "friction", "slip_velocity", "tangential_stiffness", "tangential_damping",
-                  "restitution", "model", "solver"});
+  env.check_keys({"planes", "contacts", "spheres", "boxes", "obstacles", "sensor_frame",
+                  "stiffness", "damping", "mu", "friction", "slip_velocity", "tangential_stiffness",
+                  "tangential_damping", "restitution", "model", "solver"});
   if (env.has("model")) {
     try {
       o.contact_model = parse_contact_model(env.at("model").as_string());
@@ -269,8 +300,9 @@ Scenario parse_scenario(const ConfigNode& root, const std::string& source,
     }
   }
   parse_rigid_options(env["solver"], o.rigid);
-  if (o.contact_model == ContactModel::Penalty && (env.has("spheres") || env.has("boxes")))
-    env.fail("spheres and boxes need the rigid contact model (model: rigid)");
+  if (o.contact_model == ContactModel::Penalty &&
+      (env.has("spheres") || env.has("boxes") || env.has("obstacles")))
+    env.fail("spheres, boxes and obstacles need the rigid contact model (model: rigid)");
   const ConfigNode planes = env["planes"];
   if (!planes.is_null() && !planes.is_sequence()) planes.fail("expected a list of planes");
   for (std::size_t i = 0; i < planes.size(); ++i) {
@@ -336,6 +368,11 @@ Scenario parse_scenario(const ConfigNode& root, const std::string& source,
     c.half_extents = 0.5 * size;
     sc.environment.boxes.push_back(c);
   }
+  const ConfigNode obstacles = env["obstacles"];
+  if (!obstacles.is_null() && !obstacles.is_sequence())
+    obstacles.fail("expected a list of obstacles");
+  for (std::size_t i = 0; i < obstacles.size(); ++i)
+    sc.environment.obstacles.push_back(parse_obstacle(obstacles.at(i), env, i));
   if (env.has("sensor_frame")) {
     sc.environment.sensor_frame = env.at("sensor_frame").as_string();
     try {

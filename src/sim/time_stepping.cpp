@@ -5,17 +5,24 @@
 //   impact       touching (g ≤ ε_g), some v_n < −ε_v:  c = J u + e [0 0 min(v_n, 0)]  (2)
 //   time of impact of an open pair: smallest t ∈ (0, rem] with g + v_n t + ½ a_n t² = 0 (3)
 //   sub-step τ   u_f = u + τ u̇_f,  c = J u_f                                          (4)
-//   solve        G = Yᵀ Y, Y = L⁻¹ Jᵀ;  K_μ ∋ P ⊥ σ̃, σ = G P + c;  u⁺ = u_f + L⁻ᵀ Y P   (5)
+//   solve        G = Z Zᵀ, Z = J Bᵀ (M⁻¹ = Bᵀ B);  K_μ ∋ P ⊥ σ̃, σ = G P + c;  u⁺ = u_f + Bᵀ Zᵀ P (5)
 //   positions    q⁺ = q ⊕ (τ (u + u⁺)/2 + h u_c)                                      (6)
 //   correction   u_c = M⁻¹ Jᵀ P_c,  0 ≤ P_c ⊥ (G P_c)_n + min(0, g + ε_g)/h ≥ 0            (7)
+//   energy       E⁺ = T(q⁺, u⁺) + U_g(q⁺) ≤ E⁻ + τᵀ Δq, else (contacts active) u⁺ ← α u⁺,
+//                (flight) u⁺ ← u_lock + β (u⁺ − u_lock), A_G u_lock = A_G u⁺, u_lock,j = 0  (8)
+//                [Hairer, Lubich, Wanner 2006, IV.4]
 #include "rodyn/sim/time_stepping.hpp"
 
 #include <cmath>
 
+#include <Eigen/LU>
+
 #include "rodyn/core/check.hpp"
 #include "rodyn/core/error.hpp"
 #include "rodyn/core/format.hpp"
+#include "rodyn/dynamics/centroidal.hpp"
 #include "rodyn/dynamics/crba.hpp"
+#include "rodyn/dynamics/energy.hpp"
 #include "rodyn/dynamics/nonlinear_effects.hpp"
 #include "rodyn/kinematics/forward_kinematics.hpp"
 #include "rodyn/kinematics/frames.hpp"
@@ -113,32 +120,57 @@ RigidContactStepper::RigidContactStepper(const Model& model, const Environment& 
   check_nonnegative("time stepping: event_resolution", options_.event_resolution);
   if (options_.max_events < 2) throw DomainError("time stepping: max_events must be >= 2");
 
-  // a site touches a plane unless both are on one body or the plane names its partners
-  auto touches = [&](const ContactSite& site, int j) {
-    if (site.body == plane_body_[j]) return false;
-    const std::vector<std::string>& names = env_.planes[j].touches;
+  for (const ContactObstacle& o : env_.obstacles) {
+    const std::string w = "obstacle '" + o.name + "'";
+    if (!(o.half_extents.minCoeff() > 0.0) || !o.half_extents.allFinite())
+      throw DomainError(w + ": half extents must be > 0");
+    if (!o.I_r_IO.allFinite()) throw DomainError(w + ": centre is not finite");
+    if (!o.C_IO.allFinite() || !(o.C_IO.transpose() * o.C_IO).isApprox(Matrix3::Identity(), 1e-9) ||
+        !(o.C_IO.determinant() > 0.0))
+      throw DomainError(w + ": orientation is not a rotation matrix");
+    check_nonnegative(w + ": mu", o.mu);
+    if (!(o.restitution >= 0.0 && o.restitution <= 1.0))
+      throw DomainError(w + ": restitution must be in [0, 1], got " + format_number(o.restitution));
+  }
+
+  // a site touches a surface unless both are on one body or the surface names its partners
+  auto named = [](const ContactSite& site, const std::vector<std::string>& names) {
     if (names.empty()) return true;
     for (const std::string& t : names)
       if (site.name == t || site.name.rfind(t + "_corner", 0) == 0) return true;
     return false;
   };
-  for (int s = 0; s < static_cast<int>(sites_.size()); ++s)
+  auto add_pair = [&](int s, int plane, int obstacle, const std::string& surface, double mu,
+                      double e, int body) {
+    RigidContactPair p;
+    p.name = sites_[s].name + "@" + surface;
+    p.site = s;
+    p.plane = plane;
+    p.obstacle = obstacle;
+    pairs_.push_back(p);
+    mu_pair_.push_back(mu);
+    e_pair_.push_back(e);
+    surface_body_.push_back(body);
+  };
+  for (int s = 0; s < static_cast<int>(sites_.size()); ++s) {
     for (int j = 0; j < static_cast<int>(env_.planes.size()); ++j) {
-      if (!touches(sites_[s], j)) continue;
-      RigidContactPair p;
-      p.name = sites_[s].name + "@" + env_.planes[j].name;
-      p.site = s;
-      p.plane = j;
-      pairs_.push_back(p);
+      const ContactPlane& pl = env_.planes[j];
+      if (sites_[s].body != plane_body_[j] && named(sites_[s], pl.touches))
+        add_pair(s, j, -1, pl.name, pl.mu, pl.restitution, plane_body_[j]);
     }
+    for (int j = 0; j < static_cast<int>(env_.obstacles.size()); ++j) {
+      const ContactObstacle& o = env_.obstacles[j];
+      if (named(sites_[s], o.touches)) add_pair(s, -1, j, o.name, o.mu, o.restitution, 0);
+    }
+  }
   const int np = static_cast<int>(pairs_.size()), nv = model.nv;
-  llt_M_ = Eigen::LLT<Eigen::MatrixXd>(nv);
-  q_w_ = Eigen::VectorXd::Zero(model.nq);
+  M_factor_ = TreeFactorization(model);
+  q_w_ = q_sub_ = Eigen::VectorXd::Zero(model.nq);
   u_w_ = du_free_ = u_f_ = u_plus_ = u_mid_ = Eigen::VectorXd::Zero(nv);
   J_all_ = Eigen::MatrixXd::Zero(3 * np, nv);
   gap_ = v_n_ = a_n_ = Eigen::VectorXd::Zero(np);
   J_ = Eigen::MatrixXd::Zero(3 * np, nv);
-  Y_ = Eigen::MatrixXd::Zero(nv, 3 * np);
+  Z_ = Eigen::MatrixXd::Zero(3 * np, nv);
   G_ = Eigen::MatrixXd::Zero(3 * np, 3 * np);
   c_ = mu_ = p_ = Eigen::VectorXd::Zero(3 * np);
   mu_ = Eigen::VectorXd::Zero(np);
@@ -146,68 +178,99 @@ RigidContactStepper::RigidContactStepper(const Model& model, const Environment& 
   p_prev_ = P_sum_ = sigma_ = p_try_ = sigma_try_ = Eigen::VectorXd::Zero(3 * np);
   touching_.reserve(np);
   active_.assign(np, 0);
+  persisting_.assign(np, 0);
   J6_ = J6b_ = Matrix6X::Zero(6, nv);
-  u_corr_ = Eigen::VectorXd::Zero(nv);
+  u_corr_ = u_lock_ = Eigen::VectorXd::Zero(nv);
   mu_zero_ = Eigen::VectorXd::Zero(np);
   R_pair_.assign(np, Matrix3::Identity());
+  B_r_BP_.assign(np, Vector3::Zero());
+  b_r_bP_.assign(np, Vector3::Zero());
   solver_.reserve(np);
 }
 
-void RigidContactStepper::reset() { p_prev_.setZero(); }
+void RigidContactStepper::reset() {
+  p_prev_.setZero();
+  std::fill(persisting_.begin(), persisting_.end(), 0);
+}
 
-// Pair k's plane in world axes at the placements in data_: R_pair_[k] = C_IB [t1 t2 n],
-// gap_[k] = nᵀ(centre − O) − r, the contact point P = centre − r n (returned).
-Vector3 RigidContactStepper::plane_geometry(int k, const Vector3& centre) {
-  const ContactPlane& plane = env_.planes[pairs_[k].plane];
-  const int b = plane_body_[pairs_[k].plane];
+// Pair k's surface in world axes at the placements in data_: R_pair_[k] = [t1 t2 n] (a
+// plane's rotated with its body; an obstacle's from the normal at the site), gap_[k] = the
+// site's distance − r, the contact point P = centre − r n (returned).
+Vector3 RigidContactStepper::surface_geometry(int k, const Vector3& centre) {
   const double r = sites_[pairs_[k].site].radius;
-  Vector3 n = plane.I_n, o = plane.I_r_IO;
-  R_pair_[k] = R_plane_[pairs_[k].plane];
-  if (b > 0) {
-    const Transform& T_b = data_.T_IB[b];
-    n = T_b.C * n;
-    o = T_b.act(o);
-    R_pair_[k] = T_b.C * R_pair_[k];
+  Vector3 n;
+  if (pairs_[k].obstacle >= 0) {
+    const ContactObstacle& o = env_.obstacles[pairs_[k].obstacle];
+    Vector3 n_O;
+    gap_[k] = box_signed_distance(o.C_IO.transpose() * (centre - o.I_r_IO), o.half_extents, n_O) -
+              r;
+    n = o.C_IO * n_O;
+    R_pair_[k] = contact_frame(n);
+  } else {
+    const ContactPlane& plane = env_.planes[pairs_[k].plane];
+    const int b = surface_body_[k];
+    Vector3 o = plane.I_r_IO;
+    n = plane.I_n;
+    R_pair_[k] = R_plane_[pairs_[k].plane];
+    if (b > 0) {
+      const Transform& T_b = data_.T_IB[b];
+      n = T_b.C * n;
+      o = T_b.act(o);
+      R_pair_[k] = T_b.C * R_pair_[k];
+    }
+    gap_[k] = n.dot(centre - o) - r;
   }
-  gap_[k] = n.dot(centre - o) - r;
   const Vector3 P = centre - r * n;
   pairs_[k].gap = gap_[k];
   pairs_[k].I_r_IP = P;
   return P;
 }
 
-// (1)
+// (1). With new_q, everything at q: M and its factor, the placements, the pairs' geometry
+// and Jacobians; always the free acceleration u̇_f at (q, u) and v_n; a_n only for the pairs
+// that are open (gap > ε_g: their time of impact), which needs the accelerations pass.
 bool RigidContactStepper::kinematics(const Eigen::VectorXd& q, const Eigen::VectorXd& u,
-                                     const Eigen::VectorXd& tau) {
-  crba(model_, data_, q);
-  nonlinear_effects(model_, data_, q, u);
-  llt_M_.compute(data_.M);
-  if (llt_M_.info() != Eigen::Success) return false;
-  du_free_ = tau - data_.nle;
-  llt_M_.solveInPlace(du_free_);
-  forward_kinematics(model_, data_, q, u, du_free_);
-  update_joint_jacobians(model_, data_);
-  for (int k = 0; k < static_cast<int>(pairs_.size()); ++k) {
-    const ContactSite& s = sites_[pairs_[k].site];
-    const int b = plane_body_[pairs_[k].plane];
-    const Transform& T = data_.T_IB[s.body];
-    const Vector3 centre = T.act(s.B_r_BS);
-    const Vector3 P = plane_geometry(k, centre);
-    const Matrix3& R = R_pair_[k];
-    const Vector3 B_r_BP = T.C.transpose() * (P - T.r);
-    point_jacobian(model_, data_, s.body, B_r_BP, ReferenceFrame::World, J6_);
-    Vector3 a_rel = point_acceleration(model_, data_, s.body, B_r_BP);
-    if (b > 0) {
-      // relative to the plane's body: its material point at P
-      const Transform& T_b = data_.T_IB[b];
-      const Vector3 b_r_bP = T_b.C.transpose() * (P - T_b.r);
-      point_jacobian(model_, data_, b, b_r_bP, ReferenceFrame::World, J6b_);
-      J6_.topRows<3>() -= J6b_.topRows<3>();
-      a_rel -= point_acceleration(model_, data_, b, b_r_bP);
+                                     const Eigen::VectorXd& tau, bool new_q) {
+  const int np = static_cast<int>(pairs_.size());
+  if (new_q) {
+    crba(model_, data_, q);
+    if (!M_factor_.compute(data_.M)) return false;
+    forward_kinematics(model_, data_, q);
+    update_joint_jacobians(model_, data_);
+    for (int k = 0; k < np; ++k) {
+      const ContactSite& s = sites_[pairs_[k].site];
+      const int b = surface_body_[k];
+      const Transform& T = data_.T_IB[s.body];
+      const Vector3 P = surface_geometry(k, T.act(s.B_r_BS));
+      B_r_BP_[k] = T.C.transpose() * (P - T.r);
+      point_jacobian(model_, data_, s.body, B_r_BP_[k], ReferenceFrame::World, J6_);
+      if (b > 0) {
+        // relative to the plane's body: its material point at P
+        const Transform& T_b = data_.T_IB[b];
+        b_r_bP_[k] = T_b.C.transpose() * (P - T_b.r);
+        point_jacobian(model_, data_, b, b_r_bP_[k], ReferenceFrame::World, J6b_);
+        J6_.topRows<3>() -= J6b_.topRows<3>();
+      }
+      J_all_.middleRows<3>(3 * k).noalias() = R_pair_[k].transpose() * J6_.topRows<3>();
     }
-    J_all_.middleRows<3>(3 * k).noalias() = R.transpose() * J6_.topRows<3>();
+  }
+  nonlinear_effects(model_, data_, q, u);
+  du_free_ = tau - data_.nle;
+  M_factor_.solve_in_place(du_free_);
+  bool open = false;
+  for (int k = 0; k < np; ++k) {
     v_n_[k] = J_all_.row(3 * k + 2).dot(u);
-    a_n_[k] = R.col(2).dot(a_rel);
+    a_n_[k] = 0.0;
+    open = open || gap_[k] > options_.contact_tolerance;
+  }
+  if (!open) return true;
+  forward_kinematics(model_, data_, q, u, du_free_);
+  for (int k = 0; k < np; ++k) {
+    if (!(gap_[k] > options_.contact_tolerance)) continue;
+    Vector3 a_rel = point_acceleration(model_, data_, sites_[pairs_[k].site].body, B_r_BP_[k]);
+    const int b = surface_body_[k];
+    if (b > 0) a_rel -= point_acceleration(model_, data_, b, b_r_bP_[k]);
+    a_n_[k] = R_pair_[k].col(2).dot(a_rel);
   }
   return true;
 }
@@ -221,7 +284,7 @@ void RigidContactStepper::gather_touching(double h) {
       const int i = static_cast<int>(touching_.size());
       touching_.push_back(k);
       J_.middleRows<3>(3 * i) = J_all_.middleRows<3>(3 * k);
-      mu_[i] = env_.planes[pairs_[k].plane].mu;
+      mu_[i] = mu_pair_[k];
     }
 }
 
@@ -236,17 +299,15 @@ void RigidContactStepper::contact_solve(const Eigen::VectorXd& u_ref, Eigen::Vec
                                         bool impact, double h) {
   const int n = static_cast<int>(touching_.size()), m = 3 * n;
   auto J = J_.topRows(m);
-  auto Y = Y_.leftCols(m);
+  auto Z = Z_.topRows(m);
   auto G = G_.topLeftCorner(m, m);
-  Y = J.transpose();
-  llt_M_.matrixL().solveInPlace(Y);
-  G.noalias() = Y.transpose() * Y;
+  M_factor_.delassus(J, Z, G);
   auto c = c_.head(m);
   c.noalias() = J * u_ref;
   for (int i = 0; i < n; ++i) {
     const int k = touching_[i];
-    if (impact && v_n_[k] < -options_.impact_velocity)
-      c[3 * i + 2] += env_.planes[pairs_[k].plane].restitution * v_n_[k];
+    if (impact && !persisting_[k] && v_n_[k] < -options_.impact_velocity)
+      c[3 * i + 2] += e_pair_[k] * v_n_[k];
   }
   auto p = p_.head(m);
   auto warm_start = [&] {
@@ -291,9 +352,9 @@ void RigidContactStepper::contact_solve(const Eigen::VectorXd& u_ref, Eigen::Vec
     P_sum_.segment<3>(3 * k) += R_pair_[k] * p_i;
     sigma_.segment<3>(3 * k) = sigma.segment<3>(3 * i);
   }
-  // u_out = u_ref + L⁻ᵀ Y P
-  w_.noalias() = Y * p;
-  llt_M_.matrixU().solveInPlace(w_);
+  // u_out = u_ref + Bᵀ Zᵀ P
+  w_.noalias() = Z.transpose() * p;
+  M_factor_.apply_Bt(w_);
   u_out = u_ref + w_;
   if (!impact) position_correction(n, h);
 }
@@ -316,8 +377,8 @@ void RigidContactStepper::position_correction(int n, double h) {
   p.setZero();
   mu_zero_.head(n).setZero();
   solver_.solve(G_.topLeftCorner(m, m), c, mu_zero_.head(n), options_.solver, p);
-  u_corr_.noalias() = Y_.leftCols(m) * p;
-  llt_M_.matrixU().solveInPlace(u_corr_);
+  u_corr_.noalias() = Z_.topRows(m).transpose() * p;
+  M_factor_.apply_Bt(u_corr_);
   ++report_.corrections;
 }
 
@@ -340,7 +401,10 @@ bool RigidContactStepper::step(Eigen::VectorXd& q, Eigen::VectorXd& u, const Eig
                                // short of its tolerance does not trigger another
   while (remaining > 0.0) {
     if (++events > options_.max_events) return false;
-    if (!kinematics(q_w_, u_w_, tau)) return false;
+    if (!kinematics(q_w_, u_w_, tau, !impacted_here))
+      return false;   // q is the same after an impact
+    if (events == 1)  // E⁻ of (8): T = ½ uᵀ M u, U_g at the placements of the kinematics
+      energy_start_ = 0.5 * u_w_.dot(data_.M * u_w_) + potential_energy(model_, data_);
     gather_touching(h);
     bool impact = false;
     for (int k : touching_) impact = impact || v_n_[k] < -options_.impact_velocity;
@@ -368,43 +432,104 @@ bool RigidContactStepper::step(Eigen::VectorXd& q, Eigen::VectorXd& u, const Eig
     // (6), plus the split-impulse displacement h u_c of (7)
     u_mid_ = 0.5 * (u_w_ + u_plus_);
     if (!touching_.empty()) u_mid_ += (h / t) * u_corr_;
+    q_sub_ = q_w_;  // (8) may redo the last sub-step's positions
+    t_sub_ = t;
+    work_sub_ = t * tau.dot(u_mid_);
     integrate_into(model_, q_w_, u_mid_, t, q_w_);
+    report_.work += work_sub_;
     u_w_ = u_plus_;
     remaining -= t;
     ++report_.substeps;
   }
+  bound_energy(tau, h);  // leaves data_'s placements at q_w_
   q = q_w_;
   u = u_w_;
-  finish(q, h);
+  finish(h);
   return true;
 }
 
-void RigidContactStepper::finish(const Eigen::VectorXd& q, double h) {
-  observe(q);
+void RigidContactStepper::finish(double h) {
+  update_gaps();
   report_.active = 0;
   for (int k = 0; k < static_cast<int>(pairs_.size()); ++k) {
     RigidContactPair& p = pairs_[k];
-    const ContactPlane& plane = env_.planes[p.plane];
+    const double mu = mu_pair_[k];
     const Vector3 n = R_pair_[k].col(2);
     p.active = active_[k] != 0;
     report_.active += p.active;
     p.I_F = P_sum_.segment<3>(3 * k) / h;
     p.normal_force = n.dot(p.I_F);
     const double F_t = (p.I_F - p.normal_force * n).norm();
-    p.cone_usage = p.normal_force > 0.0 && plane.mu > 0.0 ? F_t / (plane.mu * p.normal_force) : 0.0;
+    p.cone_usage = p.normal_force > 0.0 && mu > 0.0 ? F_t / (mu * p.normal_force) : 0.0;
     p.sliding = p.active && p.normal_force > 0.0 &&
                 sigma_.segment<2>(3 * k).norm() > options_.impact_velocity;
     if (!p.active) p_prev_.segment<3>(3 * k).setZero();
+    persisting_[k] = p.active;
     report_.penetration = std::max(report_.penetration, -p.gap);
+  }
+}
+
+// (8) on (q_w_, u_w_), the state at the end of the step. A last sub-step whose trapezoid lifts
+// more potential energy than the budget holds (a contact that stops a motion within it: the
+// mean velocity keeps half the stopped one) takes its positions from the end velocity instead
+// (Moreau–Jean θ = 1). Then the excess of E⁺ = T + U over E⁻ + τᵀ Δq comes out of T. u_lock,
+// the rigid motion of the whole robot with u⁺'s centroidal momentum, is M-orthogonal to every
+// motion of zero momentum (u_lockᵀ M w = (A w)ᵀ V = 0), so T = T_lock + T(u⁺ − u_lock).
+void RigidContactStepper::bound_energy(const Eigen::VectorXd& tau, double h) {
+  const Eigen::VectorXd& q = q_w_;
+  Eigen::VectorXd& u = u_w_;
+  double T = kinetic_energy(model_, data_, q, u);  // FK(q, u)
+  double U = potential_energy(model_, data_);
+  double budget = energy_start_ + report_.work;
+  const auto tolerance = [&] { return 1e-12 * (std::abs(budget) + std::abs(U) + T); };
+  report_.energy = T + U;
+  if (!options_.energy_bound) return;
+  if (U - budget > tolerance() && report_.substeps > 0) {
+    u_mid_ = u;
+    if (!touching_.empty()) u_mid_ += (h / t_sub_) * u_corr_;
+    integrate_into(model_, q_sub_, u_mid_, t_sub_, q_w_);
+    report_.work += t_sub_ * tau.dot(u_mid_) - work_sub_;
+    budget = energy_start_ + report_.work;
+    T = kinetic_energy(model_, data_, q, u);
+    U = potential_energy(model_, data_);
+    report_.energy = T + U;
+    report_.end_velocity_positions = true;
+  }
+  const double excess = T + U - budget;
+  if (!(excess > tolerance()) || !(T > 0.0)) return;
+  const double T_target = std::max(0.0, T - excess);
+  bool in_contact = false;
+  for (char a : active_) in_contact = in_contact || a != 0;
+  if (!in_contact && model_.floating_base) {
+    const Matrix6X& A = centroidal_momentum_matrix(model_, data_, q);
+    const Vector6 h_G = A * u;
+    u_lock_.setZero();
+    u_lock_.head<6>() = A.leftCols<6>().partialPivLu().solve(h_G);
+    const double T_lock = kinetic_energy(model_, data_, q, u_lock_);
+    const double T_rel = T - T_lock;
+    if (T_rel > 0.0 && T_target >= T_lock) {
+      const double beta = std::sqrt((T_target - T_lock) / T_rel);
+      u = u_lock_ + beta * (u - u_lock_);
+      report_.energy_removed = excess;
+      report_.energy = budget;
+      return;
+    }
+  }
+  u *= std::sqrt(T_target / T);  // J u⁺ keeps its signs and its cone
+  report_.energy_removed = T - T_target;
+  report_.energy = T_target + U;
+}
+
+void RigidContactStepper::update_gaps() {
+  for (int k = 0; k < static_cast<int>(pairs_.size()); ++k) {
+    const ContactSite& s = sites_[pairs_[k].site];
+    surface_geometry(k, data_.T_IB[s.body].act(s.B_r_BS));
   }
 }
 
 void RigidContactStepper::observe(const Eigen::VectorXd& q) {
   forward_kinematics(model_, data_, q);
-  for (int k = 0; k < static_cast<int>(pairs_.size()); ++k) {
-    const ContactSite& s = sites_[pairs_[k].site];
-    plane_geometry(k, data_.T_IB[s.body].act(s.B_r_BS));
-  }
+  update_gaps();
 }
 
 }  // namespace rodyn

@@ -133,7 +133,7 @@ TEST(DemoCli, QuickDemoRunsEveryScenarioAndPrintsTheTable) {
   for (const char* s :
        {"double_pendulum_swing", "panda_osc_circle", "panda_hybrid_table", "ur5_qp_torque_limits",
         "panda_pd_gravity", "panda_computed_torque", "quadrotor_figure8", "hexa_motor_failure",
-        "aerosonde_autopilot", "box_incline", "anymal_drop", "solo12_stand_pd"}) {
+        "aerosonde_autopilot", "box_incline", "anymal_drop", "solo12_stand_pd", "box_off_a_step"}) {
     EXPECT_NE(r.out.find(s), std::string::npos) << s;
     EXPECT_TRUE(fs::exists(out / s / "summary.json")) << s;
   }

@@ -89,6 +89,8 @@ environment:
   contacts: [{name: tip, body: link1}]
   spheres: [{body: link2, radius: 0.05}]
   boxes: [{name: block, body: link1, size: [0.1, 0.2, 0.3]}]
+  obstacles:
+    - {name: step, position: [1, 2, 3], rpy: [0, 0, 1.5707963267948966], size: [2, 4, 6], mu: 0.2}
   solver: {method: projected_gauss_seidel, cone: pyramid, tolerance: 1.0e-9, max_iterations: 50}
 )"),
                                      "test.yaml", kModelsDir);
@@ -106,10 +108,24 @@ environment:
   EXPECT_DOUBLE_EQ(sc.environment.spheres[0].radius, 0.05);
   ASSERT_EQ(sc.environment.boxes.size(), 1u);
   EXPECT_DOUBLE_EQ(sc.environment.boxes[0].half_extents.z(), 0.15);
+  ASSERT_EQ(sc.environment.obstacles.size(), 1u);
+  const ContactObstacle& o = sc.environment.obstacles[0];
+  EXPECT_EQ(o.name, "step");
+  EXPECT_TRUE(o.I_r_IO.isApprox(Vector3(1, 2, 3)));
+  EXPECT_TRUE(o.half_extents.isApprox(Vector3(1, 2, 3)));
+  EXPECT_DOUBLE_EQ(o.mu, 0.2);
+  // yaw 90°: the box's x axis along the world's y (URDF rpy)
+  EXPECT_LT((o.C_IO.col(0) - Vector3::UnitY()).norm(), 1e-15);
 
   EXPECT_TRUE(contains(
       error_of(base_scenario("environment: {spheres: [{body: link1, radius: 0.1}]}\n")), "rigid"));
   EXPECT_TRUE(contains(error_of(base_scenario("environment: {model: stiff}\n")), "penalty, rigid"));
+  EXPECT_TRUE(contains(error_of(base_scenario("environment: {obstacles: [{position: [0, 0, 0], "
+                                              "size: [1, 1, 1]}]}\n")),
+                       "rigid"));
+  EXPECT_TRUE(contains(error_of(base_scenario("environment: {model: rigid, obstacles: "
+                                              "[{position: [0, 0, 0], size: [1, 0, 1]}]}\n")),
+                       "size"));
   EXPECT_TRUE(contains(
       error_of(base_scenario("environment: {model: rigid, planes: [{body: nope}]}\n")), "nope"));
   EXPECT_TRUE(

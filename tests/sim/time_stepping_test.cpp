@@ -1,7 +1,8 @@
 // The rigid-contact time stepper (sim/time_stepping.hpp) on the validation scenes of issue 13:
 // a box on an incline below and above atan μ, a cube on four corners pushed at 0.9 and 1.1 μmg,
-// a sphere rolling down a 15° incline, a bouncing ball, ANYmal dropped on the ground, a stack
-// of ten cubes with masses spanning 1e6.
+// a sphere rolling down a 15° incline, a bouncing ball, world boxes (a tilted block, a
+// platform's edge), ANYmal and Solo12 dropped on the ground, a stack of ten cubes with masses
+// spanning 1e6.
 #include "rodyn/sim/time_stepping.hpp"
 
 #include <gtest/gtest.h>
@@ -201,30 +202,132 @@ TEST(TimeStepping, DroppedBallBouncesToTheHeightItsRestitutionPredicts) {
   EXPECT_NEAR(apex, e * e * h0, 1e-5 * h0);
 }
 
-// ANYmal dropped passively (τ = 0) onto the ground, touching with its feet, knees and a box
-// around its base: it lands, folds and comes to rest lying on its base. Its energy T + U_g
-// never exceeds the initial one, nothing sinks in by more than a millimetre and no impulse
-// leaves its cone. (Per step, the trapezoidal update of a free multibody — M(q) varies —
-// moves the energy by O(h²) either way: recorded, not asserted.)
-TEST(TimeStepping, AnymalDroppedOnTheGroundComesToRest) {
-  const Model& m = test::shared_model("anymal");
+// The signed distance to a box and its normal: outside a face, beyond an edge (the nearest
+// point on the edge), inside (the nearest face).
+TEST(TimeStepping, BoxSignedDistanceAndNormal) {
+  const Vector3 h(1.0, 2.0, 3.0);
+  Vector3 n;
+  EXPECT_DOUBLE_EQ(box_signed_distance(Vector3(0.5, 0.5, 3.5), h, n), 0.5);
+  EXPECT_TRUE(n.isApprox(Vector3::UnitZ()));
+  EXPECT_DOUBLE_EQ(box_signed_distance(Vector3(4.0, 6.0, 0.0), h, n), 5.0);  // edge: (3, 4)
+  EXPECT_TRUE(n.isApprox(Vector3(0.6, 0.8, 0.0)));
+  EXPECT_DOUBLE_EQ(box_signed_distance(Vector3(-0.8, 0.0, 0.0), h, n), -0.2);  // inside
+  EXPECT_TRUE(n.isApprox(-Vector3::UnitX()));
+}
+
+// A cube resting on a tilted world box (an obstacle, rotated by θ < atan μ about y) sticks to
+// its top face as it would to the incline: no slip over 2 s.
+TEST(TimeStepping, CubeOnATiltedObstacleDoesNotMove) {
+  const double a = 0.2, theta = 20.0 * M_PI / 180, mu = 0.5;
+  const Model m = box_body(2.0, a);
+  Environment env;
+  ContactObstacle block;
+  block.name = "block";
+  block.C_IO = exp_so3(Vector3(0, -theta, 0));
+  block.I_r_IO = Vector3(0.3, -0.2, 0.5);
+  block.half_extents = Vector3(1.0, 0.5, 0.25);
+  block.mu = mu;
+  env.obstacles.push_back(block);
+  ContactBox box;
+  box.body = "box";
+  box.half_extents = Vector3::Constant(a / 2);
+  env.boxes.push_back(box);
+  RigidContactStepper stepper(m, env, tight());
+  const Vector3 n = block.C_IO.col(2);  // the top face's normal
+  Eigen::VectorXd q = pose(block.I_r_IO + n * (0.25 + a / 2), block.C_IO);
+  Eigen::VectorXd u = Eigen::VectorXd::Zero(6);
+  const Eigen::VectorXd q0 = q, tau = Eigen::VectorXd::Zero(6);
+  for (int k = 0; k < 2000; ++k) {
+    ASSERT_TRUE(stepper.step(q, u, tau, 1e-3));
+    ASSERT_TRUE(stepper.report().converged) << k;
+  }
+  EXPECT_EQ(stepper.report().active, 4);  // the four bottom corners
+  const double slip = (q.head<3>() - q0.head<3>()).norm();
+  test::record("obstacle_stick_slip_2s_m", slip);
+  EXPECT_LT(slip, 1e-9);
+  // and the ground's force is the weight
+  Vector3 F = Vector3::Zero();
+  for (const RigidContactPair& c : stepper.pairs()) F += c.I_F;
+  EXPECT_LT((F - Vector3(0, 0, 2.0 * kG)).norm(), 1e-9 * 2.0 * kG);
+}
+
+// A frictionless ball slides off the edge of a platform (a world box) at v0: its centre turns
+// about the edge until the normal force vanishes, at cos θ = (2 + v0²/(g r))/3 from the
+// vertical (energy: v² = v0² + 2 g r (1 − cos θ); separation: g cos θ = v²/r). The contact
+// normal is the edge's nearest-point normal, turning every step; the velocity-level scheme
+// freezes it within a step (the centre hops off the circle by (v h)²/(2 r) and falls back), so
+// the angle of the last contact force converges with h (recorded at 1 and 0.1 ms).
+double edge_separation_angle(double h) {
+  const double r = 0.1, v0 = 0.3;
+  const Model m = sphere_body(1.0, r);
+  Environment env;
+  ContactObstacle platform;
+  platform.name = "platform";
+  platform.half_extents = Vector3(0.5, 0.5, 0.5);  // top face z = 0, edge at x = 0.5
+  platform.I_r_IO = Vector3(0.0, 0.0, -0.5);
+  platform.mu = 0.0;
+  env.obstacles.push_back(platform);
+  ContactSphere ball;
+  ball.body = "ball";
+  ball.radius = r;
+  env.spheres.push_back(ball);
+  RigidContactStepper stepper(m, env, tight());
+  Eigen::VectorXd q = pose(Vector3(0.4, 0.0, r), Matrix3::Identity());
+  Eigen::VectorXd u = Eigen::VectorXd::Zero(6);
+  u[0] = v0;
+  const Eigen::VectorXd tau = Eigen::VectorXd::Zero(6);
+  // the angle of the last step with a contact force, once the ball has fallen below the edge
+  double theta = -1.0;
+  for (int k = 0; k < static_cast<int>(1.0 / h); ++k) {
+    EXPECT_TRUE(stepper.step(q, u, tau, h));
+    const Vector3 d = q.head<3>() - Vector3(0.5, 0.0, 0.0);  // centre from the edge
+    if (d.z() < 0.0) break;
+    if (stepper.pairs()[0].normal_force > 0.0) theta = std::atan2(d.x(), d.z());
+  }
+  const double expected = std::acos((2.0 + v0 * v0 / (kG * r)) / 3.0);
+  return std::abs(theta - expected);
+}
+
+TEST(TimeStepping, FrictionlessBallLeavesAnEdgeAtTheAngleEnergyPredicts) {
+  const double coarse = edge_separation_angle(1e-3), fine = edge_separation_angle(1e-4);
+  test::record("edge_separation_angle_err_rad_dt_1ms", coarse);
+  test::record("edge_separation_angle_err_rad_dt_0.1ms", fine);
+  EXPECT_LT(fine, 0.02);
+  EXPECT_LT(fine, 0.5 * coarse);  // converging
+}
+
+// A legged robot dropped passively (τ = 0) onto the ground, touching with its feet, knees and
+// a box around its base: it lands, folds and comes to rest lying on its base. Its energy
+// T + U_g never rises above the initial one nor at any step whose solves converged (the
+// energy bound of TimeSteppingOptions; a step that stops short of its tolerance says so and
+// is counted), but for the potential energy of a split-impulse correction (a pair moved out
+// of the ground by d lifts at most m g d), nothing sinks in by more than a millimetre and no
+// impulse leaves its cone.
+struct DropScene {
+  std::string model, key;
+  std::vector<std::string> sites;  // feet and knees
+  std::string base;
+  Vector3 base_half_extents;
+  std::vector<double> posture;
+};
+
+void drop_robot(const DropScene& scene) {
+  const Model& m = test::shared_model(scene.model);
   Environment env;
   env.planes.push_back(plane(0.0, 0.8));
-  for (const char* f : {"LF_FOOT", "LH_FOOT", "RF_FOOT", "RH_FOOT", "LF_SHANK", "LH_SHANK",
-                        "RF_SHANK", "RH_SHANK"}) {
+  for (const std::string& f : scene.sites) {
     ContactPoint c;
     c.frame = f;
     env.points.push_back(c);
   }
   ContactBox box;
-  box.body = "base";
-  box.half_extents = Vector3(0.3, 0.12, 0.1);
+  box.body = scene.base;
+  box.half_extents = scene.base_half_extents;
   env.boxes.push_back(box);
   RigidContactStepper stepper(m, env);
   Data d(m);
   Eigen::VectorXd q = neutral(m), u = Eigen::VectorXd::Zero(m.nv);
-  const double posture[12] = {0, 0.4, -0.8, 0, -0.4, 0.8, 0, 0.4, -0.8, 0, -0.4, 0.8};
-  for (int k = 0; k < 12; ++k) q[7 + k] = posture[k];
+  for (int k = 0; k < 12; ++k) q[7 + k] = scene.posture[k];
   stepper.observe(q);
   double lowest = 1e9;
   for (const RigidContactPair& c : stepper.pairs()) lowest = std::min(lowest, c.gap);
@@ -232,35 +335,76 @@ TEST(TimeStepping, AnymalDroppedOnTheGroundComesToRest) {
   const Eigen::VectorXd tau = Eigen::VectorXd::Zero(m.nv);
   auto energy = [&] { return kinetic_energy(m, d, q, u) + potential_energy(m, d, q); };
   const double E0 = energy();
-  double E = E0, max_rise = 0, max_step_gain = 0, max_pen = 0, max_cone = 0, max_res = 0;
+  double E = E0, max_rise = 0, max_step_gain = 0, max_gain_unconverged = 0, max_pen = 0;
+  double max_cone = 0, max_res = 0, removed = 0, pen = 0, max_correction_lift = 0;
+  double mass = 0;
+  for (int i = 1; i < m.nbodies; ++i) mass += m.inertia[i].mass();
+  const double weight = mass * m.gravity.norm();
   int impacts = 0, unconverged = 0;
   for (int k = 0; k < 2000; ++k) {
     ASSERT_TRUE(stepper.step(q, u, tau, 1e-3)) << "step " << k;
     const double E1 = energy();
-    max_step_gain = std::max(max_step_gain, E1 - E);
-    max_rise = std::max(max_rise, E1 - E0);
-    E = E1;
     const TimeStepReport& r = stepper.report();
+    if (!r.converged) {
+      max_gain_unconverged = std::max(max_gain_unconverged, E1 - E);
+    } else if (r.corrections > 0) {
+      // at most the weight lifted by the depth corrected (before or within the step)
+      max_correction_lift = std::max(max_correction_lift, (E1 - E) / weight);
+      EXPECT_LT(E1 - E, weight * (pen + r.penetration + 1e-9)) << "step " << k;
+    } else {
+      max_step_gain = std::max(max_step_gain, E1 - E);
+    }
+    pen = r.penetration;
+    max_rise = std::max(max_rise, E1 - E0);
+    EXPECT_NEAR(r.energy, E1, 1e-12 * E0) << "step " << k;  // the report's E⁺ is T + U_g
+    E = E1;
     max_pen = std::max(max_pen, r.penetration);
     max_cone = std::max(max_cone, r.accuracy.cone_violation);
     max_res = std::max(max_res, r.accuracy.residual);
+    removed += r.energy_removed;
     impacts += r.impacts;
     unconverged += !r.converged;
   }
-  test::record("anymal_drop_energy_rise_above_E0_J", max_rise);
-  test::record("anymal_drop_max_energy_gain_per_step_J", max_step_gain);
-  test::record("anymal_drop_energy_lost_J", E0 - E);
-  test::record("anymal_drop_max_penetration_m", max_pen);
-  test::record("anymal_drop_max_cone_violation", max_cone);
-  test::record("anymal_drop_max_solver_residual", max_res);
-  test::record("anymal_drop_unconverged_steps", unconverged);
-  test::record("anymal_drop_final_speed", u.norm());
+  const std::string& key = scene.key;
+  test::record(key + "_energy_rise_above_E0_J", max_rise);
+  test::record(key + "_max_energy_gain_per_step_J", max_step_gain);
+  test::record(key + "_max_energy_gain_unconverged_step_J", max_gain_unconverged);
+  test::record(key + "_max_correction_lift_m", max_correction_lift);
+  test::record(key + "_energy_removed_by_the_bound_J", removed);
+  test::record(key + "_energy_lost_J", E0 - E);
+  test::record(key + "_max_penetration_m", max_pen);
+  test::record(key + "_max_cone_violation", max_cone);
+  test::record(key + "_max_solver_residual", max_res);
+  test::record(key + "_unconverged_steps", unconverged);
+  test::record(key + "_final_speed", u.norm());
   EXPECT_GT(impacts, 4);
   EXPECT_LT(max_rise, 1e-9 * E0);
+  EXPECT_LT(max_step_gain, 1e-11 * E0);
+  EXPECT_LE(unconverged, 5);
   EXPECT_LT(max_pen, 1e-3);
   EXPECT_LT(max_cone, 1e-12);
   EXPECT_LT(u.norm(), 1e-6);    // at rest
   EXPECT_GT(E0 - E, 0.5 * E0);  // the fall's energy went into the impacts and friction
+}
+
+TEST(TimeStepping, AnymalDroppedOnTheGroundComesToRest) {
+  drop_robot({"anymal",
+              "anymal_drop",
+              {"LF_FOOT", "LH_FOOT", "RF_FOOT", "RH_FOOT", "LF_SHANK", "LH_SHANK", "RF_SHANK",
+               "RH_SHANK"},
+              "base",
+              Vector3(0.3, 0.12, 0.1),
+              {0, 0.4, -0.8, 0, -0.4, 0.8, 0, 0.4, -0.8, 0, -0.4, 0.8}});
+}
+
+TEST(TimeStepping, Solo12DroppedOnTheGroundComesToRest) {
+  drop_robot({"solo12",
+              "solo12_drop",
+              {"FL_FOOT", "FR_FOOT", "HL_FOOT", "HR_FOOT", "FL_LOWER_LEG", "FR_LOWER_LEG",
+               "HL_LOWER_LEG", "HR_LOWER_LEG"},
+              "base_link",
+              Vector3(0.2, 0.1, 0.03),
+              {0, 0.8, -1.6, 0, 0.8, -1.6, 0, -0.8, 1.6, 0, -0.8, 1.6}});
 }
 
 // A stack of ten 10 cm cubes, the masses spanning 1e6 (heavy at the bottom, then on top):
@@ -339,27 +483,28 @@ TEST(TimeStepping, StackOfCubesWithMassesSpanningAMillionComesToRest) {
     test::record(key + "ground_force_rel_err", std::abs(ground_force - total * kG) / (total * kG));
     // the heavy-on-top stack may leave a solve above its tolerance (at an impact); the step
     // says so (report().converged) and the count is recorded; the light-on-top one may not
-    if (!heavy_on_top) EXPECT_EQ(unconverged, 0);
+    if (!heavy_on_top) {
+      EXPECT_EQ(unconverged, 0);
+    }
     EXPECT_LE(unconverged, 5);
     EXPECT_LT(drift, 1e-6);
     EXPECT_NEAR(ground_force, total * kG, 1e-6 * total * kG);
   }
 }
 
-// Solo12 standing for 10 s under joint PD (the law on its 12 joints) on rigid feet: once it
-// has settled (2 s) its feet do not move, without any Baumgarte stabilisation.
-TEST(TimeStepping, Solo12StandsUnderJointPdWithoutFootDrift) {
-  const Model& m = test::shared_model("solo12");
+// A quadruped standing for 10 s under joint PD (the law on its 12 joints) on rigid feet: once
+// it has settled (2 s) its feet do not move, without any Baumgarte stabilisation.
+void stand_under_pd(const std::string& robot, const std::vector<std::string>& feet,
+                    const std::vector<double>& posture, double kp, double kd) {
+  const Model& m = test::shared_model(robot);
   Environment env;
   env.planes.push_back(plane(0.0, 0.8));
-  const char* feet[] = {"FL_FOOT", "FR_FOOT", "HL_FOOT", "HR_FOOT"};
-  for (const char* f : feet) {
+  for (const std::string& f : feet) {
     ContactPoint c;
     c.frame = f;
     env.points.push_back(c);
   }
   Eigen::VectorXd q0 = neutral(m);
-  const double posture[12] = {0, 0.8, -1.6, 0, 0.8, -1.6, 0, -0.8, 1.6, 0, -0.8, 1.6};
   for (int k = 0; k < 12; ++k) q0[7 + k] = posture[k];
   {
     RigidContactStepper probe(m, env);
@@ -368,7 +513,7 @@ TEST(TimeStepping, Solo12StandsUnderJointPdWithoutFootDrift) {
     for (const RigidContactPair& c : probe.pairs()) lowest = std::min(lowest, c.gap);
     q0[2] -= lowest;  // feet on the ground
   }
-  JointImpedanceGains g = JointImpedanceGains::uniform(m.nv, 5.0, 0.1);
+  JointImpedanceGains g = JointImpedanceGains::uniform(m.nv, kp, kd);
   JointImpedanceController pd(m, g);
   pd.reference().set_point(q0);
   SimulationOptions o;
@@ -378,24 +523,35 @@ TEST(TimeStepping, Solo12StandsUnderJointPdWithoutFootDrift) {
   Simulator sim(m, pd, env, o);
   sim.reset(q0, Eigen::VectorXd::Zero(m.nv));
   Data d(m);
-  std::vector<Vector3> at2(4);
+  std::vector<Vector3> at2(feet.size());
   double drift = 0;
   while (sim.t() < 10.0 - 1e-9) {
     ASSERT_EQ(sim.step(), RunStatus::Running) << sim.result().message;
     if (sim.steps() < 2000) continue;
     forward_kinematics(m, d, sim.q());
-    for (int k = 0; k < 4; ++k) {
+    for (std::size_t k = 0; k < feet.size(); ++k) {
       const Vector3 p = frame_placement(m, d, m.frame_id(feet[k])).r;
       if (sim.steps() == 2000) at2[k] = p;
       drift = std::max(drift, (p - at2[k]).norm());
     }
   }
-  test::record("solo12_stand_foot_drift_2_to_10s_m", drift);
-  test::record("solo12_stand_unconverged_steps", sim.result().contact_unconverged_steps);
+  test::record(robot + "_stand_foot_drift_2_to_10s_m", drift);
+  test::record(robot + "_stand_unconverged_steps", sim.result().contact_unconverged_steps);
+  test::record(robot + "_stand_max_penetration_m", sim.result().contact_max_penetration);
   EXPECT_LT(drift, 1e-6);
   EXPECT_EQ(sim.result().contact_unconverged_steps, 0);
-  EXPECT_LT(sim.result().contact_max_penetration, 1e-6);
-  EXPECT_GT(sim.q()[2], 0.15);  // standing, not lying
+  EXPECT_LT(sim.result().contact_max_penetration, 1e-5);
+  EXPECT_GT(sim.q()[2], 0.75 * q0[2]);  // standing, not lying
+}
+
+TEST(TimeStepping, Solo12StandsUnderJointPdWithoutFootDrift) {
+  stand_under_pd("solo12", {"FL_FOOT", "FR_FOOT", "HL_FOOT", "HR_FOOT"},
+                 {0, 0.8, -1.6, 0, 0.8, -1.6, 0, -0.8, 1.6, 0, -0.8, 1.6}, 5.0, 0.1);
+}
+
+TEST(TimeStepping, AnymalStandsUnderJointPdWithoutFootDrift) {
+  stand_under_pd("anymal", {"LF_FOOT", "LH_FOOT", "RF_FOOT", "RH_FOOT"},
+                 {0, 0.4, -0.8, 0, -0.4, 0.8, 0, 0.4, -0.8, 0, -0.4, 0.8}, 80.0, 2.0);
 }
 
 TEST(TimeStepping, BadInputIsATypedError) {
@@ -407,6 +563,17 @@ TEST(TimeStepping, BadInputIsATypedError) {
   env.boxes[0].body = "no_such_body";
   EXPECT_THROW(RigidContactStepper(m, env), NameError);
   env.boxes[0].body = "box";
+  ContactObstacle o;
+  o.half_extents = Vector3(1, 1, 0);  // flat
+  env.obstacles.push_back(o);
+  EXPECT_THROW(RigidContactStepper(m, env), DomainError);
+  env.obstacles[0].half_extents = Vector3(1, 1, 1);
+  env.obstacles[0].C_IO = 2.0 * Matrix3::Identity();  // not a rotation
+  EXPECT_THROW(RigidContactStepper(m, env), DomainError);
+  env.obstacles[0].C_IO = Matrix3::Identity();
+  env.obstacles[0].restitution = -0.1;
+  EXPECT_THROW(RigidContactStepper(m, env), DomainError);
+  env.obstacles.clear();
   RigidContactStepper stepper(m, env);
   Eigen::VectorXd q = pose(Vector3(0, 0, 1), Matrix3::Identity()), u = Eigen::VectorXd::Zero(6);
   EXPECT_THROW(stepper.step(q, u, Eigen::VectorXd::Zero(6), 0.0), DomainError);

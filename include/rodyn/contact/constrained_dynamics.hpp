@@ -51,6 +51,21 @@ const Eigen::VectorXd& constrained_forward_dynamics(const Model& model, Data& da
                                                     const Eigen::Ref<const Eigen::VectorXd>& tau,
                                                     const ConstrainedDynamicsOptions& options = {});
 
+/// The solve stage of constrained_forward_dynamics alone, from the terms already computed at
+/// (q, u): data.M (crba), data.nle = b + g (nonlinear_effects), cdata.J_c and cdata.dJ_c_u
+/// (compute_contact_kinematics) and cdata.a_des (the target a*; zero for J_c u̇ + J̇_c u = 0):
+///   M = L Lᵀ,  G = J_c M⁻¹ J_cᵀ,  G λ = −(J_c M⁻¹ (τ − b − g) + J̇_c u − a*),
+///   u̇ = M⁻¹ (τ − b − g + J_cᵀ λ)
+/// For callers that have the terms already (a controller, a simulator). Writes cdata.G, du,
+/// lambda, iterations, residual. No heap allocation.
+/// @return cdata.du
+/// @throws SizeError, DomainError (bad τ or options), SingularInertiaError,
+///         SingularContactError (as constrained_forward_dynamics)
+const Eigen::VectorXd& solve_constrained_dynamics(const Model& model, const Data& data,
+                                                  const ContactSet& contacts, ContactData& cdata,
+                                                  const Eigen::Ref<const Eigen::VectorXd>& tau,
+                                                  const ContactSolveOptions& options = {});
+
 /// Impact options: Newton's restitution e ∈ [0, 1] on the whole contact velocity
 /// (J_c u⁺ = −e J_c u⁻; e = 0 plastic).
 struct ImpulseOptions {

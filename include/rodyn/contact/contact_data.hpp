@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "rodyn/contact/rigid_contact.hpp"
+#include "rodyn/dynamics/tree_factorization.hpp"
 #include "rodyn/math/transform.hpp"
 
 namespace rodyn {
@@ -35,11 +36,13 @@ struct ContactData {
   /// `work` holds the factors of the last solve (contact_inertia reads them).
   bool factored = false;
 
-  /// Workspace: Cholesky factors of M and of G (+ μ I), Y = L⁻¹ J_cᵀ with M = L Lᵀ, the
-  /// right-hand side, one frame Jacobian.
+  /// Workspace: the branch-sparse factors of M (M⁻¹ = Bᵀ B, tree_factorization.hpp), the
+  /// Cholesky factor of G (+ μ I), Z = J_c Bᵀ (G = Z Zᵀ), the right-hand side, one frame
+  /// Jacobian.
   struct Workspace {
-    Eigen::LLT<Eigen::MatrixXd> llt_M, llt_G;
-    Eigen::MatrixXd Y;
+    TreeFactorization M_factor;
+    Eigen::LLT<Eigen::MatrixXd> llt_G;
+    Eigen::MatrixXd Z;
     Eigen::VectorXd r, s, w;
     Matrix6X J6;
   } work;

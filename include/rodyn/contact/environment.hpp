@@ -88,6 +88,30 @@ struct ContactBox {
   Vector3 half_extents = Vector3::Zero();  ///< > 0, m
 };
 
+/// A box fixed in the world (a step, a platform, a wall): a rigid solid. Centre I_r_IO, axes
+/// C_IO (world), half extents h. A site S with radius r (a point: r = 0) is at the signed
+/// distance, p = C_IOᵀ (I_r_IS − I_r_IO) in box axes,
+///   d = ‖max(|p| − h, 0)‖  (outside),   d = max_k (|p_k| − h_k) ≤ 0  (inside)
+/// with the unit normal n from the box's nearest surface point to S (outside) or of the face
+/// nearest S (inside); gap = d − r, contact at the material point S − r n. Its edges and
+/// corners are the nearest-point normals' (a sphere rolls over an edge). Rigid contact model
+/// only.
+struct ContactObstacle {
+  std::string name = "obstacle";
+  Vector3 I_r_IO = Vector3::Zero();        ///< centre, world
+  Matrix3 C_IO = Matrix3::Identity();      ///< box axes in world axes (a rotation)
+  Vector3 half_extents = Vector3::Zero();  ///< > 0, m
+  double mu = 0.5;                         ///< Coulomb friction coefficient μ ≥ 0
+  double restitution = 0.0;                ///< e ∈ [0, 1]
+  /// The sites that can touch it (as ContactPlane::touches); empty: every site.
+  std::vector<std::string> touches;
+};
+
+/// The signed distance of a point (box axes, relative to the centre) to a box of half extents
+/// h, and the outward unit normal at the nearest surface point (box axes): see
+/// ContactObstacle. No heap allocation.
+double box_signed_distance(const Vector3& p, const Vector3& h, Vector3& n);
+
 /// Planes and contact points. Every (point, plane) pair is a potential contact.
 /// `sensor_frame`, when set, is where the simulator reports the measured contact wrench
 /// RobotState::I_F_contact = [Σ I_F; Σ (I_r_IP − I_r_IS) × I_F] (world axes, moment about the
@@ -95,8 +119,9 @@ struct ContactBox {
 struct Environment {
   std::vector<ContactPlane> planes;
   std::vector<ContactPoint> points;
-  std::vector<ContactSphere> spheres;  ///< rigid contact model only
-  std::vector<ContactBox> boxes;       ///< rigid contact model only
+  std::vector<ContactSphere> spheres;      ///< rigid contact model only
+  std::vector<ContactBox> boxes;           ///< rigid contact model only
+  std::vector<ContactObstacle> obstacles;  ///< world boxes; rigid contact model only
   std::string sensor_frame;
 };
 

@@ -28,6 +28,9 @@ double kinetic_energy(const Model& model, Data& data, const Eigen::Ref<const Eig
 /// @throws   SizeError, DomainError
 double potential_energy(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& q);
 
+/// U_g from the placements already in data.T_IB (after forward_kinematics(q)), no pass.
+double potential_energy(const Model& model, const Data& data);
+
 /// Total potential energy: gravity plus the elastic energy of `springs`:
 ///   U(q) = U_g(q) + Σ_s U_s(q)   (U_s: see spring_potential_energy)
 /// Ref: [RD: 3.2 potential energy]. O(n + #springs), no heap allocation.

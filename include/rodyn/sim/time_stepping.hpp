@@ -1,11 +1,14 @@
 #pragma once
 /// Rigid contacts in time: a velocity-level time stepper with unilateral contacts, exact
-/// Coulomb friction and Newton restitution, on the planes of an Environment.
+/// Coulomb friction and Newton restitution, on the planes and obstacles of an Environment.
 ///
 /// One step of length h from (q, u) under the generalized force τ (everything but the
 /// contacts) is a sequence of events and smooth sub-steps (Moreau–Jean with events):
-///   impact      touching pairs (gap ≤ ε_g) closing faster than ε_v: u⁺ = u + M⁻¹ Jᵀ P
-///               with  K_μ ∋ P ⊥ σ̃,  σ = J u⁺ + e [0, 0, v_n⁻]  (no time passes)
+///   impact      touching pairs (gap ≤ ε_g) that were open at the end of the previous step
+///               closing faster than ε_v: u⁺ = u + M⁻¹ Jᵀ P with  K_μ ∋ P ⊥ σ̃,
+///               σ = J u⁺ + e [0, 0, v_n⁻]  (no time passes); a persisting contact's small
+///               closing velocity (J(q⁺) u⁺ ≠ J(q) u⁺ = 0: O(h)) is removed, plastically, by
+///               the sub-step's solve
 ///   sub-step    of length τ up to the next pair that closes (time of impact t* of
 ///               g + v_n t + ½ a_n t² = 0 under the free motion), with the touching pairs:
 ///               u_f = u + τ M⁻¹(τ_a − b − g),   σ = J u⁺ = J u_f + G P,  K_μ ∋ P ⊥ σ̃
@@ -26,6 +29,7 @@
 
 #include "rodyn/contact/environment.hpp"
 #include "rodyn/contact/frictional_contact_solver.hpp"
+#include "rodyn/dynamics/tree_factorization.hpp"
 #include "rodyn/model/data.hpp"
 #include "rodyn/model/model.hpp"
 
@@ -58,12 +62,25 @@ struct TimeSteppingOptions {
   /// When the method of `solver` does not converge, solve again with the other one (same
   /// warm start) and keep the smaller residual; TimeStepReport::fallbacks counts them.
   bool fallback = true;
+  /// Energy bound: a step never ends with more mechanical energy T + U_g than it began with
+  /// plus the work of τ over its displacement, E⁺ ≤ E⁻ + τᵀ Δq. A last sub-step whose
+  /// trapezoidal positions lift more potential energy than that (a contact that stops a motion
+  /// within it) takes them from its end velocity (θ = 1) instead. A step whose explicit
+  /// velocity update (O(h²) per step where M(q) varies) or position correction would still gain
+  /// more takes the excess out of the kinetic energy: with contacts active by scaling u⁺
+  /// (J u⁺ keeps its signs and cone), in flight by scaling only the motion relative to the
+  /// locked robot (u⁺ − u_lock, u_lock the rigid motion with the same centroidal momentum,
+  /// M-orthogonal to it), so that momentum is kept. TimeStepReport::energy_removed says how
+  /// much. Ref: [Hairer, Lubich, Wanner 2006, IV.4] (projection onto the energy bound).
+  bool energy_bound = true;
 };
 
-/// One (site, plane) pair after a step (world axes, on the robot).
+/// One (site, surface) pair after a step (world axes, on the robot); the surface is a plane or
+/// an obstacle.
 struct RigidContactPair {
-  std::string name;         ///< "site@plane"
-  int site = 0, plane = 0;  ///< indices into RigidContactStepper::sites() / planes
+  std::string name;         ///< "site@plane" or "site@obstacle"
+  int site = 0, plane = 0;  ///< indices into RigidContactStepper::sites() / planes (−1: none)
+  int obstacle = -1;        ///< index into Environment::obstacles, −1 for a plane pair
   bool active = false;      ///< took part in the last sub-step's contact solve
   bool sliding = false;     ///< active, pressed and ‖v_t‖ > ε_v
   double gap = 0.0;         ///< g = nᵀ(p − o) − r at the end of the step, m
@@ -76,19 +93,24 @@ struct RigidContactPair {
 
 /// What one step did and how accurate its contact solves were (worst over its solves).
 struct TimeStepReport {
-  int substeps = 0;          ///< smooth sub-steps (1 without events)
-  int impacts = 0;           ///< impact events
-  int active = 0;            ///< pairs in the last sub-step's solve
-  bool converged = true;     ///< every contact solve reached its tolerance
-  int fallbacks = 0;         ///< solves retried with the other method
-  int corrections = 0;       ///< split-impulse position corrections
-  ContactAccuracy accuracy;  ///< worst criteria (signorini, complementarity, cone, residual)
-  double penetration = 0.0;  ///< max(0, −min gap) at the end of the step, m
+  int substeps = 0;             ///< smooth sub-steps (1 without events)
+  int impacts = 0;              ///< impact events
+  int active = 0;               ///< pairs in the last sub-step's solve
+  bool converged = true;        ///< every contact solve reached its tolerance
+  int fallbacks = 0;            ///< solves retried with the other method
+  int corrections = 0;          ///< split-impulse position corrections
+  ContactAccuracy accuracy;     ///< worst criteria (signorini, complementarity, cone, residual)
+  double penetration = 0.0;     ///< max(0, −min gap) at the end of the step, m
+  double energy = 0.0;          ///< E⁺ = T + U_g at the end of the step, J
+  double work = 0.0;            ///< τᵀ Δq, the work of τ over the step's displacement, J
+  double energy_removed = 0.0;  ///< kinetic energy the energy bound took out, J (≥ 0)
+  /// The energy bound took the last sub-step's positions from its end velocity (θ = 1).
+  bool end_velocity_positions = false;
 };
 
 
-/// The time stepper of a model in an environment (planes; points, spheres and boxes on the
-/// robot). Holds only its workspace, the sites and the previous impulses (warm start); the
+/// The time stepper of a model in an environment (planes, obstacles; points, spheres and boxes
+/// on the robot). Holds only its workspace, the sites and the previous impulses (warm start); the
 /// model must outlive it. step() allocates nothing after construction.
 class RigidContactStepper {
  public:
@@ -113,12 +135,15 @@ class RigidContactStepper {
   void observe(const Eigen::VectorXd& q);
 
  private:
-  bool kinematics(const Eigen::VectorXd& q, const Eigen::VectorXd& u, const Eigen::VectorXd& tau);
+  bool kinematics(const Eigen::VectorXd& q, const Eigen::VectorXd& u, const Eigen::VectorXd& tau,
+                  bool new_q);
   void gather_touching(double h);
   bool is_touching(int pair) const;
   void contact_solve(const Eigen::VectorXd& u_ref, Eigen::VectorXd& u_out, bool impact, double h);
-  void finish(const Eigen::VectorXd& q, double h);
-  Vector3 plane_geometry(int pair, const Vector3& centre);
+  void finish(double h);
+  void bound_energy(const Eigen::VectorXd& tau, double h);
+  Vector3 surface_geometry(int pair, const Vector3& centre);
+  void update_gaps();
   void position_correction(int touching, double h);
 
   const Model& model_;
@@ -126,25 +151,33 @@ class RigidContactStepper {
   TimeSteppingOptions options_;
   std::vector<ContactSite> sites_;
   std::vector<RigidContactPair> pairs_;
-  std::vector<Matrix3> R_plane_;  // [t1 t2 n] per plane, in its body's (or the world's) axes
-  std::vector<int> plane_body_;   // the body each plane moves with, 0: the world
-  std::vector<Matrix3> R_pair_;   // per pair: its plane's [t1 t2 n] in world axes, now
+  std::vector<Matrix3> R_plane_;   // [t1 t2 n] per plane, in its body's (or the world's) axes
+  std::vector<int> plane_body_;    // the body each plane moves with, 0: the world
+  std::vector<int> surface_body_;  // per pair: its surface's body, 0: the world
+  std::vector<double> mu_pair_, e_pair_;  // per pair: its surface's μ and e
+  std::vector<Matrix3> R_pair_;           // per pair: its plane's [t1 t2 n] in world axes, now
+  std::vector<Vector3> B_r_BP_, b_r_bP_;  // per pair: P on the site's and the plane's body
   Data data_;
   FrictionalContactSolver solver_;
   TimeStepReport report_;
   // workspace, sized for every pair touching at once
-  Eigen::LLT<Eigen::MatrixXd> llt_M_;
+  TreeFactorization M_factor_;  // M = Lᵀ D L, M⁻¹ = Bᵀ B
   Eigen::VectorXd q_w_, u_w_, du_free_, u_f_, u_plus_, u_mid_;
   Eigen::MatrixXd J_all_;                   // (3 pairs × nv) contact-frame rows [t1 t2 n]ᵀ J_P
   Eigen::VectorXd gap_, v_n_, a_n_;         // per pair
-  Eigen::MatrixXd J_, Y_, G_;               // touching rows, L⁻¹ Jᵀ, Delassus
+  Eigen::MatrixXd J_, Z_, G_;               // touching rows, J Bᵀ, Delassus
   Eigen::VectorXd c_, mu_, p_, w_;          // free velocity, μ, impulses (touching rows)
   Eigen::VectorXd p_prev_, P_sum_, sigma_;  // per pair: last impulse (frame), Σ P (world), σ
   Eigen::VectorXd p_try_, sigma_try_;       // the first method's impulses; σ of the kept ones
   std::vector<int> touching_;               // pair index of each touching row block
   std::vector<char> active_;                // per pair: in the last sub-step's solve
+  std::vector<char> persisting_;            // per pair: active at the end of the last step
+  double energy_start_ = 0.0;               // E⁻ of the step being taken
+  Eigen::VectorXd q_sub_;                   // q at the start of the last sub-step
+  double t_sub_ = 0.0, work_sub_ = 0.0;     // its length and the work of τ over it
   Matrix6X J6_, J6b_;
   Eigen::VectorXd u_corr_, mu_zero_;  // split-impulse velocity u_c; μ = 0 for its solve
+  Eigen::VectorXd u_lock_;            // the locked rigid motion of (8)
 };
 
 }  // namespace rodyn
