@@ -34,7 +34,7 @@ std::vector<std::string> Simulator::log_columns() {
       cols.push_back("cone:" + c.name);
     }
     for (const char* k : {"signorini", "complementarity", "cone_violation", "residual",
-                          "iterations", "impacts", "active"})
+                          "iterations", "impacts", "active", "energy_removed"})
       cols.push_back(std::string("contact:") + k);
   }
   cols.push_back("energy");
@@ -79,6 +79,7 @@ void Simulator::fill_row(double* row) {
     row[j++] = r.accuracy.iterations;
     row[j++] = r.impacts;
     row[j++] = r.active;
+    row[j++] = r.energy_removed;
   }
   row[j++] = std::isfinite(q_.sum() + u_.sum()) ? energy() : std::nan("");
   row[j++] = W_act_;

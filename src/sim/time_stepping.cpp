@@ -472,7 +472,8 @@ void RigidContactStepper::finish(double h) {
 // (8) on (q_w_, u_w_), the state at the end of the step. A last sub-step whose trapezoid lifts
 // more potential energy than the budget holds (a contact that stops a motion within it: the
 // mean velocity keeps half the stopped one) takes its positions from the end velocity instead
-// (Moreau–Jean θ = 1). Then the excess of E⁺ = T + U over E⁻ + τᵀ Δq comes out of T. u_lock,
+// (Moreau–Jean θ = 1), and without its split-impulse correction if that lift alone is over
+// the budget (the pair stays in by its depth, ≤ what it was). Then the excess of E⁺ = T + U over E⁻ + τᵀ Δq comes out of T. u_lock,
 // the rigid motion of the whole robot with u⁺'s centroidal momentum, is M-orthogonal to every
 // motion of zero momentum (u_lockᵀ M w = (A w)ᵀ V = 0), so T = T_lock + T(u⁺ − u_lock).
 void RigidContactStepper::bound_energy(const Eigen::VectorXd& tau, double h) {
@@ -484,16 +485,29 @@ void RigidContactStepper::bound_energy(const Eigen::VectorXd& tau, double h) {
   const auto tolerance = [&] { return 1e-12 * (std::abs(budget) + std::abs(U) + T); };
   report_.energy = T + U;
   if (!options_.energy_bound) return;
-  if (U - budget > tolerance() && report_.substeps > 0) {
+  // the last sub-step again from its start with the end velocity (and without its
+  // split-impulse lift, if that alone is what exceeds the budget)
+  auto redo_last_substep = [&](bool correction) {
     u_mid_ = u;
-    if (!touching_.empty()) u_mid_ += (h / t_sub_) * u_corr_;
+    if (correction) u_mid_ += (h / t_sub_) * u_corr_;
     integrate_into(model_, q_sub_, u_mid_, t_sub_, q_w_);
-    report_.work += t_sub_ * tau.dot(u_mid_) - work_sub_;
+    const double work = t_sub_ * tau.dot(u_mid_);
+    report_.work += work - work_sub_;
+    work_sub_ = work;
     budget = energy_start_ + report_.work;
     T = kinetic_energy(model_, data_, q, u);
     U = potential_energy(model_, data_);
     report_.energy = T + U;
+  };
+  const bool corrected = !touching_.empty() && u_corr_.any();
+  if (U - budget > tolerance() && report_.substeps > 0) {
+    redo_last_substep(corrected);
     report_.end_velocity_positions = true;
+    if (corrected && U - budget > tolerance()) {
+      redo_last_substep(false);
+      --report_.corrections;
+      report_.correction_withheld = true;
+    }
   }
   const double excess = T + U - budget;
   if (!(excess > tolerance()) || !(T > 0.0)) return;

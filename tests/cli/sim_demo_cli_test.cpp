@@ -156,9 +156,9 @@ TEST(SimCli, RigidContactScenarioSlidesAtTheCoulombAcceleration) {
   std::ifstream log(out / "log.csv");
   std::string header, line, last;
   std::getline(log, header);
-  for (const char* c :
-       {"F:cube_corner0@incline.z", "gap:cube_corner0@incline", "cone:cube_corner0@incline",
-        "contact:signorini", "contact:complementarity", "contact:residual"})
+  for (const char* c : {"F:cube_corner0@incline.z", "gap:cube_corner0@incline",
+                        "cone:cube_corner0@incline", "contact:signorini", "contact:complementarity",
+                        "contact:residual", "contact:energy_removed"})
     EXPECT_NE(header.find(c), std::string::npos) << c;
   while (std::getline(log, line)) last = line;
   // t, then q (7), then u: the speed along the incline after 1 s

@@ -300,9 +300,8 @@ TEST(TimeStepping, FrictionlessBallLeavesAnEdgeAtTheAngleEnergyPredicts) {
 // a box around its base: it lands, folds and comes to rest lying on its base. Its energy
 // T + U_g never rises above the initial one nor at any step whose solves converged (the
 // energy bound of TimeSteppingOptions; a step that stops short of its tolerance says so and
-// is counted), but for the potential energy of a split-impulse correction (a pair moved out
-// of the ground by d lifts at most m g d), nothing sinks in by more than a millimetre and no
-// impulse leaves its cone.
+// is counted; a split-impulse correction whose lift would exceed it is withheld, counted),
+// nothing sinks in by more than a millimetre and no impulse leaves its cone.
 struct DropScene {
   std::string model, key;
   std::vector<std::string> sites;  // feet and knees
@@ -336,10 +335,8 @@ void drop_robot(const DropScene& scene) {
   auto energy = [&] { return kinetic_energy(m, d, q, u) + potential_energy(m, d, q); };
   const double E0 = energy();
   double E = E0, max_rise = 0, max_step_gain = 0, max_gain_unconverged = 0, max_pen = 0;
-  double max_cone = 0, max_res = 0, removed = 0, pen = 0, max_correction_lift = 0;
-  double mass = 0;
-  for (int i = 1; i < m.nbodies; ++i) mass += m.inertia[i].mass();
-  const double weight = mass * m.gravity.norm();
+  double max_cone = 0, max_res = 0, removed = 0;
+  int withheld = 0;
   int impacts = 0, unconverged = 0;
   for (int k = 0; k < 2000; ++k) {
     ASSERT_TRUE(stepper.step(q, u, tau, 1e-3)) << "step " << k;
@@ -347,14 +344,10 @@ void drop_robot(const DropScene& scene) {
     const TimeStepReport& r = stepper.report();
     if (!r.converged) {
       max_gain_unconverged = std::max(max_gain_unconverged, E1 - E);
-    } else if (r.corrections > 0) {
-      // at most the weight lifted by the depth corrected (before or within the step)
-      max_correction_lift = std::max(max_correction_lift, (E1 - E) / weight);
-      EXPECT_LT(E1 - E, weight * (pen + r.penetration + 1e-9)) << "step " << k;
     } else {
       max_step_gain = std::max(max_step_gain, E1 - E);
     }
-    pen = r.penetration;
+    withheld += r.correction_withheld;
     max_rise = std::max(max_rise, E1 - E0);
     EXPECT_NEAR(r.energy, E1, 1e-12 * E0) << "step " << k;  // the report's E⁺ is T + U_g
     E = E1;
@@ -369,7 +362,7 @@ void drop_robot(const DropScene& scene) {
   test::record(key + "_energy_rise_above_E0_J", max_rise);
   test::record(key + "_max_energy_gain_per_step_J", max_step_gain);
   test::record(key + "_max_energy_gain_unconverged_step_J", max_gain_unconverged);
-  test::record(key + "_max_correction_lift_m", max_correction_lift);
+  test::record(key + "_corrections_withheld_by_the_bound", withheld);
   test::record(key + "_energy_removed_by_the_bound_J", removed);
   test::record(key + "_energy_lost_J", E0 - E);
   test::record(key + "_max_penetration_m", max_pen);

@@ -65,7 +65,8 @@ struct TimeSteppingOptions {
   /// Energy bound: a step never ends with more mechanical energy T + U_g than it began with
   /// plus the work of τ over its displacement, E⁺ ≤ E⁻ + τᵀ Δq. A last sub-step whose
   /// trapezoidal positions lift more potential energy than that (a contact that stops a motion
-  /// within it) takes them from its end velocity (θ = 1) instead. A step whose explicit
+  /// within it) takes them from its end velocity (θ = 1) instead, and without its
+  /// split-impulse correction if that lift alone is over the budget. A step whose explicit
   /// velocity update (O(h²) per step where M(q) varies) or position correction would still gain
   /// more takes the excess out of the kinetic energy: with contacts active by scaling u⁺
   /// (J u⁺ keeps its signs and cone), in flight by scaling only the motion relative to the
@@ -106,6 +107,8 @@ struct TimeStepReport {
   double energy_removed = 0.0;  ///< kinetic energy the energy bound took out, J (≥ 0)
   /// The energy bound took the last sub-step's positions from its end velocity (θ = 1).
   bool end_velocity_positions = false;
+  /// ... and withheld its split-impulse correction, whose lift alone was over the budget.
+  bool correction_withheld = false;
 };
 
 
