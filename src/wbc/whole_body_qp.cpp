@@ -1,0 +1,213 @@
+// The whole-body hierarchical QP (include/rodyn/wbc/whole_body_qp.hpp), x = [u̇; λ; τ].
+//   hard:  [M  −J_cᵀ  −Sᵀ] x = −(b + g),   [J_c  0  0] x = −J̇_c u                      (1)
+//          point k:  (d_j − μ' n)ᵀ λ_k ≤ 0 (j = 1 … F, d_j = cos φ_j t₁ + sin φ_j t₂,
+//                    μ' = μ cos(π/F)),  nᵀ λ_k ≥ f_min                                    (2)
+//          sole k (frame axes, [F; T]): the same on F with n = e_z, |T_x| ≤ w F_z,
+//                    |T_y| ≤ l F_z (centre of pressure in the sole), |T_z| ≤ μ_z F_z       (3)
+//          −τ_max ≤ τ ≤ τ_max                                                              (4)
+//   level i: [W^½ J  0  0] x = W^½ (ẇ* − J̇ u) (the level's tasks stacked)                  (5)
+//   last:    [0  I  0] x = 0 (least contact force) or [0  0  I] x = 0 (least torque)       (6)
+#include "rodyn/wbc/whole_body_qp.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "rodyn/core/check.hpp"
+#include "rodyn/core/error.hpp"
+
+namespace rodyn {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// [t1 t2] orthonormal to n
+void tangents(const Vector3& n, Vector3& t1, Vector3& t2) {
+  const Vector3 a = std::abs(n.x()) < 0.9 ? Vector3::UnitX() : Vector3::UnitY();
+  t1 = (a - n.dot(a) * n).normalized();
+  t2 = n.cross(t1);
+}
+
+int inequality_rows(const ContactSet& contacts, int facets) {
+  int rows = 0;
+  for (int k = 0; k < contacts.size(); ++k)
+    rows += facets + 1 + (contacts.contact(k).type == ContactType::Surface ? 6 : 0);
+  return rows;
+}
+
+}  // namespace
+
+WholeBodyQp::WholeBodyQp(const Model& model, const ContactSet& contacts,
+                         const WholeBodyQpSettings& settings)
+    : model_(model), contacts_(contacts), settings_(settings) {
+  if (!model.floating_base)
+    throw ModelError("whole-body QP: the model has no floating base (load it with a free-flyer)");
+  if (settings_.cone_facets < 3)
+    throw DomainError("whole-body QP: cone_facets must be >= 3, got " +
+                      std::to_string(settings_.cone_facets));
+  if (!(settings_.mu > 0.0) || !std::isfinite(settings_.mu))
+    throw DomainError("whole-body QP: mu must be a finite value > 0");
+  check_nonnegative("whole-body QP: min_normal_force", settings_.min_normal_force);
+  check_nonnegative("whole-body QP: sole_half_length", settings_.sole_half_length);
+  check_nonnegative("whole-body QP: sole_half_width", settings_.sole_half_width);
+  check_nonnegative("whole-body QP: torsion_mu", settings_.torsion_mu);
+  const double nn = settings_.normal.norm();
+  if (!(nn > 1e-12) || !std::isfinite(nn))
+    throw DomainError("whole-body QP: the contact normal must be non-zero");
+  settings_.normal /= nn;
+  nv_ = model.nv;
+  m_ = contacts.dim();
+  na_ = 0;
+  for (int i = 1; i < model.nbodies; ++i)
+    if (model.joint_type[i] != JointType::FreeFlyer) ++na_;
+  n_ = nv_ + m_ + na_;
+  S_ = Eigen::MatrixXd::Zero(na_, nv_);
+  for (int i = 1, r = 0; i < model.nbodies; ++i)
+    if (model.joint_type[i] != JointType::FreeFlyer) S_(r++, model.idx_v[i]) = 1.0;
+  if (settings_.tau_max.size() == 0) {
+    settings_.tau_max.resize(na_);
+    for (int i = 1, r = 0; i < model.nbodies; ++i)
+      if (model.joint_type[i] != JointType::FreeFlyer)
+        settings_.tau_max[r++] = model.effort_limit[model.idx_v[i]];
+  }
+  check_size("whole-body QP: tau_max", settings_.tau_max.size(), na_);
+  for (Eigen::Index r = 0; r < na_; ++r)
+    if (!(settings_.tau_max[r] >= 0.0))
+      throw DomainError("whole-body QP: tau_max must be >= 0 (or +inf)");
+  build_constraints();
+}
+
+// (1) shape, (2)-(4)
+void WholeBodyQp::build_constraints() {
+  hard_.A = Eigen::MatrixXd::Zero(nv_ + m_, n_);
+  hard_.b = Eigen::VectorXd::Zero(nv_ + m_);
+  hard_.A.block(0, nv_ + m_, nv_, na_) = -S_.transpose();
+  const int F = settings_.cone_facets;
+  const int rows = inequality_rows(contacts_, F) + na_;
+  hard_.C = Eigen::MatrixXd::Zero(rows, n_);
+  hard_.l = Eigen::VectorXd::Constant(rows, -kInf);
+  hard_.u = Eigen::VectorXd::Constant(rows, kInf);
+  const double mu_in = settings_.mu * std::cos(M_PI / F);
+  int r = 0;
+  for (int k = 0; k < contacts_.size(); ++k) {
+    const bool sole = contacts_.contact(k).type == ContactType::Surface;
+    const int c = nv_ + contacts_.row(k);  // column of λ_k
+    const Vector3 n = sole ? Vector3::UnitZ() : settings_.normal;
+    Vector3 t1, t2;
+    tangents(n, t1, t2);
+    for (int j = 0; j < F; ++j) {
+      const double phi = 2.0 * M_PI * j / F;
+      const Vector3 d = std::cos(phi) * t1 + std::sin(phi) * t2;
+      hard_.C.block<1, 3>(r, c) = (d - mu_in * n).transpose();
+      hard_.u[r++] = 0.0;
+    }
+    hard_.C.block<1, 3>(r, c) = n.transpose();
+    hard_.l[r++] = settings_.min_normal_force;
+    if (sole) {
+      // (3): rows ±T_x − w F_z ≤ 0, ±T_y − l F_z ≤ 0, ±T_z − μ_z F_z ≤ 0
+      const double bound[3] = {settings_.sole_half_width, settings_.sole_half_length,
+                               settings_.torsion_mu};
+      for (int a = 0; a < 3; ++a)
+        for (const double sign : {1.0, -1.0}) {
+          hard_.C(r, c + 3 + a) = sign;
+          hard_.C(r, c + 2) = -bound[a];
+          hard_.u[r++] = 0.0;
+        }
+    }
+  }
+  // (4)
+  hard_.C.block(r, nv_ + m_, na_, na_).setIdentity();
+  hard_.l.segment(r, na_) = -settings_.tau_max;
+  hard_.u.segment(r, na_) = settings_.tau_max;
+}
+
+const HqpResult& WholeBodyQp::solve(const Data& data, const ContactData& cdata,
+                                    const std::vector<TaskLevel>& levels) {
+  const auto start = std::chrono::steady_clock::now();
+  check_size("whole-body QP: contact data (rows)", cdata.m, m_);
+  check_size("whole-body QP: contact data (nv)", cdata.nv, nv_);
+  check_size("whole-body QP: data.M", data.M.rows(), nv_);
+  // (1)
+  hard_.A.topLeftCorner(nv_, nv_) = data.M;
+  hard_.A.block(0, nv_, nv_, m_) = -cdata.J_c.transpose();
+  hard_.b.head(nv_) = -data.nle;
+  hard_.A.block(nv_, 0, m_, nv_) = cdata.J_c;
+  hard_.b.tail(m_) = -cdata.dJ_c_u;
+  // (5), (6)
+  const std::size_t p = levels.size() + 1;
+  bool same_shape = set_up_ && levels_.size() == p && level_rows_.size() == p;
+  levels_.resize(p);
+  level_rows_.resize(p);
+  for (std::size_t i = 0; i < levels.size(); ++i) {
+    int rows = 0;
+    for (const MotionTask* t : levels[i]) {
+      if (t == nullptr || t->J.cols() != nv_)
+        throw SizeError("whole-body QP: a task of level " + std::to_string(i + 1) +
+                        " is missing or sized for another model");
+      rows += t->rows();
+    }
+    HqpLevel& L = levels_[i];
+    if (L.A.rows() != rows || L.A.cols() != n_) {
+      L.A = Eigen::MatrixXd::Zero(rows, n_);
+      L.b = Eigen::VectorXd::Zero(rows);
+    }
+    int r = 0;
+    for (const MotionTask* t : levels[i]) {
+      for (int j = 0; j < t->rows(); ++j) {
+        const double w = std::sqrt(std::max(0.0, t->weight[j]));
+        L.A.row(r + j).head(nv_) = w * t->J.row(j);
+        L.b[r + j] = w * (t->dw[j] - t->dJ_u[j]);
+      }
+      r += t->rows();
+    }
+    same_shape = same_shape && level_rows_[i] == rows;
+    level_rows_[i] = rows;
+  }
+  HqpLevel& last = levels_.back();
+  const int rows_last = settings_.distribution == WbcDistribution::LeastContactForce ? m_ : na_;
+  if (last.A.rows() != rows_last) {
+    last.A = Eigen::MatrixXd::Zero(rows_last, n_);
+    last.b = Eigen::VectorXd::Zero(rows_last);
+    last.A
+        .block(0, settings_.distribution == WbcDistribution::LeastContactForce ? nv_ : nv_ + m_,
+               rows_last, rows_last)
+        .setIdentity();
+  }
+  same_shape = same_shape && level_rows_.back() == rows_last;
+  level_rows_.back() = rows_last;
+  if (same_shape) {
+    hqp_.update(hard_, levels_);
+  } else {
+    hqp_.setup(n_, hard_, levels_, settings_.hqp);
+    set_up_ = true;
+  }
+  const HqpResult& result = hqp_.solve();
+  solve_time_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+double WholeBodyQp::cone_usage() const {
+  const Eigen::VectorXd& x = hqp_.result().x;
+  double worst = 0.0;
+  for (int k = 0; k < contacts_.size(); ++k) {
+    const bool sole = contacts_.contact(k).type == ContactType::Surface;
+    const Vector3 n = sole ? Vector3::UnitZ() : settings_.normal;
+    const Vector3 f = x.segment<3>(nv_ + contacts_.row(k));
+    const double fn = n.dot(f);
+    const double ft = (f - fn * n).norm();
+    if (fn > 0.0) worst = std::max(worst, ft / (settings_.mu * fn));
+    else if (ft > 0.0) worst = kInf;
+  }
+  return worst;
+}
+
+double WholeBodyQp::inequality_violation() const {
+  const Eigen::VectorXd Cx = hard_.C * hqp_.result().x;
+  double worst = 0.0;
+  for (Eigen::Index r = 0; r < Cx.size(); ++r)
+    worst = std::max({worst, hard_.l[r] - Cx[r], Cx[r] - hard_.u[r]});
+  return worst;
+}
+
+}  // namespace rodyn
