@@ -1,7 +1,7 @@
 # Fails when a file of module A includes "rodyn/B/..." for a module B that comes after A in
 # DESIGN.md's order (math -> spatial -> model -> kinematics -> dynamics -> ik -> qp -> control
-# -> contact -> sim -> aerial -> io). `core` (errors, checks) is below everything.
-set(order core math spatial model kinematics dynamics ik qp control contact sim aerial io)
+# -> contact -> wbc -> sim -> aerial -> io). `core` (errors, checks) is below everything.
+set(order core math spatial model kinematics dynamics ik qp control contact wbc sim aerial io)
 set(bad "")
 foreach(dir include/rodyn src)
   file(GLOB_RECURSE files ${ROOT}/${dir}/*.hpp ${ROOT}/${dir}/*.cpp)

@@ -73,6 +73,7 @@
 #include "rodyn/contact/environment.hpp"
 #include "rodyn/contact/frictional_contact_solver.hpp"
 #include "rodyn/contact/penalty_contact.hpp"
+#include "rodyn/wbc/support_inverse_dynamics.hpp"
 #include "rodyn/sim/diagnostic_statistics.hpp"
 #include "rodyn/sim/integrator.hpp"
 #include "rodyn/sim/logger.hpp"
