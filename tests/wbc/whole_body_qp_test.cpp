@@ -17,6 +17,7 @@
 #include "rodyn/kinematics/frames.hpp"
 #include "rodyn/model/configuration.hpp"
 #include "rodyn/wbc/prioritized_control.hpp"
+#include "rodyn/wbc/support_inverse_dynamics.hpp"
 #include "support/record.hpp"
 #include "support/test_models.hpp"
 
@@ -106,6 +107,34 @@ TEST(WholeBodyQp, WithoutActiveInequalitiesItIsTheNullSpaceSolution) {
   test::record("wbc_qp_eom_residual", eom);
   EXPECT_LT(worst, 1e-9);
   EXPECT_LT(eom, 1e-9);
+}
+
+// With contacts only and no active limits, the QP's τ is the support-consistent inverse
+// dynamics of §1 at the QP's u̇: least torque ↔ MinimumTorque, least force ↔ MinimumContactForce.
+TEST(WholeBodyQp, WithContactsOnlyTauIsTheSupportConsistentInverseDynamics) {
+  double worst = 0;
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    for (const auto& [qp_dist, id_dist] :
+         {std::pair{WbcDistribution::LeastTorque, ForceDistribution::MinimumTorque},
+          std::pair{WbcDistribution::LeastContactForce, ForceDistribution::MinimumContactForce}}) {
+      Robot r = anymal(seed);
+      WholeBodyQpSettings s = loose();
+      s.distribution = qp_dist;
+      WholeBodyQp w(r.m, r.contacts, s);
+      ASSERT_EQ(w.solve(r.d, r.cdata, {{&r.base}}).status, QpStatus::Optimal);
+      ASSERT_LT(w.cone_usage(), 0.5);
+      const Eigen::VectorXd du = w.du(), tau = w.tau();
+      Data d(r.m);
+      ContactData cdata(r.m, r.contacts);
+      SupportInverseDynamicsData sid(r.m, r.contacts);
+      SupportInverseDynamicsOptions o;
+      o.distribution = id_dist;
+      support_inverse_dynamics(r.m, d, r.contacts, cdata, sid, r.q, r.u, du, o);
+      worst = std::max(worst, rel_err(tau, sid.tau));
+    }
+  }
+  test::record("wbc_qp_tau_vs_support_inverse_dynamics_rel_err", worst);
+  EXPECT_LT(worst, 1e-9);
 }
 
 // A lower level never changes a higher level's optimum, with the torque limits active too.
