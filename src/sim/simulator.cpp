@@ -13,10 +13,12 @@
 #include "rodyn/core/check.hpp"
 #include "rodyn/core/error.hpp"
 #include "rodyn/core/format.hpp"
+#include "rodyn/dynamics/crba.hpp"
 #include "rodyn/dynamics/energy.hpp"
 #include "rodyn/dynamics/minverse.hpp"
 #include "rodyn/kinematics/forward_kinematics.hpp"
 #include "rodyn/kinematics/frames.hpp"
+#include "rodyn/kinematics/jacobian.hpp"
 #include "rodyn/model/configuration.hpp"
 
 namespace rodyn {
@@ -53,6 +55,20 @@ Simulator::Simulator(SharedModel model, Controller& controller, const Environmen
   x_.q = Eigen::VectorXd::Zero(plant_.model().nq);
   x_.u = Eigen::VectorXd::Zero(nv);
   reset(neutral(plant_.model()), Eigen::VectorXd::Zero(nv), 0.0);
+}
+
+void Simulator::apply_impulse(const std::string& frame, const Vector3& I_P) {
+  const Model& m = plant_.model();
+  const int f = m.frame_id(frame);
+  if (!I_P.allFinite()) throw DomainError("apply_impulse: the impulse is not finite");
+  Data d(m);
+  const Matrix6X J = compute_frame_jacobian(m, d, q_, f, ReferenceFrame::World);
+  const Eigen::MatrixXd& M = crba(m, d, q_);
+  const double T0 = 0.5 * u_.dot(M * u_);
+  u_ += M.llt().solve(J.topRows<3>().transpose() * I_P);
+  W_act_ += 0.5 * u_.dot(M * u_) - T0;
+  prepared_ = false;  // the controls and contacts at the new state
+  plant_.observe(q_, u_);
 }
 
 void Simulator::reset(const Eigen::Ref<const Eigen::VectorXd>& q0,

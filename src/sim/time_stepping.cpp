@@ -119,6 +119,7 @@ RigidContactStepper::RigidContactStepper(const Model& model, const Environment& 
   check_nonnegative("time stepping: impact_velocity", options_.impact_velocity);
   check_nonnegative("time stepping: event_resolution", options_.event_resolution);
   if (options_.max_events < 2) throw DomainError("time stepping: max_events must be >= 2");
+  if (options_.substep_merge < 1) throw DomainError("time stepping: substep_merge must be >= 1");
 
   for (const ContactObstacle& o : env_.obstacles) {
     const std::string w = "obstacle '" + o.name + "'";
@@ -275,9 +276,12 @@ bool RigidContactStepper::kinematics(const Eigen::VectorXd& q, const Eigen::Vect
   return true;
 }
 
-void RigidContactStepper::gather_touching(double h) {
+// A pair touches when its gap is within ε_g or it would close within t_min; after
+// options_.substep_merge sub-steps of this step, within the rest of it (`remaining`).
+void RigidContactStepper::gather_touching(double h, double remaining) {
   touching_.clear();
-  const double t_min = options_.event_resolution * h;
+  const double t_min = report_.substeps >= options_.substep_merge ? remaining
+                                                                  : options_.event_resolution * h;
   for (int k = 0; k < static_cast<int>(pairs_.size()); ++k)
     if (gap_[k] <= options_.contact_tolerance ||
         time_of_impact(gap_[k], v_n_[k], a_n_[k], t_min) < t_min) {
@@ -405,7 +409,7 @@ bool RigidContactStepper::step(Eigen::VectorXd& q, Eigen::VectorXd& u, const Eig
       return false;   // q is the same after an impact
     if (events == 1)  // E⁻ of (8): T = ½ uᵀ M u, U_g at the placements of the kinematics
       energy_start_ = 0.5 * u_w_.dot(data_.M * u_w_) + potential_energy(model_, data_);
-    gather_touching(h);
+    gather_touching(h, remaining);
     bool impact = false;
     for (int k : touching_) impact = impact || v_n_[k] < -options_.impact_velocity;
     if (impact && !impacted_here) {

@@ -5,6 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+#include <random>
+
 #include "rodyn/core/error.hpp"
 #include "rodyn/dynamics/centroidal.hpp"
 #include "rodyn/kinematics/forward_kinematics.hpp"
@@ -21,12 +24,21 @@ const std::vector<std::string> kFeet = {"LF_FOOT", "LH_FOOT", "RF_FOOT", "RH_FOO
 
 struct Figures {
   double com_error_max = 0, swing_error_max = 0, cone_max = 0, qp_time_max = 0, foot_slip = 0;
-  double qp_time_median = 0, base_height = 0;
+  double qp_time_median = 0, base_height = 0, final_com_error = 0;
+  bool fell = false;
+  int stance_end = 0;
   int failed = 0, unconverged = 0;
 };
 
-// ANYmal standing on point feet (rigid contacts, μ = 0.8), controlled for `duration` s.
-Figures simulate(const WholeBodyControllerSettings& s, double duration, double settle = 0.3) {
+struct Push {
+  double t = -1.0;  // none
+  Vector3 impulse = Vector3::Zero();
+};
+
+// ANYmal standing on point feet (rigid contacts, μ = 0.8), controlled for `duration` s,
+// pushed at its base by `push` (if any).
+Figures simulate(const WholeBodyControllerSettings& s, double duration, double settle = 0.3,
+                 const Push& push = {}) {
   const Model& m = test::shared_model("anymal");
   Environment env;
   ContactPlane ground;
@@ -60,8 +72,16 @@ Figures simulate(const WholeBodyControllerSettings& s, double duration, double s
   std::vector<double> times;
   std::vector<Vector3> stance_at(4);
   std::vector<bool> was_stance(4, false);
+  bool pushed = false;
   while (sim.t() < duration - 1e-9) {
-    EXPECT_EQ(sim.step(), RunStatus::Running) << sim.result().message;
+    if (!pushed && push.t >= 0.0 && sim.t() >= push.t) {
+      sim.apply_impulse("base", push.impulse);
+      pushed = true;
+    }
+    if (sim.step() != RunStatus::Running) {
+      r.fell = true;
+      break;
+    }
     const auto diag = diagnostic_snapshot(wbc);
     auto value = [&](const char* n) {
       for (const auto& [k, v] : diag)
@@ -90,6 +110,9 @@ Figures simulate(const WholeBodyControllerSettings& s, double duration, double s
     }
   }
   r.unconverged = static_cast<int>(sim.result().contact_unconverged_steps);
+  for (const RigidContactPair& c : sim.rigid_contacts()->pairs()) r.stance_end += c.active;
+  for (const auto& [k, v] : diagnostic_snapshot(wbc))
+    if (k == "com_error") r.final_com_error = v;
   std::sort(times.begin(), times.end());
   r.qp_time_median = times[times.size() / 2];
   r.qp_time_max = times.back();
@@ -138,6 +161,144 @@ TEST(WholeBodyController, AnymalLiftsAFootAndStepsOnThreeLegs) {
   EXPECT_LT(r.foot_slip, 1e-4);
   EXPECT_LE(r.cone_max, 1.0);
   EXPECT_GT(r.base_height, 0.3);
+}
+
+// Lateral and longitudinal pushes at the base (random horizontal directions, 15 N·s: 0.5 m/s
+// on ANYmal's 30 kg), standing on four feet: recovered when it is still standing on all four
+// feet 1.5 s later with its CoM back within 1 cm and no QP failure. The short variant pushes
+// 3 times; RODYN_SLOW_TESTS=1 runs the 20 pushes of the issue.
+void push_recovery(int pushes, double magnitude) {
+  std::mt19937_64 rng(2026);
+  std::uniform_real_distribution<double> angle(-M_PI, M_PI);
+  int recovered = 0;
+  double worst_com = 0;
+  for (int k = 0; k < pushes; ++k) {
+    const double a = angle(rng);
+    Push p;
+    p.t = 0.5;
+    p.impulse = magnitude * Vector3(std::cos(a), std::sin(a), 0.0);
+    const Figures r = simulate(WholeBodyControllerSettings(), 2.0, 0.3, p);
+    const bool ok = !r.fell && r.failed == 0 && r.stance_end == 4 && r.final_com_error < 0.01 &&
+                    r.base_height > 0.3;
+    recovered += ok;
+    worst_com = std::max(worst_com, r.com_error_max);
+  }
+  test::record("wbc_push_impulse_Ns", magnitude);
+  test::record("wbc_push_recovered", recovered);
+  test::record("wbc_push_trials", pushes);
+  test::record("wbc_push_max_com_excursion_m", worst_com);
+  EXPECT_EQ(recovered, pushes);
+}
+
+TEST(WholeBodyController, AnymalRecoversFromPushes) { push_recovery(3, 15.0); }
+
+TEST(WholeBodyController, AnymalRecoversFromTwentyPushesSlow) {
+  if (!std::getenv("RODYN_SLOW_TESTS")) GTEST_SKIP() << "set RODYN_SLOW_TESTS=1";
+  push_recovery(20, 15.0);
+}
+
+// TALOS on its two soles (6-D contacts in the controller; in the simulator each sole a 20 × 10
+// cm box whose bottom corners touch the ground): it balances, squats by `depth` and comes back
+// up, then (if push > 0) takes a lateral push of `push` N·s at its base.
+struct TalosFigures {
+  double com_error = 0, depth = 0, cop = 0, final_offset = 0;
+  int failed = 0;
+};
+
+TalosFigures talos_squat(double depth, double squat_time, double push) {
+  const Model& m = test::shared_model("talos_reduced");
+  const std::vector<std::string> soles = {"left_sole_link", "right_sole_link"};
+  Environment env;
+  ContactPlane ground;
+  ground.mu = 0.8;
+  env.planes.push_back(ground);
+  for (const std::string& f : soles) {
+    ContactBox b;
+    b.name = f;
+    b.frame = f;
+    b.offset = Vector3(0, 0, 0.005);
+    b.half_extents = Vector3(0.1, 0.05, 0.005);
+    env.boxes.push_back(b);
+  }
+  Eigen::VectorXd q0 = neutral(m);
+  for (const int k : {0, 6}) {  // knees bent: hip pitch, knee, ankle pitch of both legs
+    q0[9 + k] = -0.25;
+    q0[10 + k] = 0.5;
+    q0[11 + k] = -0.25;
+  }
+  Data d(m);
+  forward_kinematics(m, d, q0);
+  q0[2] -= frame_placement(m, d, m.frame_id(soles[0])).r.z();
+  WholeBodyControllerSettings s;
+  s.feet = soles;
+  s.contact_type = ContactType::Surface;
+  s.qp.sole_half_length = 0.1;
+  s.qp.sole_half_width = 0.05;
+  s.posture = q0;
+  const double T = squat_time;  // down in T, hold T/2, up in T
+  s.com = {{0.3 + T, Vector3(0, 0, -depth)},
+           {0.3 + 1.5 * T, Vector3(0, 0, -depth)},
+           {0.3 + 2.5 * T, Vector3::Zero()}};
+  WholeBodyController wbc(m, s);
+  SimulationOptions o;
+  o.contact_model = ContactModel::Rigid;
+  o.dt = 1e-3;
+  const double t_push = 0.3 + 2.5 * T + 0.2;
+  o.duration = push > 0.0 ? t_push + 1.0 : t_push;
+  Simulator sim(m, wbc, env, o);
+  sim.reset(q0, Eigen::VectorXd::Zero(m.nv));
+  TalosFigures r;
+  const double c0 = center_of_mass(m, d, q0).z();
+  double lowest = 1e9;
+  while (sim.t() < o.duration - 1e-9) {
+    if (push > 0.0 && std::abs(sim.t() - t_push) < 0.5e-3)
+      sim.apply_impulse("base_link", Vector3(0, push, 0));
+    EXPECT_EQ(sim.step(), RunStatus::Running) << sim.result().message;
+    if (sim.result().status != RunStatus::Running) break;
+    for (const auto& [k, v] : diagnostic_snapshot(wbc)) {
+      if (k == "com_error" && sim.t() > 0.3 && sim.t() < t_push)
+        r.com_error = std::max(r.com_error, v);
+      if (k == "qp_failed") r.failed += v > 0;
+    }
+    const WholeBodyQp* qp = wbc.last_qp();
+    for (int k = 0; k < 2; ++k) {
+      const Eigen::VectorXd f = qp->lambda().segment<6>(6 * k);
+      if (f[2] > 1.0)  // a loaded sole (the bound is |T| ≤ w F_z, exact to rounding)
+        r.cop = std::max({r.cop, std::abs(f[3] / f[2]) / 0.05, std::abs(f[4] / f[2]) / 0.1});
+    }
+    const double z = center_of_mass(m, d, sim.q()).z() - c0;
+    lowest = std::min(lowest, z);
+    r.final_offset = z;
+  }
+  r.depth = -lowest;
+  return r;
+}
+
+TEST(WholeBodyController, TalosBalancesAndSquats) {
+  const TalosFigures r = talos_squat(0.03, 0.4, 0.0);
+  test::record("talos_squat3cm_max_com_error_m", r.com_error);
+  test::record("talos_squat3cm_depth_m", r.depth);
+  test::record("talos_squat3cm_cop_usage", r.cop);
+  EXPECT_EQ(r.failed, 0);
+  EXPECT_LT(r.com_error, 5e-3);
+  EXPECT_NEAR(r.depth, 0.03, 3e-3);
+  EXPECT_LT(std::abs(r.final_offset), 5e-3);
+  EXPECT_LE(r.cop, 1.0 + 1e-9);
+}
+
+// The issue's scene: squat 10 cm and back, then a 20 N·s lateral push (0.22 m/s on 90 kg).
+TEST(WholeBodyController, TalosSquatsTenCentimetresAndTakesAPushSlow) {
+  if (!std::getenv("RODYN_SLOW_TESTS")) GTEST_SKIP() << "set RODYN_SLOW_TESTS=1";
+  const TalosFigures r = talos_squat(0.10, 1.2, 20.0);
+  test::record("talos_squat_max_com_error_m", r.com_error);
+  test::record("talos_squat_depth_m", r.depth);
+  test::record("talos_cop_usage", r.cop);
+  test::record("talos_after_push_com_offset_m", r.final_offset);
+  EXPECT_EQ(r.failed, 0);
+  EXPECT_LT(r.com_error, 5e-3);
+  EXPECT_NEAR(r.depth, 0.10, 5e-3);
+  EXPECT_LT(std::abs(r.final_offset), 0.01);
+  EXPECT_LE(r.cop, 1.0 + 1e-9);
 }
 
 TEST(WholeBodyController, BadSettingsAreTypedErrors) {

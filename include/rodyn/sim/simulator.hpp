@@ -103,6 +103,13 @@ class Simulator final : public SteppedSystem {
   void reset(const Eigen::Ref<const Eigen::VectorXd>& q0,
              const Eigen::Ref<const Eigen::VectorXd>& u0, double t0 = 0.0);
 
+  /// A push now: the impulse I_P (N·s, world axes) at the origin of `frame` on the robot,
+  ///   u ← u + M⁻¹ J_Pᵀ I_P   (J_P the frame origin's world-axes translation Jacobian)
+  /// as on the free robot; the contacts answer in the next step. The kinetic energy it adds
+  /// counts as work (work(), the energy audit). Allocates.
+  /// @throws NameError (unknown frame), DomainError (non-finite impulse)
+  void apply_impulse(const std::string& frame, const Vector3& I_P);
+
   /// One step of dt (SteppedSystem::step: prepare() then advance()). No heap allocation
   /// (after construction, for an allocation-free controller). Returns Running, or the stop
   /// status (see result()).

@@ -59,6 +59,11 @@ struct TimeSteppingOptions {
   /// A pair that would close within event_resolution · h counts as touching now (no sub-step
   /// that short: resting contacts do not chatter), ≥ 0.
   double event_resolution = 1e-6;
+  /// After this many sub-steps in one step, every pair that would close before the step ends
+  /// joins the solve at once (held at its small gap): a pair whose closing the other
+  /// contacts keep deferring (a sole's corner as the sole rocks) cannot split the step into
+  /// ever shorter sub-steps. ≥ 1.
+  int substep_merge = 4;
   /// When the method of `solver` does not converge, solve again with the other one (same
   /// warm start) and keep the smaller residual; TimeStepReport::fallbacks counts them.
   bool fallback = true;
@@ -140,7 +145,7 @@ class RigidContactStepper {
  private:
   bool kinematics(const Eigen::VectorXd& q, const Eigen::VectorXd& u, const Eigen::VectorXd& tau,
                   bool new_q);
-  void gather_touching(double h);
+  void gather_touching(double h, double remaining);
   bool is_touching(int pair) const;
   void contact_solve(const Eigen::VectorXd& u_ref, Eigen::VectorXd& u_out, bool impact, double h);
   void finish(double h);
