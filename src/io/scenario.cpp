@@ -190,7 +190,7 @@ Scenario parse_scenario(const ConfigNode& root, const std::string& source,
   const ConfigNode& r = sc.root;
   if (!r.is_map()) r.fail("a scenario is a map with at least 'model' and 'duration'");
   r.check_keys({"name", "model", "base", "initial", "controller", "reference", "environment",
-                "duration", "dt", "integrator", "options", "outputs", "description"});
+                "duration", "dt", "integrator", "options", "outputs", "description", "pushes"});
   sc.name = r.get("name", stem_of(source));
 
   // model and base
@@ -285,6 +285,24 @@ Scenario parse_scenario(const ConfigNode& root, const std::string& source,
     // the start of the settled tracking statistics, taken by the run loop
     if (sc.controller.has("settle_time"))
       o.settle_time = positive_or(sc.controller.at("settle_time"), 0.0, true);
+  }
+
+  // pushes: [{t, frame, impulse}]
+  const ConfigNode pushes = r["pushes"];
+  if (!pushes.is_null() && !pushes.is_sequence()) pushes.fail("expected a list of pushes");
+  for (std::size_t i = 0; i < pushes.size(); ++i) {
+    const ConfigNode& p = pushes.at(i);
+    p.check_keys({"t", "frame", "impulse"});
+    PushEvent e;
+    e.t = p.at("t").as_double();
+    e.frame = p.at("frame").as_string();
+    try {
+      (void)model.frame_id(e.frame);
+    } catch (const NameError& err) {
+      p.at("frame").fail(err.what());
+    }
+    e.impulse = p.at("impulse").as_vector3();
+    o.pushes.push_back(e);
   }
 
   // environment

@@ -25,6 +25,7 @@
 #include "rodyn/model/configuration.hpp"
 #include "rodyn/model/data.hpp"
 #include "rodyn/io/controller_registry.hpp"
+#include "rodyn/wbc/whole_body_controller.hpp"
 
 namespace rodyn {
 namespace internal {
@@ -354,6 +355,67 @@ void register_qp_controller(const char* name, const char* description) {
       description);
 }
 
+// The whole_body_qp controller from its YAML map (see docs/wbc.md).
+std::unique_ptr<WholeBodyController> whole_body_controller(const SharedModel& shared,
+                                                           const ConfigNode& c) {
+  const Model& model = *shared;
+  c.check_keys({"type", "feet", "contact", "mu", "cone_facets", "min_normal_force", "sole",
+                "tau_max", "distribution", "gains", "com", "swings", "settle_time"});
+  WholeBodyControllerSettings s;
+  const ConfigNode& feet = c.at("feet");
+  if (!feet.is_sequence() || feet.size() == 0) feet.fail("expected a list of foot frames");
+  for (std::size_t i = 0; i < feet.size(); ++i) {
+    s.feet.push_back(feet.at(i).as_string());
+    at_field(feet.at(i), [&] { return model.frame_id(s.feet.back()); });
+  }
+  const std::string contact = c.get("contact", "point");
+  if (contact == "surface") s.contact_type = ContactType::Surface;
+  else if (contact != "point")
+    c.at("contact").fail("expected point or surface, got '" + contact + "'");
+  s.qp.mu = nonneg(c, "mu", s.qp.mu, true);
+  if (c.has("cone_facets")) s.qp.cone_facets = c.at("cone_facets").as_int();
+  s.qp.min_normal_force = nonneg(c, "min_normal_force", s.qp.min_normal_force);
+  if (c.has("sole")) {
+    const ConfigNode& so = c.at("sole");
+    so.check_keys({"half_length", "half_width", "torsion_mu"});
+    s.qp.sole_half_length = nonneg(so, "half_length", s.qp.sole_half_length, true);
+    s.qp.sole_half_width = nonneg(so, "half_width", s.qp.sole_half_width, true);
+    s.qp.torsion_mu = nonneg(so, "torsion_mu", s.qp.torsion_mu);
+  }
+  if (c.has("tau_max")) s.qp.tau_max = c.at("tau_max").as_vector(model.nv - 6, "actuated joints");
+  const std::string dist = c.get("distribution", "least_force");
+  if (dist == "least_torque") s.qp.distribution = WbcDistribution::LeastTorque;
+  else if (dist != "least_force")
+    c.at("distribution").fail("expected least_force or least_torque, got '" + dist + "'");
+  if (c.has("gains")) {
+    const ConfigNode& g = c.at("gains");
+    g.check_keys({"com", "base", "swing", "posture"});
+    s.com_frequency = nonneg(g, "com", s.com_frequency, true);
+    s.base_frequency = nonneg(g, "base", s.base_frequency, true);
+    s.swing_frequency = nonneg(g, "swing", s.swing_frequency, true);
+    s.posture_frequency = nonneg(g, "posture", s.posture_frequency, true);
+  }
+  const ConfigNode com = c["com"];
+  for (std::size_t i = 0; i < com.size(); ++i) {
+    const ConfigNode& k = com.at(i);
+    k.check_keys({"t", "offset"});
+    s.com.push_back({k.at("t").as_double(), k.at("offset").as_vector3()});
+  }
+  const ConfigNode swings = c["swings"];
+  for (std::size_t i = 0; i < swings.size(); ++i) {
+    const ConfigNode& w = swings.at(i);
+    w.check_keys({"foot", "start", "end", "height", "step"});
+    SwingPhase p;
+    p.foot = w.at("foot").as_string();
+    p.start = w.at("start").as_double();
+    p.end = w.at("end").as_double();
+    p.height = w.get("height", p.height);
+    if (w.has("step")) p.step = w.at("step").as_vector3();
+    s.swings.push_back(p);
+  }
+  return at_field(c, [&] { return std::make_unique<WholeBodyController>(shared, s); });
+}
+
 }  // namespace
 
 void register_standard_controllers() {
@@ -492,6 +554,14 @@ void register_standard_controllers() {
   register_qp_controller<HierarchicalInverseDynamicsController>(
       "hierarchical_inverse_dynamics",
       "strict hierarchy: dynamics + torque limits > frame task > posture (tau_max or tau_max_scale)");
+  register_controller_type(
+      "whole_body_qp",
+      [](const SharedModel& shared, const ConfigNode& c, const ConfigNode& r) {
+        (void)r;
+        return std::unique_ptr<Controller>(whole_body_controller(shared, c));
+      },
+      "legged whole-body hierarchical QP (feet, contact point|surface, mu, cone_facets, "
+      "tau_max, distribution, gains, com keyframes, swings)");
 }
 
 }  // namespace internal

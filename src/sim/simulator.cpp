@@ -83,6 +83,12 @@ void Simulator::reset(const Eigen::Ref<const Eigen::VectorXd>& q0,
   steps_ = 0;
   prepared_ = false;
   W_act_ = 0.0;
+  std::stable_sort(options_.pushes.begin(), options_.pushes.end(),
+                   [](const PushEvent& a, const PushEvent& b) { return a.t < b.t; });
+  next_push_ = 0;
+  while (next_push_ < options_.pushes.size() &&
+         options_.pushes[next_push_].t < t0 - 0.5 * options_.dt)
+    ++next_push_;  // before the start
   tau_.setZero();
   tau_cmd_.setZero();
   plant_.set_tau(tau_);
@@ -124,6 +130,11 @@ std::string Simulator::coordinate_label(bool velocity, int index) const {
 
 RunStatus Simulator::prepare() {
   if (result_.status != RunStatus::Running) return result_.status;
+  while (next_push_ < options_.pushes.size() &&
+         t_ >= options_.pushes[next_push_].t - 0.5 * options_.dt) {
+    const PushEvent& p = options_.pushes[next_push_++];
+    apply_impulse(p.frame, p.impulse);
+  }
   if (prepared_) return RunStatus::Running;
   // measured contact wrench about the sensor frame origin (world axes)
   I_F_contact_ = stepper_ ? rigid_contact_wrench() : plant_.contact_wrench();

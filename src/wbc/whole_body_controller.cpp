@@ -95,6 +95,9 @@ WholeBodyController::WholeBodyController(SharedModel model,
   swung_.assign(settings_.swings.size(), false);
   tau_ = Eigen::VectorXd::Zero(model_.nv);
   stance((1u << settings_.feet.size()) - 1);  // the full stance, built up front
+  levels_.resize(2);
+  levels_[0].reserve(swing_tasks_.size() + 2);
+  levels_[1].reserve(1);
 }
 
 WholeBodyController::~WholeBodyController() = default;
@@ -159,7 +162,9 @@ const Eigen::VectorXd& WholeBodyController::compute(const RobotState& x) {
   }
   Stance& st = stance(mask);
   compute_contact_kinematics(model_, data_, st.contacts, st.cdata, q, u);
-  levels_.assign(2, TaskLevel());
+  levels_.resize(2);  // the inner lists keep their capacity (reserved): no allocation
+  levels_[0].clear();
+  levels_[1].clear();
   // level 1: base orientation, swing feet (frame tasks need the kinematics just computed)
   orientation_task(model_, data_, model_.frame_id(model_.body_name[1]), C_base0_, Vector3::Zero(),
                    Vector3::Zero(), base_gains_, base_);

@@ -107,6 +107,32 @@ TEST(SimCli, GainOfTheWrongSizeIsNamed) {
   EXPECT_NE(r.err.find("controller.kp: expected 2 values (nv), got 3"), std::string::npos) << r.err;
 }
 
+// The whole-body QP scenario: ANYmal steps on three legs; the summary has the controller's
+// tracking figures; a foot that is not a frame of the model is named.
+TEST(SimCli, WholeBodyScenarioTracksItsSwingAndNamesABadFoot) {
+  const fs::path out = temp_dir("anymal_wbc");
+  const CliResult r = run_cli({"sim", kExamples + "/anymal_wbc.yaml", "--out", out.string(),
+                               "--no-plots", "--quiet", "--duration", "2.0"});
+  ASSERT_EQ(r.rc, 0) << r.out << r.err;
+  const nlohmann::json j = summary(out);
+  EXPECT_EQ(j["status"], "completed");
+  std::ifstream log(out / "log.csv");
+  std::string header;
+  std::getline(log, header);
+  for (const char* c : {"ctrl:qp_time", "ctrl:swing_error", "ctrl:cone_usage", "ctrl:qp_status"})
+    EXPECT_NE(header.find(c), std::string::npos) << c;
+  const fs::path d = temp_dir("bad_foot");
+  std::ifstream in(kExamples + "/anymal_wbc.yaml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  text.replace(text.find("feet: [LF_FOOT"), 14, "feet: [LF_TOE");
+  text.replace(text.find("../../../shared"), 15, std::string(RODYN_SOURCE_DIR) + "/../shared");
+  const std::string f = write(d, "s.yaml", text);
+  const CliResult bad = run_cli({"sim", f, "--out", (d / "out").string(), "--quiet"});
+  EXPECT_EQ(bad.rc, 1);
+  EXPECT_NE(bad.err.find("LF_TOE"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("controller.feet"), std::string::npos) << bad.err;
+}
+
 TEST(SimCli, AStoppedRunKeepsItsPartialLog) {
   const fs::path d = temp_dir("diverge");
   // far too stiff for explicit Euler at this step: the energy check stops it
@@ -133,7 +159,8 @@ TEST(DemoCli, QuickDemoRunsEveryScenarioAndPrintsTheTable) {
   for (const char* s :
        {"double_pendulum_swing", "panda_osc_circle", "panda_hybrid_table", "ur5_qp_torque_limits",
         "panda_pd_gravity", "panda_computed_torque", "quadrotor_figure8", "hexa_motor_failure",
-        "aerosonde_autopilot", "box_incline", "anymal_drop", "solo12_stand_pd", "box_off_a_step"}) {
+        "aerosonde_autopilot", "box_incline", "anymal_drop", "solo12_stand_pd", "box_off_a_step",
+        "anymal_wbc", "talos_wbc_squat"}) {
     EXPECT_NE(r.out.find(s), std::string::npos) << s;
     EXPECT_TRUE(fs::exists(out / s / "summary.json")) << s;
   }

@@ -159,6 +159,9 @@ SimulationOptions options() {
 TEST(SimulatorAlloc, EveryRegisteredTypeHasAConfigurationHere) {
   for (const auto& kv : controller_types()) {
     if (kv.first.rfind("test_", 0) == 0) continue;  // registered by other tests of this binary
+    // a floating-base legged controller (no arm configuration): its loop's allocations are
+    // tested in tests/wbc/whole_body_controller_test.cpp
+    if (kv.first == "whole_body_qp") continue;
     std::string c, r;
     EXPECT_TRUE(config_of(kv.first, panda_arm(), c, r)) << "add '" << kv.first << "' to this test";
   }

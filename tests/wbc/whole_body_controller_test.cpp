@@ -14,6 +14,7 @@
 #include "rodyn/kinematics/frames.hpp"
 #include "rodyn/model/configuration.hpp"
 #include "rodyn/sim/simulator.hpp"
+#include "support/no_alloc.hpp"
 #include "support/record.hpp"
 #include "support/test_models.hpp"
 
@@ -299,6 +300,34 @@ TEST(WholeBodyController, TalosSquatsTenCentimetresAndTakesAPushSlow) {
   EXPECT_NEAR(r.depth, 0.10, 5e-3);
   EXPECT_LT(std::abs(r.final_offset), 0.01);
   EXPECT_LE(r.cop, 1.0 + 1e-9);
+}
+
+// A steady stance: after the first calls (the QP set up) compute() allocates nothing.
+TEST(WholeBodyController, ASteadyStanceRunsWithoutHeapAllocation) {
+  const Model& m = test::shared_model("anymal");
+  WholeBodyControllerSettings s;
+  s.feet = kFeet;
+  s.qp.tau_max = Eigen::VectorXd::Constant(12, 40.0);
+  s.com = {{1.0, Vector3(0.03, 0.02, 0.0)}};
+  WholeBodyController wbc(m, s);
+  RobotState x;
+  x.q = neutral(m);
+  const double posture[12] = {0, 0.4, -0.8, 0, -0.4, 0.8, 0, 0.4, -0.8, 0, -0.4, 0.8};
+  for (int k = 0; k < 12; ++k) x.q[7 + k] = posture[k];
+  x.u = Eigen::VectorXd::Constant(m.nv, 0.01);
+  wbc.compute(x);
+  x.t = 1e-3;
+  wbc.compute(x);
+  Eigen::VectorXd values(8);
+  {
+    test::NoAllocGuard no_alloc;
+    for (int k = 0; k < 100; ++k) {
+      x.t += 1e-3;
+      wbc.compute(x);
+      wbc.diagnostic_values(values);
+    }
+  }
+  EXPECT_EQ(values[2], 0.0);  // no QP failure
 }
 
 TEST(WholeBodyController, BadSettingsAreTypedErrors) {

@@ -22,8 +22,17 @@ namespace rodyn {
 
 /// Settings of a simulation. NaN in an "auto" field selects the documented default.
 /// The run settings (dt, duration, log_every, settle_time) are RunOptions' (sim/run.hpp).
+/// A push during a run: the impulse I_P (N·s, world axes) at the origin of `frame` at time t
+/// (Simulator::apply_impulse at the first step with t_k ≥ t − dt/2).
+struct PushEvent {
+  double t = 0.0;
+  std::string frame;
+  Vector3 impulse = Vector3::Zero();
+};
+
 struct SimulationOptions : RunOptions {
   IntegratorType integrator = IntegratorType::SemiImplicitEuler;
+  std::vector<PushEvent> pushes;  ///< pushes, applied in time order
   /// How the environment's contacts act: Penalty (spring–dampers in the right-hand side that
   /// `integrator` steps) or Rigid (unilateral, exact Coulomb, restitution: the whole step is
   /// RigidContactStepper's, with the joint passive forces held over the step; `integrator`
@@ -189,7 +198,8 @@ class Simulator final : public SteppedSystem {
 
   double t_ = 0.0;
   long steps_ = 0;
-  bool prepared_ = false;  // τ is the controller's at the current state
+  bool prepared_ = false;      // τ is the controller's at the current state
+  std::size_t next_push_ = 0;  // options_.pushes (sorted) still to apply
   Eigen::VectorXd q_, u_, tau_cmd_, tau_;
   std::vector<char> saturated_;
   bool any_saturated_ = false;

@@ -8,7 +8,9 @@
 /// The references: the CoM's offset from where it started follows keyframes (minimum-jerk
 /// between them); a swing phase lifts one foot out of the stance set and carries it along a
 /// minimum-jerk step with a bump of the given height, then sets it down (it stands there
-/// after). The controller sees the state (q, u) only.
+/// after). The controller sees the state (q, u) only. compute() allocates only when it meets a
+/// stance set for the first time (its QP is set up then) and when a level's shape or rank
+/// changes (HierarchicalQp); a steady stance runs without heap allocation.
 /// Ref: [RD: whole-body control, hierarchical QP], [Kanoun et al. 2011].
 
 #include <map>
