@@ -40,6 +40,7 @@ void BM_WholeBodyControllerAnymal(benchmark::State& state) {
     benchmark::DoNotOptimize(wbc.compute(x).data());
   }
   state.counters["qp_time_us"] = 1e6 * wbc.last_qp()->solve_time();
+  state.counters["qp_solves"] = wbc.last_qp()->hierarchy().result().qp_solves;
 }
 BENCHMARK(BM_WholeBodyControllerAnymal);
 

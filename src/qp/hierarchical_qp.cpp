@@ -11,6 +11,7 @@
 #include "rodyn/qp/dense_qp.hpp"
 
 // Lexicographic least squares, level by level [Kanoun et al. 2011; Escande et al. 2014].
+// Z₀ (the null space of the hard equalities) comes from a column-pivoted QR of A₀ᵀ.
 //
 //   x = x̄ + Z v        x̄: solution so far, Z (n×d): orthonormal null-space basis of all
 //                       higher equality tasks (and of A₀), so A_j x = A_j x̄ for j < k   (1)
@@ -218,9 +219,23 @@ const HqpResult& HierarchicalQp::solve() {
       return fail(0, r.status, std::string("hard constraints: ") + r.message);
     x_bar = r.x;
   }
-  W0.r.setZero(hard_.A.rows());
-  level_svd(W0, hard_.A, W0.r, settings_.rank_tolerance);
-  W0.Z = W0.V.rightCols(n - W0.rank);
+  // Z₀: an orthonormal basis of null(A₀) from the QR of A₀ᵀ (A₀ᵀ P = Q R: the columns of Q
+  // past the rank span null(A₀)); the rank from |R_ii| > tol · max(1, |R_00|). No QP works in
+  // A₀'s SVD coordinates, so the QR (several times cheaper) serves.
+  W0.rank = 0;
+  if (hard_.A.rows() == 0) {
+    W0.Z.setIdentity(n, n);
+  } else {
+    W0.qr.compute(hard_.A.transpose());
+    const auto R = W0.qr.matrixQR().diagonal();
+    const double threshold = settings_.rank_tolerance * std::max(1.0, std::abs(R(0)));
+    for (Eigen::Index i = 0; i < R.size(); ++i)
+      if (std::abs(R(i)) > threshold) ++W0.rank;
+    W0.Q.resize(n, n);
+    W0.qr_workspace.resize(n);
+    W0.qr.householderQ().evalTo(W0.Q, W0.qr_workspace);
+    W0.Z = W0.Q.rightCols(n - W0.rank);
+  }
 
   // inequality rows kept from the levels above, in x: lo ≤ G x ≤ hi, (4)
   Eigen::Index m_all = hard_.C.rows();

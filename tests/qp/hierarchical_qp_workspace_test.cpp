@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/QR>
 #include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
@@ -95,11 +96,18 @@ HqpResult baseline_solve(int n_, const HqpLevel& hard_, const std::vector<HqpLev
       return fail(0, r.status, std::string("hard constraints: ") + r.message);
     x_bar = r.x;
   }
-  Eigen::MatrixXd Z;
-  {
-    const LevelSvd s0 =
-        level_svd(hard_.A, Eigen::VectorXd::Zero(hard_.A.rows()), settings_.rank_tolerance);
-    Z = s0.V.rightCols(n - s0.rank);
+  // Z₀ from the column-pivoted QR of A₀ᵀ (the implementation's choice since the SVD of A₀ was
+  // dropped: no QP needs its coordinates)
+  Eigen::MatrixXd Z = Eigen::MatrixXd::Identity(n, n);
+  if (hard_.A.rows() > 0) {
+    const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(hard_.A.transpose());
+    const auto R = qr.matrixQR().diagonal();
+    const double threshold = settings_.rank_tolerance * std::max(1.0, std::abs(R(0)));
+    int rank = 0;
+    for (Eigen::Index i = 0; i < R.size(); ++i)
+      if (std::abs(R(i)) > threshold) ++rank;
+    const Eigen::MatrixXd Q = qr.householderQ();
+    Z = Q.rightCols(n - rank);
   }
 
   // inequality rows kept from the levels above, in x: lo ≤ G x ≤ hi, (4)

@@ -182,6 +182,10 @@ void push_recovery(int pushes, double magnitude) {
     const bool ok = !r.fell && r.failed == 0 && r.stance_end == 4 && r.final_com_error < 0.01 &&
                     r.base_height > 0.3;
     recovered += ok;
+    if (!ok)
+      ADD_FAILURE() << "push " << k << " (" << p.impulse.transpose() << "): fell " << r.fell
+                    << ", QP failures " << r.failed << ", stance " << r.stance_end << ", CoM error "
+                    << r.final_com_error << ", base height " << r.base_height;
     worst_com = std::max(worst_com, r.com_error_max);
   }
   test::record("wbc_push_impulse_Ns", magnitude);

@@ -3,6 +3,7 @@
 /// the dense QP solver in the null space of the higher levels (docs/qp.md).
 
 #include <Eigen/Core>
+#include <Eigen/QR>
 #include <Eigen/SVD>
 #include <string>
 #include <vector>
@@ -77,6 +78,11 @@ struct HqpLevelWorkspace {
   Eigen::VectorXd w;     ///< (m_C) slack of the level's inequality task
   Eigen::VectorXi warm;  ///< warm-start active set of the proximal re-solves
   Eigen::MatrixXd Z;     ///< (n×(d − rank)) null-space basis left for the levels below
+  /// Level 0 only: A₀ᵀ P = Q R (column-pivoted Householder QR), Q (n×n) and its workspace;
+  /// Z₀ = the last n − rank columns of Q (cheaper than an SVD of A₀, which no QP needs).
+  Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr;
+  Eigen::MatrixXd Q;
+  Eigen::VectorXd qr_workspace;
 };
 
 /// Lexicographic solve of p levels below hard constraints (level 0):
