@@ -297,9 +297,12 @@ const HqpResult& HierarchicalQp::solve() {
         }
         ++m_kept;
         qp.C.row(i).head(d) = W.GZ.row(i);
+        // v = 0 stays feasible: x̄ meets these rows up to the solver's tolerance, and a
+        // rounding-level violation must not ask the step for more (a nearly fixed row would
+        // then make the level falsely infeasible)
         const double Gx = G_.row(i).dot(x_bar);
-        qp.l(i) = G_lo_(i) - Gx;
-        qp.u(i) = G_hi_(i) - Gx;
+        qp.l(i) = std::min(G_lo_(i) - Gx, 0.0);
+        qp.u(i) = std::max(G_hi_(i) - Gx, 0.0);
       }
       if (m_c > 0) {
         W.Cx.resize(m_c);

@@ -153,8 +153,8 @@ HqpResult baseline_solve(int n_, const HqpLevel& hard_, const std::vector<HqpLev
         const int i = kept[j];
         qp.C.row(j).head(d) = GZ.row(i);
         const double Gx = G.row(i).dot(x_bar);
-        qp.l(j) = G_lo(i) - Gx;
-        qp.u(j) = G_hi(i) - Gx;
+        qp.l(j) = std::min(G_lo(i) - Gx, 0.0);
+        qp.u(j) = std::max(G_hi(i) - Gx, 0.0);
       }
       if (m_c > 0) {
         const Eigen::VectorXd Cx = L.C * x_bar;

@@ -23,9 +23,23 @@ namespace {
 
 const std::vector<std::string> kFeet = {"LF_FOOT", "LH_FOOT", "RF_FOOT", "RH_FOOT"};
 
+// A quadruped of the shared models: its feet, a crouched posture, its base frame.
+struct Quadruped {
+  const char* model;
+  std::vector<std::string> feet;
+  std::vector<double> posture;
+  const char* base;
+};
+const Quadruped kAnymal = {
+    "anymal", kFeet, {0, 0.4, -0.8, 0, -0.4, 0.8, 0, 0.4, -0.8, 0, -0.4, 0.8}, "base"};
+const Quadruped kSolo12 = {"solo12",
+                           {"FL_FOOT", "FR_FOOT", "HL_FOOT", "HR_FOOT"},
+                           {0, 0.8, -1.6, 0, 0.8, -1.6, 0, -0.8, 1.6, 0, -0.8, 1.6},
+                           "base_link"};
+
 struct Figures {
   double com_error_max = 0, swing_error_max = 0, cone_max = 0, qp_time_max = 0, foot_slip = 0;
-  double qp_time_median = 0, base_height = 0, final_com_error = 0;
+  double qp_time_median = 0, base_height = 0, base_height0 = 0, final_com_error = 0;
   bool fell = false;
   int stance_end = 0;
   int failed = 0, unconverged = 0;
@@ -36,31 +50,31 @@ struct Push {
   Vector3 impulse = Vector3::Zero();
 };
 
-// ANYmal standing on point feet (rigid contacts, μ = 0.8), controlled for `duration` s,
+// A quadruped standing on point feet (rigid contacts, μ = 0.8), controlled for `duration` s,
 // pushed at its base by `push` (if any).
-Figures simulate(const WholeBodyControllerSettings& s, double duration, double settle = 0.3,
-                 const Push& push = {}) {
-  const Model& m = test::shared_model("anymal");
+Figures simulate(const Quadruped& robot, const WholeBodyControllerSettings& s, double duration,
+                 double settle = 0.3, const Push& push = {}) {
+  const Model& m = test::shared_model(robot.model);
+  const std::vector<std::string>& feet = robot.feet;
   Environment env;
   ContactPlane ground;
   ground.mu = 0.8;
   env.planes.push_back(ground);
-  for (const std::string& f : kFeet) {
+  for (const std::string& f : feet) {
     ContactPoint c;
     c.frame = f;
     env.points.push_back(c);
   }
   Eigen::VectorXd q0 = neutral(m);
-  const double posture[12] = {0, 0.4, -0.8, 0, -0.4, 0.8, 0, 0.4, -0.8, 0, -0.4, 0.8};
-  for (int k = 0; k < 12; ++k) q0[7 + k] = posture[k];
+  for (int k = 0; k < 12; ++k) q0[7 + k] = robot.posture[k];
   Data d(m);
   forward_kinematics(m, d, q0);
   double lowest = 1e9;
-  for (const std::string& f : kFeet)
+  for (const std::string& f : feet)
     lowest = std::min(lowest, frame_placement(m, d, m.frame_id(f)).r.z());
   q0[2] -= lowest;
   WholeBodyControllerSettings cs = s;
-  cs.feet = kFeet;
+  cs.feet = feet;
   cs.posture = q0;
   WholeBodyController wbc(m, cs);
   SimulationOptions o;
@@ -76,7 +90,7 @@ Figures simulate(const WholeBodyControllerSettings& s, double duration, double s
   bool pushed = false;
   while (sim.t() < duration - 1e-9) {
     if (!pushed && push.t >= 0.0 && sim.t() >= push.t) {
-      sim.apply_impulse("base", push.impulse);
+      sim.apply_impulse(robot.base, push.impulse);
       pushed = true;
     }
     if (sim.step() != RunStatus::Running) {
@@ -101,9 +115,8 @@ Figures simulate(const WholeBodyControllerSettings& s, double duration, double s
     for (int k = 0; k < 4; ++k) {
       bool stance = true;
       for (const SwingPhase& p : cs.swings)
-        if (p.foot == kFeet[k] && sim.t() >= p.start - 1e-3 && sim.t() < p.end + 0.2)
-          stance = false;
-      const Vector3 p = frame_placement(m, d, m.frame_id(kFeet[k])).r;
+        if (p.foot == feet[k] && sim.t() >= p.start - 1e-3 && sim.t() < p.end + 0.2) stance = false;
+      const Vector3 p = frame_placement(m, d, m.frame_id(feet[k])).r;
       stance = stance && sim.t() > settle;
       if (stance && !was_stance[k]) stance_at[k] = p;
       if (stance) r.foot_slip = std::max(r.foot_slip, (p - stance_at[k]).norm());
@@ -118,6 +131,7 @@ Figures simulate(const WholeBodyControllerSettings& s, double duration, double s
   r.qp_time_median = times[times.size() / 2];
   r.qp_time_max = times.back();
   r.base_height = sim.q()[2];
+  r.base_height0 = q0[2];
   return r;
 }
 
@@ -125,7 +139,7 @@ TEST(WholeBodyController, AnymalStandsAndShiftsItsComInsideTheSupportPolygon) {
   WholeBodyControllerSettings s;
   s.com = {
       {1.0, Vector3(0.04, 0.03, -0.02)}, {2.0, Vector3(-0.04, -0.03, 0.0)}, {3.0, Vector3::Zero()}};
-  const Figures r = simulate(s, 3.5);
+  const Figures r = simulate(kAnymal, s, 3.5);
   test::record("wbc_com_shift_max_error_m", r.com_error_max);
   test::record("wbc_com_shift_foot_slip_m", r.foot_slip);
   test::record("wbc_com_shift_max_cone_usage", r.cone_max);
@@ -151,7 +165,7 @@ TEST(WholeBodyController, AnymalLiftsAFootAndStepsOnThreeLegs) {
   swing.height = 0.06;
   swing.step = Vector3(0.05, 0.0, 0.0);
   s.swings = {swing};
-  const Figures r = simulate(s, 3.6);
+  const Figures r = simulate(kAnymal, s, 3.6);
   test::record("wbc_swing_max_error_m", r.swing_error_max);
   test::record("wbc_swing_com_max_error_m", r.com_error_max);
   test::record("wbc_swing_stance_foot_slip_m", r.foot_slip);
@@ -164,11 +178,37 @@ TEST(WholeBodyController, AnymalLiftsAFootAndStepsOnThreeLegs) {
   EXPECT_GT(r.base_height, 0.3);
 }
 
+// Solo12 with the same controller: it shifts its CoM over three feet, steps its front left
+// foot 2 cm forward on a 3 cm arc and comes back.
+TEST(WholeBodyController, Solo12ShiftsItsComAndStepsOnThreeLegs) {
+  WholeBodyControllerSettings s;
+  s.com = {
+      {0.8, Vector3(-0.03, -0.03, 0.0)}, {2.6, Vector3(-0.03, -0.03, 0.0)}, {3.4, Vector3::Zero()}};
+  SwingPhase swing;
+  swing.foot = "FL_FOOT";
+  swing.start = 1.2;
+  swing.end = 1.8;
+  swing.height = 0.03;
+  swing.step = Vector3(0.02, 0.0, 0.0);
+  s.swings = {swing};
+  const Figures r = simulate(kSolo12, s, 3.6);
+  test::record("wbc_solo12_swing_max_error_m", r.swing_error_max);
+  test::record("wbc_solo12_com_max_error_m", r.com_error_max);
+  test::record("wbc_solo12_stance_foot_slip_m", r.foot_slip);
+  test::record("wbc_solo12_max_cone_usage", r.cone_max);
+  EXPECT_EQ(r.failed, 0);
+  EXPECT_LT(r.swing_error_max, 5e-3);
+  EXPECT_LT(r.com_error_max, 5e-3);
+  EXPECT_LT(r.foot_slip, 1e-4);
+  EXPECT_LE(r.cone_max, 1.0);
+  EXPECT_GT(r.base_height, 0.15);
+}
+
 // Lateral and longitudinal pushes at the base (random horizontal directions, 15 N·s: 0.5 m/s
 // on ANYmal's 30 kg), standing on four feet: recovered when it is still standing on all four
 // feet 1.5 s later with its CoM back within 1 cm and no QP failure. The short variant pushes
 // 3 times; RODYN_SLOW_TESTS=1 runs the 20 pushes of the issue.
-void push_recovery(int pushes, double magnitude) {
+void push_recovery(const Quadruped& robot, int pushes, double magnitude) {
   std::mt19937_64 rng(2026);
   std::uniform_real_distribution<double> angle(-M_PI, M_PI);
   int recovered = 0;
@@ -178,9 +218,9 @@ void push_recovery(int pushes, double magnitude) {
     Push p;
     p.t = 0.5;
     p.impulse = magnitude * Vector3(std::cos(a), std::sin(a), 0.0);
-    const Figures r = simulate(WholeBodyControllerSettings(), 2.0, 0.3, p);
+    const Figures r = simulate(robot, WholeBodyControllerSettings(), 2.0, 0.3, p);
     const bool ok = !r.fell && r.failed == 0 && r.stance_end == 4 && r.final_com_error < 0.01 &&
-                    r.base_height > 0.3;
+                    r.base_height > 0.75 * r.base_height0;
     recovered += ok;
     if (!ok)
       ADD_FAILURE() << "push " << k << " (" << p.impulse.transpose() << "): fell " << r.fell
@@ -188,18 +228,23 @@ void push_recovery(int pushes, double magnitude) {
                     << r.final_com_error << ", base height " << r.base_height;
     worst_com = std::max(worst_com, r.com_error_max);
   }
-  test::record("wbc_push_impulse_Ns", magnitude);
-  test::record("wbc_push_recovered", recovered);
-  test::record("wbc_push_trials", pushes);
-  test::record("wbc_push_max_com_excursion_m", worst_com);
+  const std::string key = std::string("wbc_push_") + robot.model + "_";
+  test::record(key + "impulse_Ns", magnitude);
+  test::record(key + "recovered", recovered);
+  test::record(key + "trials", pushes);
+  test::record(key + "max_com_excursion_m", worst_com);
   EXPECT_EQ(recovered, pushes);
 }
 
-TEST(WholeBodyController, AnymalRecoversFromPushes) { push_recovery(3, 15.0); }
+TEST(WholeBodyController, AnymalRecoversFromPushes) { push_recovery(kAnymal, 3, 15.0); }
+
+// Solo12: the same pushes scaled by mass (15 N·s × 2.5 / 30.5 kg = 1.23 N·s, 0.5 m/s)
+TEST(WholeBodyController, Solo12RecoversFromPushes) { push_recovery(kSolo12, 3, 1.23); }
 
 TEST(WholeBodyController, AnymalRecoversFromTwentyPushesSlow) {
   if (!std::getenv("RODYN_SLOW_TESTS")) GTEST_SKIP() << "set RODYN_SLOW_TESTS=1";
-  push_recovery(20, 15.0);
+  push_recovery(kAnymal, 20, 15.0);
+  push_recovery(kSolo12, 20, 1.23);
 }
 
 // TALOS on its two soles (6-D contacts in the controller; in the simulator each sole a 20 × 10
