@@ -245,6 +245,18 @@ TEST(WholeBodyController, AnymalRecoversFromTwentyPushesSlow) {
   if (!std::getenv("RODYN_SLOW_TESTS")) GTEST_SKIP() << "set RODYN_SLOW_TESTS=1";
   push_recovery(kAnymal, 20, 15.0);
   push_recovery(kSolo12, 20, 1.23);
+  // the largest sideways push ANYmal takes standing (no stepping), in 5 N·s steps
+  double largest = 0.0;
+  for (double magnitude = 20.0; magnitude <= 60.0; magnitude += 5.0) {
+    Push p;
+    p.t = 0.5;
+    p.impulse = Vector3(0.0, magnitude, 0.0);
+    const Figures r = simulate(kAnymal, WholeBodyControllerSettings(), 2.0, 0.3, p);
+    if (r.fell || r.failed > 0 || r.stance_end != 4 || r.final_com_error > 0.01) break;
+    largest = magnitude;
+  }
+  test::record("wbc_push_anymal_largest_sideways_Ns", largest);
+  EXPECT_GE(largest, 20.0);
 }
 
 // TALOS on its two soles (6-D contacts in the controller; in the simulator each sole a 20 × 10
