@@ -196,8 +196,10 @@ double WholeBodyQp::cone_usage() const {
     const Vector3 f = x.segment<3>(nv_ + contacts_.row(k));
     const double fn = n.dot(f);
     const double ft = (f - fn * n).norm();
-    if (fn > 0.0) worst = std::max(worst, ft / (settings_.mu * fn));
-    else if (ft > 0.0) worst = kInf;
+    // an unloaded contact (both parts at the solver's rounding) uses nothing of its cone
+    const double tiny = 1e-9 * std::max(1.0, f.norm());
+    if (fn > tiny) worst = std::max(worst, ft / (settings_.mu * fn));
+    else if (ft > tiny) worst = kInf;
   }
   return worst;
 }
