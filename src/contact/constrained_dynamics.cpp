@@ -10,6 +10,7 @@
 
 #include <cmath>
 
+#include "contact/internal/contact_operator.hpp"
 #include "rodyn/contact/contact_jacobian.hpp"
 #include "rodyn/core/check.hpp"
 #include "rodyn/core/format.hpp"
@@ -22,6 +23,8 @@
 namespace rodyn {
 
 namespace {
+
+constexpr const char* kProximalRemedy = "solve with a proximal regularisation (proximal > 0)";
 
 // check_nonnegative without building its std::string argument (the hot path allocates nothing)
 void require_nonnegative(const char* what, double x) {
@@ -36,49 +39,6 @@ void check_options(const ContactSolveOptions& o) {
   if (!(o.tolerance > 0.0) || !std::isfinite(o.tolerance))
     throw DomainError("contact solve: tolerance must be a finite value > 0, got " +
                       format_number(o.tolerance));
-}
-
-std::string frame_list(const Model& model, const ContactSet& contacts) {
-  std::string s;
-  for (int k = 0; k < contacts.size(); ++k)
-    s += (k ? ", " : "") + model.frames[contacts.frame(k)].name + " (" +
-         to_string(contacts.contact(k).type) + ")";
-  return s;
-}
-
-// (1): factors M (data.M) and G (+ μ I) into cdata.work; G into cdata.G.
-void factor(const Model& model, const Data& data, const ContactSet& contacts, ContactData& cdata,
-            double proximal) {
-  ContactData::Workspace& w = cdata.work;
-  cdata.factored = false;
-  if (!w.M_factor.compute(data.M)) {
-    const int k = w.M_factor.singular_coordinate();
-    const std::string joint = model.joint_name[model.dof_body[k]];
-    throw SingularInertiaError(
-        "contact dynamics: the mass matrix M(q) is not positive definite "
-        "(pivot of coordinate " +
-            std::to_string(k) + ", joint '" + joint + "')",
-        joint);
-  }
-  w.M_factor.delassus(cdata.J_c, w.Z, cdata.G);
-  if (cdata.m == 0) {
-    cdata.factored = true;
-    return;
-  }
-  const double scale = cdata.G.diagonal().maxCoeff();
-  w.llt_G.compute(cdata.G + proximal * Eigen::MatrixXd::Identity(cdata.m, cdata.m));
-  bool ok = w.llt_G.info() == Eigen::Success && scale > 0.0;
-  if (ok && proximal == 0.0) {
-    // a pivot that is rounding noise of the others: the rows are (numerically) dependent
-    const double pivot = w.llt_G.matrixLLT().diagonal().cwiseAbs2().minCoeff();
-    ok = pivot > 1e-10 * scale;
-  }
-  if (!ok)
-    throw SingularContactError(
-        "contact dynamics: the contact operator J_c M⁻¹ J_cᵀ (" + std::to_string(cdata.m) + "×" +
-        std::to_string(cdata.m) + ") is singular for the contacts " + frame_list(model, contacts) +
-        ": they are redundant or degenerate; solve with a proximal regularisation (proximal > 0)");
-  cdata.factored = true;
 }
 
 // (4): solves G x = −r into x (cdata.work.r holds r); returns the iteration count.
@@ -140,7 +100,8 @@ void check_data(const Model& model, const ContactSet& contacts, const ContactDat
 const Eigen::VectorXd& solve_stage(const Model& model, const Data& data, const ContactSet& contacts,
                                    ContactData& cdata, const Eigen::Ref<const Eigen::VectorXd>& tau,
                                    const ContactSolveOptions& options) {
-  factor(model, data, contacts, cdata, options.proximal);
+  internal::factor_contact_operator(model, data, contacts, cdata, options.proximal,
+                                    "contact dynamics", kProximalRemedy);
   ContactData::Workspace& w = cdata.work;
   w.w = tau - data.nle;
   w.M_factor.solve_in_place(w.w);
@@ -202,7 +163,8 @@ const Eigen::VectorXd& impulse_dynamics(const Model& model, Data& data, const Co
   compute_joint_jacobians(model, data, q);
   contact_jacobian(model, data, contacts, cdata);
   crba(model, data, q);
-  factor(model, data, contacts, cdata, options.solve.proximal);
+  internal::factor_contact_operator(model, data, contacts, cdata, options.solve.proximal,
+                                    "impulse dynamics", kProximalRemedy);
   // (3)
   ContactData::Workspace& w = cdata.work;
   w.r.noalias() = (1.0 + e) * (cdata.J_c * u_minus);

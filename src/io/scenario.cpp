@@ -57,15 +57,21 @@ Eigen::VectorXd state_vector(const ConfigNode& n, const Eigen::VectorXd& fallbac
 }
 
 // exactly one of frame/body, known to the model
-void check_site(const Model& model, const ConfigNode& p, const std::string& frame,
-                const std::string& body) {
-  if (frame.empty() == body.empty()) p.fail("give exactly one of 'frame' or 'body'");
+// The fields every robot site has (ContactPoint, ContactSphere, ContactBox): name, exactly one
+// of frame or body (checked against the model), offset.
+template <typename Site>
+void parse_site(const Model& model, const ConfigNode& p, Site& c) {
+  c.name = p.get("name", "");
+  c.frame = p.get("frame", "");
+  c.body = p.get("body", "");
+  if (c.frame.empty() == c.body.empty()) p.fail("give exactly one of 'frame' or 'body'");
   try {
-    if (!frame.empty()) (void)model.frame_id(frame);
-    else (void)model.body_id(body);
+    if (!c.frame.empty()) (void)model.frame_id(c.frame);
+    else (void)model.body_id(c.body);
   } catch (const NameError& e) {
-    (frame.empty() ? p.at("body") : p.at("frame")).fail(e.what());
+    (c.frame.empty() ? p.at("body") : p.at("frame")).fail(e.what());
   }
+  if (p.has("offset")) c.offset = p.at("offset").as_vector3();
 }
 
 // environment.solver: {method, cone, tolerance, max_iterations, contact_tolerance}
@@ -94,6 +100,14 @@ void parse_rigid_options(const ConfigNode& n, TimeSteppingOptions& o) {
   o.contact_tolerance = positive_or(n["contact_tolerance"], o.contact_tolerance, false);
 }
 
+// A list of site names (`touches` of a plane or an obstacle); empty when absent.
+std::vector<std::string> site_names(const ConfigNode& list) {
+  if (!list.is_null() && !list.is_sequence()) list.fail("expected a list of site names");
+  std::vector<std::string> names;
+  for (std::size_t k = 0; k < list.size(); ++k) names.push_back(list.at(k).as_string());
+  return names;
+}
+
 // A world box: centre `position`, orientation `rpy` (roll, pitch, yaw in rad, as URDF: C =
 // C_z(y) C_y(p) C_x(r)), full `size`, μ and e (else the environment's, else the defaults).
 ContactObstacle parse_obstacle(const ConfigNode& n, const ConfigNode& env, std::size_t i) {
@@ -118,9 +132,7 @@ ContactObstacle parse_obstacle(const ConfigNode& n, const ConfigNode& env, std::
   if (o.restitution > 1.0)
     (n.has("restitution") ? n.at("restitution") : env.at("restitution"))
         .fail("restitution must be in [0, 1]");
-  const ConfigNode touches = n["touches"];
-  if (!touches.is_null() && !touches.is_sequence()) touches.fail("expected a list of site names");
-  for (std::size_t k = 0; k < touches.size(); ++k) o.touches.push_back(touches.at(k).as_string());
+  o.touches = site_names(n["touches"]);
   return o;
 }
 
@@ -150,9 +162,7 @@ ContactPlane parse_plane(const ConfigNode& n, const ConfigNode& env, std::size_t
   p.tangential_damping = value("tangential_damping", p.tangential_damping, true);
   p.restitution = value("restitution", p.restitution, true);
   p.body = n.get("body", "");
-  const ConfigNode touches = n["touches"];
-  if (!touches.is_null() && !touches.is_sequence()) touches.fail("expected a list of site names");
-  for (std::size_t k = 0; k < touches.size(); ++k) p.touches.push_back(touches.at(k).as_string());
+  p.touches = site_names(n["touches"]);
   if (p.restitution > 1.0)
     (n.has("restitution") ? n.at("restitution") : env.at("restitution"))
         .fail("restitution must be in [0, 1]");
@@ -343,17 +353,7 @@ Scenario parse_scenario(const ConfigNode& root, const std::string& source,
     const ConfigNode& p = points.at(i);
     p.check_keys({"name", "frame", "body", "offset"});
     ContactPoint c;
-    c.name = p.get("name", "");
-    c.frame = p.get("frame", "");
-    c.body = p.get("body", "");
-    if (c.frame.empty() == c.body.empty()) p.fail("give exactly one of 'frame' or 'body'");
-    try {
-      if (!c.frame.empty()) (void)model.frame_id(c.frame);
-      else (void)model.body_id(c.body);
-    } catch (const NameError& e) {
-      (c.frame.empty() ? p.at("body") : p.at("frame")).fail(e.what());
-    }
-    if (p.has("offset")) c.offset = p.at("offset").as_vector3();
+    parse_site(model, p, c);
     sc.environment.points.push_back(c);
   }
   const ConfigNode spheres = env["spheres"];
@@ -362,11 +362,7 @@ Scenario parse_scenario(const ConfigNode& root, const std::string& source,
     const ConfigNode& p = spheres.at(i);
     p.check_keys({"name", "frame", "body", "offset", "radius"});
     ContactSphere c;
-    c.name = p.get("name", "");
-    c.frame = p.get("frame", "");
-    c.body = p.get("body", "");
-    check_site(model, p, c.frame, c.body);
-    if (p.has("offset")) c.offset = p.at("offset").as_vector3();
+    parse_site(model, p, c);
     c.radius = positive_or(p.at("radius"), 0.0, false);
     sc.environment.spheres.push_back(c);
   }
@@ -376,11 +372,7 @@ Scenario parse_scenario(const ConfigNode& root, const std::string& source,
     const ConfigNode& p = boxes.at(i);
     p.check_keys({"name", "frame", "body", "offset", "size"});
     ContactBox c;
-    c.name = p.get("name", "");
-    c.frame = p.get("frame", "");
-    c.body = p.get("body", "");
-    check_site(model, p, c.frame, c.body);
-    if (p.has("offset")) c.offset = p.at("offset").as_vector3();
+    parse_site(model, p, c);
     const Vector3 size = p.at("size").as_vector3();
     if (!(size.minCoeff() > 0.0)) p.at("size").fail("the box size must be > 0 on every axis");
     c.half_extents = 0.5 * size;

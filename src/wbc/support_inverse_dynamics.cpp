@@ -15,6 +15,7 @@
 
 #include <cmath>
 
+#include "contact/internal/contact_operator.hpp"
 #include "rodyn/contact/contact_jacobian.hpp"
 #include "rodyn/core/check.hpp"
 #include "rodyn/core/format.hpp"
@@ -27,14 +28,6 @@ namespace {
 
 constexpr unsigned kThin = Eigen::ComputeThinU | Eigen::ComputeThinV;
 constexpr unsigned kThinUFullV = Eigen::ComputeThinU | Eigen::ComputeFullV;
-
-std::string frame_list(const Model& model, const ContactSet& contacts) {
-  std::string s;
-  for (int k = 0; k < contacts.size(); ++k)
-    s += (k ? ", " : "") + model.frames[contacts.frame(k)].name + " (" +
-         to_string(contacts.contact(k).type) + ")";
-  return s;
-}
 
 // Number of singular values above tolerance · σ_max.
 int numerical_rank(const Eigen::VectorXd& sigma, double tolerance) {
@@ -68,37 +61,17 @@ void minimum_torque(const Model& model, Data& data, const ContactSet& contacts, 
   SupportInverseDynamicsData::Workspace& w = sid.work;
   ContactData::Workspace& cw = cdata.work;
   const int nb = sid.nb, na = sid.na, m = sid.m;
-  cdata.factored = false;
   crba(model, data, q);
-  if (!cw.M_factor.compute(data.M)) {
-    const int k = cw.M_factor.singular_coordinate();
-    const std::string joint = model.joint_name[model.dof_body[k]];
-    throw SingularInertiaError(
-        "support inverse dynamics: the mass matrix M(q) is not positive definite (pivot of "
-        "coordinate " +
-            std::to_string(k) + ", joint '" + joint + "')",
-        joint);
-  }
   // (3): G = J_c M⁻¹ J_cᵀ = Z Zᵀ = Λ_c⁻¹, P = Bᵀ Zᵀ, W = Λ_c Pᵀ
-  cw.M_factor.delassus(cdata.J_c, cw.Z, cdata.G);
+  internal::factor_contact_operator(
+      model, data, contacts, cdata, 0.0, "support inverse dynamics (minimum torque needs Λ_c)",
+      "the minimum_contact_force and weighted distributions handle redundant contacts");
   if (m > 0) {
-    const double scale = cdata.G.diagonal().maxCoeff();
-    cw.llt_G.compute(cdata.G);
-    // a pivot that is rounding noise of the others: the rows are (numerically) dependent
-    if (cw.llt_G.info() != Eigen::Success || !(scale > 0.0) ||
-        !(cw.llt_G.matrixLLT().diagonal().cwiseAbs2().minCoeff() > 1e-10 * scale))
-      throw SingularContactError(
-          "support inverse dynamics: Λ_c = (J_c M⁻¹ J_cᵀ)⁻¹ does not exist (" + std::to_string(m) +
-          "×" + std::to_string(m) + " J_c M⁻¹ J_cᵀ singular) for the " + "contacts " +
-          frame_list(model, contacts) +
-          ": they are redundant or degenerate; the minimum_contact_force and weighted "
-          "distributions handle redundant contacts");
     w.P = cw.Z.transpose();
     for (int k = 0; k < m; ++k) cw.M_factor.apply_Bt(w.P.col(k));
     w.W = w.P.transpose();
     cw.llt_G.solveInPlace(w.W);
   }
-  cdata.factored = true;
   // (2): A = (I − J_cᵀ W) Sᵀ, c = h − J_cᵀ (W h)
   if (m > 0) {
     w.A.noalias() = -cdata.J_c.transpose() * w.W.rightCols(na);

@@ -15,6 +15,7 @@
 
 #include "rodyn/core/check.hpp"
 #include "rodyn/core/error.hpp"
+#include "rodyn/wbc/support_inverse_dynamics.hpp"
 
 namespace rodyn {
 
@@ -58,19 +59,11 @@ WholeBodyQp::WholeBodyQp(const Model& model, const ContactSet& contacts,
   settings_.normal /= nn;
   nv_ = model.nv;
   m_ = contacts.dim();
-  na_ = 0;
-  for (int i = 1; i < model.nbodies; ++i)
-    if (model.joint_type[i] != JointType::FreeFlyer) ++na_;
+  S_ = actuation_selection(model);
+  na_ = static_cast<int>(S_.rows());
   n_ = nv_ + m_ + na_;
-  S_ = Eigen::MatrixXd::Zero(na_, nv_);
-  for (int i = 1, r = 0; i < model.nbodies; ++i)
-    if (model.joint_type[i] != JointType::FreeFlyer) S_(r++, model.idx_v[i]) = 1.0;
-  if (settings_.tau_max.size() == 0) {
-    settings_.tau_max.resize(na_);
-    for (int i = 1, r = 0; i < model.nbodies; ++i)
-      if (model.joint_type[i] != JointType::FreeFlyer)
-        settings_.tau_max[r++] = model.effort_limit[model.idx_v[i]];
-  }
+  // S = [0 I]: the actuated coordinates are the last n_a
+  if (settings_.tau_max.size() == 0) settings_.tau_max = model.effort_limit.tail(na_);
   check_size("whole-body QP: tau_max", settings_.tau_max.size(), na_);
   for (Eigen::Index r = 0; r < na_; ++r)
     if (!(settings_.tau_max[r] >= 0.0))

@@ -5,7 +5,6 @@
 
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <random>
 
 #include "rodyn/core/error.hpp"
@@ -153,61 +152,48 @@ TEST(WholeBodyController, AnymalStandsAndShiftsItsComInsideTheSupportPolygon) {
   EXPECT_LE(r.cone_max, 1.0);
 }
 
-TEST(WholeBodyController, AnymalLiftsAFootAndStepsOnThreeLegs) {
+// The CoM over the triangle of the other three feet first, then `foot` steps by `step` on an
+// arc of `height`, lands, and the CoM comes back; the swing tracked to < 5 mm.
+void step_on_three_legs(const Quadruped& robot, const std::string& key, const std::string& foot,
+                        const Vector3& com_offset, double height, const Vector3& step) {
   WholeBodyControllerSettings s;
-  // the CoM over the triangle of the other three feet first, then the LF foot steps 5 cm
-  s.com = {
-      {0.8, Vector3(-0.05, -0.06, 0.0)}, {2.6, Vector3(-0.05, -0.06, 0.0)}, {3.4, Vector3::Zero()}};
+  s.com = {{0.8, com_offset}, {2.6, com_offset}, {3.4, Vector3::Zero()}};
   SwingPhase swing;
-  swing.foot = "LF_FOOT";
+  swing.foot = foot;
   swing.start = 1.2;
   swing.end = 1.8;
-  swing.height = 0.06;
-  swing.step = Vector3(0.05, 0.0, 0.0);
+  swing.height = height;
+  swing.step = step;
   s.swings = {swing};
-  const Figures r = simulate(kAnymal, s, 3.6);
-  test::record("wbc_swing_max_error_m", r.swing_error_max);
-  test::record("wbc_swing_com_max_error_m", r.com_error_max);
-  test::record("wbc_swing_stance_foot_slip_m", r.foot_slip);
-  test::record("wbc_swing_qp_time_median_s", r.qp_time_median);
-  test::record("wbc_swing_max_cone_usage", r.cone_max);
-  EXPECT_EQ(r.failed, 0);
-  EXPECT_LT(r.swing_error_max, 5e-3);
-  EXPECT_LT(r.foot_slip, 1e-4);
-  EXPECT_LE(r.cone_max, 1.0);
-  EXPECT_GT(r.base_height, 0.3);
-}
-
-// Solo12 with the same controller: it shifts its CoM over three feet, steps its front left
-// foot 2 cm forward on a 3 cm arc and comes back.
-TEST(WholeBodyController, Solo12ShiftsItsComAndStepsOnThreeLegs) {
-  WholeBodyControllerSettings s;
-  s.com = {
-      {0.8, Vector3(-0.03, -0.03, 0.0)}, {2.6, Vector3(-0.03, -0.03, 0.0)}, {3.4, Vector3::Zero()}};
-  SwingPhase swing;
-  swing.foot = "FL_FOOT";
-  swing.start = 1.2;
-  swing.end = 1.8;
-  swing.height = 0.03;
-  swing.step = Vector3(0.02, 0.0, 0.0);
-  s.swings = {swing};
-  const Figures r = simulate(kSolo12, s, 3.6);
-  test::record("wbc_solo12_swing_max_error_m", r.swing_error_max);
-  test::record("wbc_solo12_com_max_error_m", r.com_error_max);
-  test::record("wbc_solo12_stance_foot_slip_m", r.foot_slip);
-  test::record("wbc_solo12_max_cone_usage", r.cone_max);
+  const Figures r = simulate(robot, s, 3.6);
+  test::record(key + "swing_max_error_m", r.swing_error_max);
+  test::record(key + "com_max_error_m", r.com_error_max);
+  test::record(key + "stance_foot_slip_m", r.foot_slip);
+  test::record(key + "qp_time_median_s", r.qp_time_median);
+  test::record(key + "max_cone_usage", r.cone_max);
   EXPECT_EQ(r.failed, 0);
   EXPECT_LT(r.swing_error_max, 5e-3);
   EXPECT_LT(r.com_error_max, 5e-3);
   EXPECT_LT(r.foot_slip, 1e-4);
   EXPECT_LE(r.cone_max, 1.0);
-  EXPECT_GT(r.base_height, 0.15);
+  EXPECT_GT(r.base_height, 0.75 * r.base_height0);  // standing, not crouched or fallen
+}
+
+TEST(WholeBodyController, AnymalLiftsAFootAndStepsOnThreeLegs) {
+  step_on_three_legs(kAnymal, "wbc_swing_", "LF_FOOT", Vector3(-0.05, -0.06, 0.0), 0.06,
+                     Vector3(0.05, 0.0, 0.0));
+}
+
+// Solo12 with the same controller: its front left foot 2 cm forward on a 3 cm arc.
+TEST(WholeBodyController, Solo12ShiftsItsComAndStepsOnThreeLegs) {
+  step_on_three_legs(kSolo12, "wbc_solo12_", "FL_FOOT", Vector3(-0.03, -0.03, 0.0), 0.03,
+                     Vector3(0.02, 0.0, 0.0));
 }
 
 // Lateral and longitudinal pushes at the base (random horizontal directions, 15 N·s: 0.5 m/s
 // on ANYmal's 30 kg), standing on four feet: recovered when it is still standing on all four
-// feet 1.5 s later with its CoM back within 1 cm and no QP failure. The short variant pushes
-// 3 times; RODYN_SLOW_TESTS=1 runs the 20 pushes of the issue.
+// feet 1.5 s later with its CoM back within 1 cm and no QP failure (20 pushes, as the issue
+// asks).
 void push_recovery(const Quadruped& robot, int pushes, double magnitude) {
   std::mt19937_64 rng(2026);
   std::uniform_real_distribution<double> angle(-M_PI, M_PI);
@@ -236,13 +222,9 @@ void push_recovery(const Quadruped& robot, int pushes, double magnitude) {
   EXPECT_EQ(recovered, pushes);
 }
 
-TEST(WholeBodyController, AnymalRecoversFromPushes) { push_recovery(kAnymal, 3, 15.0); }
 
-// Solo12: the same pushes scaled by mass (15 N·s × 2.5 / 30.5 kg = 1.23 N·s, 0.5 m/s)
-TEST(WholeBodyController, Solo12RecoversFromPushes) { push_recovery(kSolo12, 3, 1.23); }
-
-TEST(WholeBodyController, AnymalRecoversFromTwentyPushesSlow) {
-  if (!std::getenv("RODYN_SLOW_TESTS")) GTEST_SKIP() << "set RODYN_SLOW_TESTS=1";
+// ANYmal 15 N·s, Solo12 the same scaled by mass (15 N·s × 2.5 / 30.5 kg = 1.23 N·s, 0.5 m/s).
+TEST(WholeBodyController, AnymalAndSolo12RecoverFromTwentyPushes) {
   push_recovery(kAnymal, 20, 15.0);
   push_recovery(kSolo12, 20, 1.23);
   // the largest sideways push ANYmal takes standing (no stepping), in 5 N·s steps
@@ -349,8 +331,7 @@ TEST(WholeBodyController, TalosBalancesAndSquats) {
 }
 
 // The issue's scene: squat 10 cm and back, then a 20 N·s lateral push (0.22 m/s on 90 kg).
-TEST(WholeBodyController, TalosSquatsTenCentimetresAndTakesAPushSlow) {
-  if (!std::getenv("RODYN_SLOW_TESTS")) GTEST_SKIP() << "set RODYN_SLOW_TESTS=1";
+TEST(WholeBodyController, TalosSquatsTenCentimetresAndTakesAPush) {
   const TalosFigures r = talos_squat(0.10, 1.2, 20.0);
   test::record("talos_squat_max_com_error_m", r.com_error);
   test::record("talos_squat_depth_m", r.depth);
