@@ -37,7 +37,8 @@ const DemoScenario kScenarios[] = {
     {"aerosonde_autopilot.yaml", 20.0},  {"box_incline.yaml", 0.5},
     {"anymal_drop.yaml", 0.5},           {"solo12_stand_pd.yaml", 1.0},
     {"box_off_a_step.yaml", 1.0},        {"anymal_wbc.yaml", 1.0},
-    {"talos_wbc_squat.yaml", 0.5},
+    {"talos_wbc_squat.yaml", 0.5},       {"anymal_trot.yaml", 1.5},
+    {"solo12_trot.yaml", 1.5},
 };
 
 bool has_scenarios(const fs::path& dir) {

@@ -360,7 +360,7 @@ std::unique_ptr<WholeBodyController> whole_body_controller(const SharedModel& sh
                                                            const ConfigNode& c) {
   const Model& model = *shared;
   c.check_keys({"type", "feet", "contact", "mu", "cone_facets", "min_normal_force", "sole",
-                "tau_max", "distribution", "gains", "com", "swings", "settle_time"});
+                "tau_max", "distribution", "gains", "com", "swings", "gait", "settle_time"});
   WholeBodyControllerSettings s;
   const ConfigNode& feet = c.at("feet");
   if (!feet.is_sequence() || feet.size() == 0) feet.fail("expected a list of foot frames");
@@ -412,6 +412,26 @@ std::unique_ptr<WholeBodyController> whole_body_controller(const SharedModel& sh
     p.height = w.get("height", p.height);
     if (w.has("step")) p.step = w.at("step").as_vector3();
     s.swings.push_back(p);
+  }
+  if (c.has("gait")) {
+    const ConfigNode& g = c.at("gait");
+    g.check_keys({"start", "end", "period", "duty", "phase", "height", "velocity", "ramp",
+                  "raibert_gain", "max_correction", "touchdown_height", "swing_weight"});
+    GaitSettings& gs = s.gait;
+    gs.start = nonneg(g, "start", gs.start);
+    gs.end = g.at("end").as_double();
+    gs.period = nonneg(g, "period", gs.period, true);
+    gs.duty = g.get("duty", gs.duty);
+    const Eigen::VectorXd phase =
+        g.at("phase").as_vector(static_cast<Eigen::Index>(s.feet.size()), "feet");
+    gs.phase.assign(phase.data(), phase.data() + phase.size());
+    gs.height = nonneg(g, "height", gs.height);
+    if (g.has("velocity")) gs.velocity.head<2>() = g.at("velocity").as_vector(2, "x, y");
+    gs.ramp = nonneg(g, "ramp", gs.ramp);
+    gs.raibert_gain = g.get("raibert_gain", gs.raibert_gain);
+    gs.max_correction = nonneg(g, "max_correction", gs.max_correction);
+    gs.touchdown_height = nonneg(g, "touchdown_height", gs.touchdown_height);
+    gs.swing_weight = nonneg(g, "swing_weight", gs.swing_weight);
   }
   return at_field(c, [&] { return std::make_unique<WholeBodyController>(shared, s); });
 }
@@ -561,7 +581,7 @@ void register_standard_controllers() {
         return std::unique_ptr<Controller>(whole_body_controller(shared, c));
       },
       "legged whole-body hierarchical QP (feet, contact point|surface, mu, cone_facets, "
-      "tau_max, distribution, gains, com keyframes, swings)");
+      "tau_max, distribution, gains, com keyframes, swings, gait)");
 }
 
 }  // namespace internal

@@ -133,6 +133,34 @@ TEST(SimCli, WholeBodyScenarioTracksItsSwingAndNamesABadFoot) {
   EXPECT_NE(bad.err.find("controller.feet"), std::string::npos) << bad.err;
 }
 
+// The trot scenario: ANYmal trots (3 s of it), the log has the velocity tracking error; a gait
+// phase list that does not match the feet is named.
+TEST(SimCli, TrotScenarioTracksItsVelocityAndNamesABadPhaseList) {
+  const fs::path out = temp_dir("anymal_trot");
+  const CliResult r = run_cli({"sim", kExamples + "/anymal_trot.yaml", "--out", out.string(),
+                               "--no-plots", "--quiet", "--duration", "3.0"});
+  ASSERT_EQ(r.rc, 0) << r.out << r.err;
+  EXPECT_EQ(summary(out)["status"], "completed");
+  std::ifstream log(out / "log.csv");
+  std::string header, row, last;
+  std::getline(log, header);
+  while (std::getline(log, row)) last = row;
+  EXPECT_NE(header.find("ctrl:velocity_error"), std::string::npos);
+  // the base has moved forward by about the commanded displacement (0.4 m/s, 1 s ramp from
+  // 0.5 s: D(3) = 0.4 (0.5 + 1.5) = 0.8 m)
+  const double x = std::stod(last.substr(last.find(',') + 1));
+  EXPECT_NEAR(x, 0.8, 0.05) << last.substr(0, 60);
+  const fs::path d = temp_dir("bad_phase");
+  std::ifstream in(kExamples + "/anymal_trot.yaml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  text.replace(text.find("phase: [0, 0.5, 0.5, 0]"), 23, "phase: [0, 0.5]");
+  text.replace(text.find("../../../shared"), 15, std::string(RODYN_SOURCE_DIR) + "/../shared");
+  const std::string f = write(d, "s.yaml", text);
+  const CliResult bad = run_cli({"sim", f, "--out", (d / "out").string(), "--quiet"});
+  EXPECT_EQ(bad.rc, 1);
+  EXPECT_NE(bad.err.find("controller.gait.phase"), std::string::npos) << bad.err;
+}
+
 TEST(SimCli, AStoppedRunKeepsItsPartialLog) {
   const fs::path d = temp_dir("diverge");
   // far too stiff for explicit Euler at this step: the energy check stops it
@@ -160,7 +188,7 @@ TEST(DemoCli, QuickDemoRunsEveryScenarioAndPrintsTheTable) {
        {"double_pendulum_swing", "panda_osc_circle", "panda_hybrid_table", "ur5_qp_torque_limits",
         "panda_pd_gravity", "panda_computed_torque", "quadrotor_figure8", "hexa_motor_failure",
         "aerosonde_autopilot", "box_incline", "anymal_drop", "solo12_stand_pd", "box_off_a_step",
-        "anymal_wbc", "talos_wbc_squat"}) {
+        "anymal_wbc", "talos_wbc_squat", "anymal_trot", "solo12_trot"}) {
     EXPECT_NE(r.out.find(s), std::string::npos) << s;
     EXPECT_TRUE(fs::exists(out / s / "summary.json")) << s;
   }

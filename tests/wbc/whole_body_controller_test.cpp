@@ -42,6 +42,14 @@ struct Figures {
   bool fell = false;
   int stance_end = 0;
   int failed = 0, unconverged = 0;
+  // the gait's full-speed window [start + ramp, end − ramp]: mean and RMS of ‖(v_C − v_ref)_xy‖,
+  // the CoM's mean velocity; steps × pairs the simulator found sliding; its worst cone usage
+  double velocity_error_mean = 0, velocity_error_rms = 0;
+  Vector3 mean_velocity = Vector3::Zero();
+  int sliding = 0;
+  // all steps; from a pair's 3rd step on, pressed by more than 0.1 % of the weight (a foot
+  // lifting off carries a vanishing force whose direction is rounding)
+  double contact_cone_max = 0, stance_cone_max = 0;
 };
 
 struct Push {
@@ -87,6 +95,12 @@ Figures simulate(const Quadruped& robot, const WholeBodyControllerSettings& s, d
   std::vector<Vector3> stance_at(4);
   std::vector<bool> was_stance(4, false);
   bool pushed = false;
+  const double w0 = cs.gait.start + cs.gait.ramp, w1 = cs.gait.end - cs.gait.ramp;
+  Vector3 c_w0 = Vector3::Zero();
+  double t_w0 = 0.0;
+  int window_steps = 0;
+  std::vector<int> active_for(feet.size(), 0);
+  const double weight = m.total_mass() * m.gravity.norm();
   while (sim.t() < duration - 1e-9) {
     if (!pushed && push.t >= 0.0 && sim.t() >= push.t) {
       sim.apply_impulse(robot.base, push.impulse);
@@ -105,6 +119,22 @@ Figures simulate(const Quadruped& robot, const WholeBodyControllerSettings& s, d
     r.failed += value("qp_failed") > 0;
     times.push_back(value("qp_time"));
     r.cone_max = std::max(r.cone_max, value("cone_usage"));
+    for (std::size_t k = 0; k < sim.rigid_contacts()->pairs().size(); ++k) {
+      const RigidContactPair& c = sim.rigid_contacts()->pairs()[k];
+      r.sliding += c.sliding;
+      r.contact_cone_max = std::max(r.contact_cone_max, c.cone_usage);
+      active_for[k] = c.active ? active_for[k] + 1 : 0;
+      if (active_for[k] > 2 && c.normal_force > 1e-3 * weight)
+        r.stance_cone_max = std::max(r.stance_cone_max, c.cone_usage);
+    }
+    if (w1 > w0 && sim.t() > w0 && sim.t() <= w1) {
+      const double e = value("velocity_error");
+      r.velocity_error_mean += e;
+      r.velocity_error_rms += e * e;
+      const Vector3 c = center_of_mass(m, d, sim.q());
+      if (window_steps++ == 0) c_w0 = c, t_w0 = sim.t();
+      else r.mean_velocity = (c - c_w0) / (sim.t() - t_w0);
+    }
     if (sim.t() > settle) {
       r.com_error_max = std::max(r.com_error_max, value("com_error"));
       r.swing_error_max = std::max(r.swing_error_max, value("swing_error"));
@@ -121,6 +151,10 @@ Figures simulate(const Quadruped& robot, const WholeBodyControllerSettings& s, d
       if (stance) r.foot_slip = std::max(r.foot_slip, (p - stance_at[k]).norm());
       was_stance[k] = stance;
     }
+  }
+  if (window_steps > 0) {
+    r.velocity_error_mean /= window_steps;
+    r.velocity_error_rms = std::sqrt(r.velocity_error_rms / window_steps);
   }
   r.unconverged = static_cast<int>(sim.result().contact_unconverged_steps);
   for (const RigidContactPair& c : sim.rigid_contacts()->pairs()) r.stance_end += c.active;
@@ -188,6 +222,56 @@ TEST(WholeBodyController, AnymalLiftsAFootAndStepsOnThreeLegs) {
 TEST(WholeBodyController, Solo12ShiftsItsComAndStepsOnThreeLegs) {
   step_on_three_legs(kSolo12, "wbc_solo12_", "FL_FOOT", Vector3(-0.03, -0.03, 0.0), 0.03,
                      Vector3(0.02, 0.0, 0.0));
+}
+
+// A trot for 20 s at full speed (plus 1 s ramps up and down), then a stop with the CoM back
+// over the feet: the CoM's velocity tracks the command, no foot slips in the simulator (every
+// contact force inside its cone, no sliding pair), the QP never fails.
+void trot(const Quadruped& robot, double speed, double period, double height) {
+  WholeBodyControllerSettings s;
+  s.gait.start = 0.5;
+  s.gait.end = 22.5;
+  s.gait.period = period;
+  s.gait.duty = 0.6;
+  s.gait.phase = {0.0, 0.5, 0.5, 0.0};  // the diagonal pairs: feet 0 + 3, then 1 + 2
+  s.gait.height = height;
+  s.gait.velocity = Vector3(speed, 0.0, 0.0);
+  const Figures r = simulate(robot, s, 24.5);
+  const std::string key = std::string("wbc_trot_") + robot.model + "_";
+  test::record(key + "speed_mps", speed);
+  test::record(key + "mean_velocity_mps", r.mean_velocity.x());
+  test::record(key + "velocity_error_mean_mps", r.velocity_error_mean);
+  test::record(key + "velocity_error_rms_mps", r.velocity_error_rms);
+  test::record(key + "swing_max_error_m", r.swing_error_max);
+  test::record(key + "max_cone_usage", r.cone_max);
+  test::record(key + "contact_max_cone_usage", r.contact_cone_max);
+  test::record(key + "stance_max_cone_usage", r.stance_cone_max);
+  test::record(key + "sliding_pair_steps", r.sliding);
+  test::record(key + "qp_time_median_s", r.qp_time_median);
+  test::record(key + "qp_time_max_s", r.qp_time_max);
+  test::record(key + "final_com_error_m", r.final_com_error);
+  EXPECT_FALSE(r.fell);
+  EXPECT_EQ(r.failed, 0);
+  EXPECT_EQ(r.unconverged, 0);
+  EXPECT_NEAR(r.mean_velocity.x(), speed, 0.02 * speed);
+  EXPECT_LT(std::abs(r.mean_velocity.y()), 0.02 * speed);
+  EXPECT_LT(r.velocity_error_mean, 0.1 * speed);
+  EXPECT_LT(r.swing_error_max, 1e-2);
+  EXPECT_EQ(r.sliding, 0);  // no foot slips
+  EXPECT_LE(r.cone_max, 1.0 + 1e-9);
+  EXPECT_LE(r.contact_cone_max, 1.0 + 1e-9);  // a touchdown's impulse may reach the cone's edge
+  EXPECT_LT(r.stance_cone_max, 1.0);          // a foot in stance never does
+  EXPECT_EQ(r.stance_end, 4);                 // stopped on four feet, its CoM back over them
+  EXPECT_LT(r.final_com_error, 5e-3);
+  EXPECT_GT(r.base_height, 0.9 * r.base_height0);
+}
+
+TEST(WholeBodyController, AnymalTrotsTwentySecondsAtPointFourMetresPerSecond) {
+  trot(kAnymal, 0.4, 0.5, 0.08);
+}
+
+TEST(WholeBodyController, Solo12TrotsTwentySecondsAtPointThreeMetresPerSecond) {
+  trot(kSolo12, 0.3, 0.3, 0.04);
 }
 
 // Lateral and longitudinal pushes at the base (random horizontal directions, 15 N·s: 0.5 m/s
@@ -360,7 +444,7 @@ TEST(WholeBodyController, ASteadyStanceRunsWithoutHeapAllocation) {
   wbc.compute(x);
   x.t = 1e-3;
   wbc.compute(x);
-  Eigen::VectorXd values(8);
+  Eigen::VectorXd values(9);
   {
     test::NoAllocGuard no_alloc;
     for (int k = 0; k < 100; ++k) {
@@ -370,6 +454,25 @@ TEST(WholeBodyController, ASteadyStanceRunsWithoutHeapAllocation) {
     }
   }
   EXPECT_EQ(values[2], 0.0);  // no QP failure
+  // a trot: once each of its stance sets has been met (the first period), a period runs
+  // without allocation
+  s.gait.start = 0.1;
+  s.gait.end = 3.0;
+  s.gait.phase = {0.0, 0.5, 0.5, 0.0};
+  s.gait.velocity = Vector3(0.3, 0.0, 0.0);
+  WholeBodyController trot(m, s);
+  x.t = 0.0;
+  for (; x.t < 1.1; x.t += 1e-3) trot.compute(x);
+  double stance_min = 4;
+  {
+    test::NoAllocGuard no_alloc;
+    for (int k = 0; k < 500; ++k, x.t += 1e-3) {
+      trot.compute(x);
+      trot.diagnostic_values(values);
+      stance_min = std::min(stance_min, values[6]);
+    }
+  }
+  EXPECT_EQ(stance_min, 2.0);  // it did swing the diagonal pairs
 }
 
 TEST(WholeBodyController, BadSettingsAreTypedErrors) {
