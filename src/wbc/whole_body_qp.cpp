@@ -1,12 +1,14 @@
-// The whole-body hierarchical QP (include/rodyn/wbc/whole_body_qp.hpp), x = [u̇; λ; τ].
-//   hard:  [M  −J_cᵀ  −Sᵀ] x = −(b + g),   [J_c  0  0] x = −J̇_c u                      (1)
+// The whole-body hierarchical QP (include/rodyn/wbc/whole_body_qp.hpp), x = [u̇; λ], S = [0 I]
+// (the n_u = nv − n_a unactuated coordinates first), h = b + g:
+//   hard:  [M_u  −J_uᵀ] x = −h_u,   [J_c  0] x = −J̇_c u    (M_u: M's first n_u rows, J_u:  (1)
+//          J_c's first n_u columns; M_a, J_a, h_a the actuated rest;  τ = [M_a −J_aᵀ] x + h_a)
 //          point k:  (d_j − μ' n)ᵀ λ_k ≤ 0 (j = 1 … F, d_j = cos φ_j t₁ + sin φ_j t₂,
 //                    μ' = μ cos(π/F)),  nᵀ λ_k ≥ f_min                                    (2)
 //          sole k (frame axes, [F; T]): the same on F with n = e_z, |T_x| ≤ w F_z,
 //                    |T_y| ≤ l F_z (centre of pressure in the sole), |T_z| ≤ μ_z F_z       (3)
-//          −τ_max ≤ τ ≤ τ_max                                                              (4)
-//   level i: [W^½ J  0  0] x = W^½ (ẇ* − J̇ u) (the level's tasks stacked)                  (5)
-//   last:    [0  I  0] x = 0 (least contact force) or [0  0  I] x = 0 (least torque)       (6)
+//          −τ_max − h_a ≤ [M_a  −J_aᵀ] x ≤ τ_max − h_a                                    (4)
+//   level i: [W^½ J  0] x = W^½ (ẇ* − J̇ u) (the level's tasks stacked)                     (5)
+//   last:    [0  I] x = 0 (least contact force) or [M_a  −J_aᵀ] x = −h_a (least torque)     (6)
 #include "rodyn/wbc/whole_body_qp.hpp"
 
 #include <chrono>
@@ -59,10 +61,13 @@ WholeBodyQp::WholeBodyQp(const Model& model, const ContactSet& contacts,
   settings_.normal /= nn;
   nv_ = model.nv;
   m_ = contacts.dim();
-  S_ = actuation_selection(model);
-  na_ = static_cast<int>(S_.rows());
-  n_ = nv_ + m_ + na_;
-  // S = [0 I]: the actuated coordinates are the last n_a
+  const Eigen::MatrixXd S = actuation_selection(model);
+  na_ = static_cast<int>(S.rows());
+  n_ = nv_ + m_;
+  // S = [0 I]: the actuated coordinates are the last n_a (a free-flyer root comes first)
+  if (!S.rightCols(na_).isIdentity(0.0) || !S.leftCols(nv_ - na_).isZero(0.0))
+    throw ModelError("whole-body QP: the unactuated coordinates must come first");
+  tau_ = Eigen::VectorXd::Zero(na_);
   if (settings_.tau_max.size() == 0) settings_.tau_max = model.effort_limit.tail(na_);
   check_size("whole-body QP: tau_max", settings_.tau_max.size(), na_);
   for (Eigen::Index r = 0; r < na_; ++r)
@@ -73,9 +78,9 @@ WholeBodyQp::WholeBodyQp(const Model& model, const ContactSet& contacts,
 
 // (1) shape, (2)-(4)
 void WholeBodyQp::build_constraints() {
-  hard_.A = Eigen::MatrixXd::Zero(nv_ + m_, n_);
-  hard_.b = Eigen::VectorXd::Zero(nv_ + m_);
-  hard_.A.block(0, nv_ + m_, nv_, na_) = -S_.transpose();
+  const int nu = nv_ - na_;
+  hard_.A = Eigen::MatrixXd::Zero(nu + m_, n_);
+  hard_.b = Eigen::VectorXd::Zero(nu + m_);
   const int F = settings_.cone_facets;
   const int rows = inequality_rows(contacts_, F) + na_;
   hard_.C = Eigen::MatrixXd::Zero(rows, n_);
@@ -109,10 +114,7 @@ void WholeBodyQp::build_constraints() {
         }
     }
   }
-  // (4)
-  hard_.C.block(r, nv_ + m_, na_, na_).setIdentity();
-  hard_.l.segment(r, na_) = -settings_.tau_max;
-  hard_.u.segment(r, na_) = settings_.tau_max;
+  torque_row_ = r;  // (4): filled by solve()
 }
 
 const HqpResult& WholeBodyQp::solve(const Data& data, const ContactData& cdata,
@@ -121,12 +123,19 @@ const HqpResult& WholeBodyQp::solve(const Data& data, const ContactData& cdata,
   check_size("whole-body QP: contact data (rows)", cdata.m, m_);
   check_size("whole-body QP: contact data (nv)", cdata.nv, nv_);
   check_size("whole-body QP: data.M", data.M.rows(), nv_);
+  const int nu = nv_ - na_;
   // (1)
-  hard_.A.topLeftCorner(nv_, nv_) = data.M;
-  hard_.A.block(0, nv_, nv_, m_) = -cdata.J_c.transpose();
-  hard_.b.head(nv_) = -data.nle;
-  hard_.A.block(nv_, 0, m_, nv_) = cdata.J_c;
+  hard_.A.topLeftCorner(nu, nv_) = data.M.topRows(nu);
+  hard_.A.block(0, nv_, nu, m_) = -cdata.J_c.leftCols(nu).transpose();
+  hard_.b.head(nu) = -data.nle.head(nu);
+  hard_.A.block(nu, 0, m_, nv_) = cdata.J_c;
   hard_.b.tail(m_) = -cdata.dJ_c_u;
+  // (4)
+  auto T = hard_.C.middleRows(torque_row_, na_);
+  T.leftCols(nv_) = data.M.bottomRows(na_);
+  T.rightCols(m_) = -cdata.J_c.rightCols(na_).transpose();
+  hard_.l.segment(torque_row_, na_) = -settings_.tau_max - data.nle.tail(na_);
+  hard_.u.segment(torque_row_, na_) = settings_.tau_max - data.nle.tail(na_);
   // (5), (6)
   const std::size_t p = levels.size() + 1;
   bool same_shape = set_up_ && levels_.size() == p && level_rows_.size() == p;
@@ -158,14 +167,16 @@ const HqpResult& WholeBodyQp::solve(const Data& data, const ContactData& cdata,
     level_rows_[i] = rows;
   }
   HqpLevel& last = levels_.back();
-  const int rows_last = settings_.distribution == WbcDistribution::LeastContactForce ? m_ : na_;
+  const bool least_force = settings_.distribution == WbcDistribution::LeastContactForce;
+  const int rows_last = least_force ? m_ : na_;
   if (last.A.rows() != rows_last) {
     last.A = Eigen::MatrixXd::Zero(rows_last, n_);
     last.b = Eigen::VectorXd::Zero(rows_last);
-    last.A
-        .block(0, settings_.distribution == WbcDistribution::LeastContactForce ? nv_ : nv_ + m_,
-               rows_last, rows_last)
-        .setIdentity();
+    if (least_force) last.A.rightCols(m_).setIdentity();
+  }
+  if (!least_force) {  // τ = [M_a −J_aᵀ] x + h_a → 0
+    last.A = T;
+    last.b = -data.nle.tail(na_);
   }
   same_shape = same_shape && level_rows_.back() == rows_last;
   level_rows_.back() = rows_last;
@@ -176,6 +187,11 @@ const HqpResult& WholeBodyQp::solve(const Data& data, const ContactData& cdata,
     set_up_ = true;
   }
   const HqpResult& result = hqp_.solve();
+  if (result.status == QpStatus::Optimal) {
+    tau_.noalias() = data.M.bottomRows(na_) * result.x.head(nv_);
+    tau_.noalias() -= cdata.J_c.rightCols(na_).transpose() * result.x.segment(nv_, m_);
+    tau_ += data.nle.tail(na_);
+  }
   solve_time_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }

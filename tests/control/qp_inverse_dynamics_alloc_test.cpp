@@ -109,8 +109,9 @@ TEST(QpInverseDynamicsAlloc, HierarchicalComputeDoesNotAllocateAfterTheFirstCall
                                                                                 posture);
 }
 
-// One controller stepping through states (solver updated in place) against a fresh controller
-// per state (solver set up from scratch): the same τ bit for bit.
+// One controller stepping through states (solver updated in place, the hierarchical one warm
+// started from the previous state's active sets) against a fresh controller per state (solver
+// set up from scratch): the same τ and u̇ to rounding (1e-12 relative).
 template <class Ctrl>
 void expect_update_equals_fresh_setup(const Arm& arm, double scale) {
   std::mt19937_64 rng(12);
@@ -121,12 +122,18 @@ void expect_update_equals_fresh_setup(const Arm& arm, double scale) {
     const Eigen::VectorXd tau = c.compute(x);
     Ctrl fresh(*arm.model, arm.frame, gains, posture_of(arm, true), limits(*arm.model, scale));
     fresh.reference().set_point(target_of(arm));
-    EXPECT_EQ(tau, fresh.compute(x)) << arm.frame << " t = " << x.t;
-    EXPECT_EQ(c.acceleration(), fresh.acceleration()) << arm.frame;
+    const Eigen::VectorXd tau_fresh = fresh.compute(x);
+    EXPECT_LE((tau - tau_fresh).lpNorm<Eigen::Infinity>(),
+              1e-12 * std::max(1.0, tau_fresh.lpNorm<Eigen::Infinity>()))
+        << arm.frame << " t = " << x.t;
+    const Eigen::VectorXd du = c.acceleration(), du_fresh = fresh.acceleration();
+    EXPECT_LE((du - du_fresh).lpNorm<Eigen::Infinity>(),
+              1e-12 * std::max(1.0, du_fresh.lpNorm<Eigen::Infinity>()))
+        << arm.frame;
   }
 }
 
-TEST(QpInverseDynamicsAlloc, InPlaceUpdateGivesTheTorqueOfAFreshSetupBitForBit) {
+TEST(QpInverseDynamicsAlloc, InPlaceUpdateGivesTheTorqueOfAFreshSetup) {
   for (const Arm& arm : arms())
     for (const double scale : {0.05, 100.0}) {
       expect_update_equals_fresh_setup<QpInverseDynamicsController>(arm, scale);

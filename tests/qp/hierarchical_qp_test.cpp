@@ -69,7 +69,8 @@ TEST(HierarchicalQp, EqualityOnlyTwoLevelsMatchClosedFormNullSpaceSolution) {
     worst_fast = std::max(worst_fast, rel_err(fast.x, x_ref));
     const HqpResult qp = solve(n, inactive_hard_box(n), levels);
     ASSERT_EQ(qp.status, QpStatus::Optimal) << qp.message;
-    EXPECT_GT(qp.qp_solves, 0);
+    // the box does not bind: the pseudo-inverse step meets it and no QP is solved
+    EXPECT_EQ(qp.qp_solves, 0);
     worst_qp = std::max(worst_qp, rel_err(qp.x, x_ref));
   }
   EXPECT_LE(worst_fast, 1e-10);

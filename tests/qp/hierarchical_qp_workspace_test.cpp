@@ -1,6 +1,8 @@
-// HierarchicalQp after the allocation-free rewrite: bit-identical to the previous
-// implementation (kept below as baseline_solve, verbatim but for its signature), update()
-// equals a fresh setup(), and update() + solve() do not allocate.
+// HierarchicalQp against the implementation before its workspace rewrite (kept below as
+// baseline_solve, verbatim but for its signature; a second algorithm since level 0 is solved
+// in its null space and unconstrained optima skip the proximal iterations): the same optima
+// to 1e-9, with fewer QP solves; update() equals a fresh setup() bit for bit, and update() +
+// solve() do not allocate.
 
 #include "rodyn/qp/hierarchical_qp.hpp"
 
@@ -19,6 +21,7 @@
 #include "rodyn/qp/dense_qp.hpp"
 #include "support/test_models.hpp"
 #include "support/no_alloc.hpp"
+#include "support/record.hpp"
 
 namespace rodyn {
 namespace {
@@ -271,9 +274,27 @@ void expect_identical(const HqpResult& a, const HqpResult& b, int trial) {
   for (std::size_t k = 0; k < a.w.size(); ++k) EXPECT_EQ(a.w[k], b.w[k]) << "trial " << trial;
 }
 
-TEST(HierarchicalQpWorkspace, ResultsAreBitIdenticalToThePreviousImplementation) {
+// The same lexicographic optimum as the baseline: x, the per-level residuals and slacks to
+// 1e-9 (relative to max(1, ‖·‖)), the same ranks, and never more QP solves.
+void expect_same_optimum(const HqpResult& a, const HqpResult& b, int trial, double& worst) {
+  ASSERT_EQ(a.status, b.status) << "trial " << trial << ": " << a.message << " | " << b.message;
+  if (a.status != QpStatus::Optimal) return;
+  const auto rel = [](const Eigen::VectorXd& x, const Eigen::VectorXd& y) {
+    return (x - y).lpNorm<Eigen::Infinity>() / std::max(1.0, y.lpNorm<Eigen::Infinity>());
+  };
+  worst = std::max({worst, rel(a.x, b.x), rel(a.equality_residual, b.equality_residual),
+                    rel(a.slack_norm, b.slack_norm)});
+  EXPECT_LT(rel(a.x, b.x), 1e-9) << "trial " << trial;
+  EXPECT_LT(rel(a.equality_residual, b.equality_residual), 1e-9) << "trial " << trial;
+  EXPECT_LT(rel(a.slack_norm, b.slack_norm), 1e-9) << "trial " << trial;
+  EXPECT_EQ(a.rank, b.rank) << "trial " << trial;
+  EXPECT_LE(a.qp_solves, b.qp_solves) << "trial " << trial;
+}
+
+TEST(HierarchicalQpWorkspace, ResultsEqualThePreviousImplementation) {
   std::mt19937_64 rng(51);
-  int with_active_limits = 0;
+  int with_active_limits = 0, solves = 0, baseline_solves = 0;
+  double worst = 0.0;
   for (int trial = 0; trial < 40; ++trial) {
     const Hierarchy h = random_hierarchy(rng, trial % 2 == 0 ? 3.0 : 100.0);
     HierarchicalQp hqp;
@@ -282,25 +303,54 @@ TEST(HierarchicalQpWorkspace, ResultsAreBitIdenticalToThePreviousImplementation)
     std::vector<HqpLevel> lv;
     for (const HqpLevel& L : h.levels) lv.push_back(normalized(h.n, L));
     const HqpResult ref = baseline_solve(h.n, normalized(h.n, h.hard), lv, HqpSettings());
-    expect_identical(r, ref, trial);
+    expect_same_optimum(r, ref, trial, worst);
+    solves += r.qp_solves;
+    baseline_solves += ref.qp_solves;
     if (r.status == QpStatus::Optimal && (r.x.tail(7).cwiseAbs().array() >= 3.0 - 1e-9).any())
       ++with_active_limits;
   }
   EXPECT_GT(with_active_limits, 5);  // the inequality paths are exercised
+  test::record("hqp_vs_baseline_rel_err", worst);
+  test::record("hqp_qp_solves", solves);
+  test::record("hqp_baseline_qp_solves", baseline_solves);
 }
 
+// Without the warm start, update() + solve() is a fresh setup() + solve() bit for bit; with it
+// (the default), the same optimum to 1e-9 from the previous step's active sets. The draws are
+// a control loop's: each hierarchy a small change of the one before.
 TEST(HierarchicalQpWorkspace, UpdateEqualsFreshSetupBitForBit) {
   std::mt19937_64 rng(52);
-  HierarchicalQp hqp;
+  HqpSettings cold;
+  cold.warm_start = false;
+  HierarchicalQp hqp, warm;
+  double worst = 0.0;
+  int cold_iterations = 0, warm_iterations = 0;
+  Hierarchy h0 = random_hierarchy(rng, 3.0);
   for (int trial = 0; trial < 20; ++trial) {
-    const Hierarchy h = random_hierarchy(rng, 3.0 + trial);
-    if (trial == 0) hqp.setup(h.n, h.hard, h.levels);
-    else hqp.update(h.hard, h.levels);
+    Hierarchy h = h0;
+    const Hierarchy step = random_hierarchy(rng, 3.0);
+    h.hard.b += 0.01 * trial * step.hard.b;
+    h.levels[0].b += 0.01 * trial * step.levels[0].b;
+    if (trial == 0) {
+      hqp.setup(h.n, h.hard, h.levels, cold);
+      warm.setup(h.n, h.hard, h.levels);
+    } else {
+      hqp.update(h.hard, h.levels);
+      warm.update(h.hard, h.levels);
+    }
     const HqpResult& r = hqp.solve();
     HierarchicalQp fresh;
-    fresh.setup(h.n, h.hard, h.levels);
+    fresh.setup(h.n, h.hard, h.levels, cold);
     expect_identical(r, fresh.solve(), trial);
+    const HqpResult& rw = warm.solve();
+    expect_same_optimum(rw, r, trial, worst);
+    cold_iterations += r.iterations;
+    warm_iterations += rw.iterations;
   }
+  test::record("hqp_warm_vs_cold_rel_err", worst);
+  test::record("hqp_cold_iterations", cold_iterations);
+  test::record("hqp_warm_iterations", warm_iterations);
+  EXPECT_LT(warm_iterations, cold_iterations);
 }
 
 TEST(HierarchicalQpWorkspace, UpdateAndSolveDoNotAllocateAfterTheFirstSolve) {
@@ -342,7 +392,8 @@ TEST(HierarchicalQpWorkspace, UpdateRejectsAnotherShapeAndKeepsThePreviousData) 
   bad = h.levels;
   bad[0].b(0) = std::nan("");
   EXPECT_THROW(hqp.update(h.hard, bad), DomainError);
-  EXPECT_EQ(hqp.solve().x, x0);
+  // the same problem again (warm started from its own optimum's active sets)
+  EXPECT_LT((hqp.solve().x - x0).lpNorm<Eigen::Infinity>(), 1e-12 * x0.lpNorm<Eigen::Infinity>());
 }
 
 }  // namespace

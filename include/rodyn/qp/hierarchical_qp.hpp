@@ -4,7 +4,6 @@
 
 #include <Eigen/Core>
 #include <Eigen/QR>
-#include <Eigen/SVD>
 #include <string>
 #include <vector>
 
@@ -37,6 +36,10 @@ struct HqpSettings {
   /// A singular value σ of a level's projected task A_k Z counts as zero when
   /// σ ≤ rank_tolerance · max(1, σ_max); those directions stay free for lower levels.
   double rank_tolerance = 1e-9;
+  /// Warm start across solve() calls: each level's first QP starts from the active set that
+  /// level ended with in the previous solve() (when its shape repeats), as a control loop
+  /// whose constraints change little from step to step wants.
+  bool warm_start = true;
   /// Settings of the dense QP solved at each level.
   QpSettings qp;
 };
@@ -51,38 +54,52 @@ struct HqpResult {
   Eigen::VectorXd equality_residual;  ///< (p) ‖A_k x − b_k‖₂ per level
   Eigen::VectorXd slack_norm;         ///< (p) ‖w_k‖₂ per level
   Eigen::VectorXi rank;               ///< (p) rank of A_k Z_k (task directions fixed at level k)
-  int qp_solves = 0;                  ///< dense QP solves, proximal re-solves included
-  std::string message;                ///< empty when Optimal
+  /// Dense QP solves that decided the result, proximal re-solves included (not the one solve
+  /// per level and shape that only sets a solver up where the pseudo-inverse step stands)
+  int qp_solves = 0;
+  int iterations = 0;   ///< active-set changes (adds + drops) over those solves
+  std::string message;  ///< empty when Optimal
 };
 
-/// Storage of one level of HierarchicalQp::solve() (level 0 = the hard constraints): the SVD
-/// of the projected task, the level's dense QP and its solver, and the null-space basis left
+/// Storage of one level of HierarchicalQp::solve() (level 0 = the hard constraints): the
+/// complete orthogonal decomposition of the projected task, the level's dense QP and its solver, and the null-space basis left
 /// below it. Sized by the first solve(); reused, without allocation, while the level's
 /// dimensions (dim Z, rows) repeat. Read for diagnostics only.
 struct HqpLevelWorkspace {
-  Eigen::MatrixXd M;                      ///< (m_A×d) projected task A_k Z
-  Eigen::VectorXd r, Ax;                  ///< (m_A) target b_k − A_k x̄ and A_k x̄
-  Eigen::JacobiSVD<Eigen::MatrixXd> svd;  ///< M = U Σ Vᵀ (thin U, full V)
-  Eigen::VectorXd sigma;                  ///< (d) singular values, zero-padded
-  Eigen::VectorXd Utr;                    ///< (d) Uᵀ r, zero-padded
-  Eigen::MatrixXd V;                      ///< (d×d) right singular vectors (identity when m_A = 0)
-  int rank = 0;                           ///< numerical rank of M
-  Eigen::MatrixXd ZV;                     ///< (n×d) Z V
+  Eigen::MatrixXd M;      ///< (m_A×d) projected task A_k Z
+  Eigen::VectorXd r, Ax;  ///< (m_A) target b_k − A_k x̄ and A_k x̄
+  /// M V = Q₁ [T 0; 0 0] (complete orthogonal decomposition): M P = Q₁ R by the
+  /// column-pivoted QR `qr` (shared with level 0, where it factors A₀ᵀ), R₁ᵀ = Q₂ [L; 0] by
+  /// `qr2`, V = P Q₂, T = Lᵀ; c = (Q₁ᵀ r)₁..ᵣ.
+  Eigen::HouseholderQR<Eigen::MatrixXd> qr2;
+  Eigen::MatrixXd Rt, Q2;  ///< (d×r) R₁ᵀ, (d×d) Q₂
+  Eigen::VectorXd qr2_workspace;
+  Eigen::MatrixXd T;        ///< (r×r) lower triangular
+  Eigen::VectorXd c, Qtr;   ///< (r) c, (m_A) Q₁ᵀ r
+  Eigen::MatrixXd V;        ///< (d×d) orthonormal, range of Mᵀ first (identity when m_A = 0)
+  int rank = 0;             ///< numerical rank of M (|R_ii| > tol · max(1, |R_00|))
+  Eigen::MatrixXd ZV;       ///< (n×d) Z V
   Eigen::MatrixXd GZ, CZV;  ///< (m_G×d) G Z V of the kept rows above, (m_C×d) C_k Z V
   Eigen::VectorXd Gx, Cx;   ///< G x̄ (m_G), C_k x̄ (m_C)
-  QpProblem qp;             ///< the level's QP in (γ, w) (level 0: in x)
+  QpProblem qp;             ///< the level's QP in (γ, w) (level 0: in v, x = x_p + Z₀ v)
   QpSettings qp_settings;   ///< HqpSettings::qp with the default iteration limit resolved
   DenseQpSolver solver;     ///< set up on the first solve, then update()d
   bool solver_ready = false;
   Eigen::VectorXd g, g_task, gamma, gamma_prev, Vgamma;  ///< (d + m_C or d) iterates
-  Eigen::VectorXd w;     ///< (m_C) slack of the level's inequality task
-  Eigen::VectorXi warm;  ///< warm-start active set of the proximal re-solves
-  Eigen::MatrixXd Z;     ///< (n×(d − rank)) null-space basis left for the levels below
-  /// Level 0 only: A₀ᵀ P = Q R (column-pivoted Householder QR), Q (n×n) and its workspace;
-  /// Z₀ = the last n − rank columns of Q (cheaper than an SVD of A₀, which no QP needs).
+  Eigen::VectorXd w;         ///< (m_C) slack of the level's inequality task
+  Eigen::VectorXi warm;      ///< warm-start active set of the proximal re-solves
+  Eigen::VectorXi previous;  ///< the active set this level ended with in the last solve()
+  Eigen::MatrixXd Z;         ///< (n×(d − rank)) null-space basis left for the levels below
+  /// Level 0 only: A₀ᵀ P = Q R (column-pivoted Householder QR) and the workspace of its
+  /// reflectors; Z₀ = the last n − rank columns of Q (cheaper than an SVD of A₀, which no QP
+  /// needs), applied from the reflectors without forming Q.
   Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr;
-  Eigen::MatrixXd Q;
   Eigen::VectorXd qr_workspace;
+  /// Level 0 only: the QP in all n variables with the equalities, solved when the null-space
+  /// QP in v (x = x_p + Z₀ v) is infeasible or a row fixed by A₀ fails at x_p (it confirms
+  /// infeasibility with its own tolerances or finds the point).
+  QpProblem full_qp;
+  DenseQpSolver full_solver;
 };
 
 /// Lexicographic solve of p levels below hard constraints (level 0):
@@ -96,7 +113,8 @@ struct HqpLevelWorkspace {
 /// Levels without inequalities anywhere above or at them take the null-space pseudo-inverse
 /// fast path v = (A_k Z)⁺ (b_k − A_k x̄) [Siciliano & Slotine 1991].
 /// Ref: [Kanoun et al. 2011], [Escande, Mansard & Wieber 2014], [RD: hierarchical QP].
-/// Cost: per level one SVD of A_k Z and a dense QP in (dim Z + m_C) variables. setup()
+/// Cost: per level one complete orthogonal decomposition of A_k Z (two QRs) and, where the
+/// pseudo-inverse step breaks an inequality, a dense QP in (dim Z + m_C) variables. setup()
 /// allocates; solve() and update() allocate only on the first solve and when a level's
 /// dimensions change (dim Z follows the ranks of the levels above): a control loop whose
 /// hierarchy keeps its shape and ranks runs without heap allocation.
@@ -119,10 +137,15 @@ class HierarchicalQp {
   const HqpResult& solve();
 
   const HqpResult& result() const { return result_; }
+  /// The stored hierarchy (as set up or last updated; empty parts as 0×n).
+  const HqpLevel& hard() const { return hard_; }
+  const std::vector<HqpLevel>& levels() const { return levels_; }
   /// Per-level storage, index 0 = hard constraints, k = level k.
   const std::vector<HqpLevelWorkspace>& workspace() const { return work_; }
 
  private:
+  const QpResult& solve_warm(HqpLevelWorkspace& W);
+
   int n_ = 0;
   HqpLevel hard_;
   std::vector<HqpLevel> levels_;

@@ -1,17 +1,21 @@
 #pragma once
-/// The hierarchical-QP whole-body controller's optimization, over x = (u̇, λ, τ):
-///   level 0 (hard)  M u̇ + b + g = J_cᵀ λ + Sᵀ τ        (equations of motion, nv rows)
+/// The hierarchical-QP whole-body controller's optimization of (u̇, λ, τ), with τ eliminated
+/// through the actuated rows of the equations of motion, τ = S (M u̇ + b + g − J_cᵀ λ), so that
+/// the variables are x = (u̇, λ):
+///   level 0 (hard)  (I − SᵀS)(M u̇ + b + g − J_cᵀ λ) = 0  (the unactuated rows, 6 on a free base)
 ///                   J_c u̇ + J̇_c u = 0                   (contacts held)
 ///                   λ_k ∈ the linearized friction cone, nᵀλ_k ≥ f_min (point contacts);
 ///                   for a sole also its centre of pressure in the sole and |T_z| ≤ μ_z F_z
-///                   −τ_max ≤ τ ≤ τ_max
+///                   −τ_max ≤ S (M u̇ + b + g − J_cᵀ λ) ≤ τ_max
 ///   levels 1 … p     the motion tasks, each level its tasks stacked with their row weights
 ///   level p + 1      the distribution: λ → 0 (least contact force) or τ → 0 (least torque)
 /// solved lexicographically by HierarchicalQp (qp/hierarchical_qp.hpp): a lower level never
-/// changes a higher level's optimum. τ is kept as a variable (not eliminated through the
-/// actuated rows) so that the torque limits are plain bounds on x and the distribution level
-/// can ask for the least torque directly; the equations of motion stay exact rows of the
-/// hard level. The cone is the inscribed polygon with `cone_facets` facets (μ cos(π/facets)).
+/// changes a higher level's optimum. Why τ is eliminated: the problem has the same optima and
+/// n_a fewer variables and equality rows (30 instead of 42 variables, 18 instead of 30 hard
+/// equalities on ANYmal standing), and the hard level's null space (a QR of its equalities,
+/// the dominant cost) is several times cheaper; the torque limits become general rows instead
+/// of bounds, and τ stays exact (the actuated rows hold by construction). The cone is the
+/// inscribed polygon with `cone_facets` facets (μ cos(π/facets)).
 /// Ref: [RD: hierarchical QP with x = (u̇, F_c, τ)], [Kanoun et al. 2011],
 /// [Escande, Mansard & Wieber 2014].
 
@@ -63,10 +67,11 @@ class WholeBodyQp {
   int nv() const { return nv_; }
   int contact_rows() const { return m_; }
   int actuated() const { return na_; }
-  /// Parts of the last solution: u̇ (nv), λ (m, J_c's rows and axes), τ (n_a).
+  /// Parts of the last solution: u̇ (nv), λ (m, J_c's rows and axes), and τ (n_a) from the
+  /// actuated rows of the equations of motion at them.
   Eigen::Ref<const Eigen::VectorXd> du() const { return hqp_.result().x.head(nv_); }
   Eigen::Ref<const Eigen::VectorXd> lambda() const { return hqp_.result().x.segment(nv_, m_); }
-  Eigen::Ref<const Eigen::VectorXd> tau() const { return hqp_.result().x.tail(na_); }
+  const Eigen::VectorXd& tau() const { return tau_; }
   /// max over the contacts of ‖λ_t‖ / (μ nᵀλ) (point; sole: its force) of the last solution,
   /// and the worst violation of the hard inequalities (cones, CoP, limits), ≥ 0.
   double cone_usage() const;
@@ -83,7 +88,8 @@ class WholeBodyQp {
   const ContactSet& contacts_;
   WholeBodyQpSettings settings_;
   int nv_ = 0, m_ = 0, na_ = 0, n_ = 0;
-  Eigen::MatrixXd S_;  // (n_a×nv) actuated selection
+  int torque_row_ = 0;  // first torque-limit row of hard_.C
+  Eigen::VectorXd tau_;
   HqpLevel hard_;
   std::vector<HqpLevel> levels_;
   HierarchicalQp hqp_;
