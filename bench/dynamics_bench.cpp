@@ -15,6 +15,7 @@
 #include "rodyn/dynamics/minverse.hpp"
 #include "rodyn/dynamics/nonlinear_effects.hpp"
 #include "rodyn/dynamics/rnea.hpp"
+#include "rodyn/dynamics/rnea_derivatives.hpp"
 #include "rodyn/model/configuration.hpp"
 #include "rodyn/model/urdf.hpp"
 
@@ -26,6 +27,7 @@ struct Fixture {
   Model model;
   Data data;
   Eigen::VectorXd q, u, du, tau;
+  Eigen::MatrixXd d1, d2, d3;  // derivative outputs (sized once)
 
   Fixture(const std::string& stem, bool floating)
       : model(load_urdf(std::string(RODYN_SHARED_MODELS_DIR) + "/" + stem + ".urdf",
@@ -37,6 +39,7 @@ struct Fixture {
     u = Eigen::VectorXd::NullaryExpr(model.nv, [&]() { return uni(rng); });
     du = Eigen::VectorXd::NullaryExpr(model.nv, [&]() { return uni(rng); });
     tau = Eigen::VectorXd::NullaryExpr(model.nv, [&]() { return 10.0 * uni(rng); });
+    d1 = d2 = d3 = Eigen::MatrixXd::Zero(model.nv, model.nv);
   }
 };
 
@@ -97,6 +100,27 @@ void BM_coriolis_matrix(benchmark::State& st) {
   for (auto _ : st) benchmark::DoNotOptimize(coriolis_matrix(f.model, f.data, f.q, f.u).data());
 }
 
+// ∂τ/∂q, ∂τ/∂u (Pinocchio's computeRNEADerivatives: talos_reduced ≈ 18 µs, solo12 6.5 µs on
+// this machine, as the issue quotes them; not measured in this binary)
+void BM_rnea_derivatives(benchmark::State& st) {
+  Fixture& f = fixture(static_cast<int>(st.range(0)));
+  st.SetLabel(kNames[st.range(0)]);
+  for (auto _ : st) {
+    compute_rnea_derivatives(f.model, f.data, f.q, f.u, f.du, f.d1, f.d2);
+    benchmark::DoNotOptimize(f.d1.data());
+  }
+}
+
+// ∂u̇/∂q, ∂u̇/∂u, M⁻¹ (Pinocchio's computeABADerivatives: talos_reduced ≈ 37 µs, solo12 10.6 µs)
+void BM_aba_derivatives(benchmark::State& st) {
+  Fixture& f = fixture(static_cast<int>(st.range(0)));
+  st.SetLabel(kNames[st.range(0)]);
+  for (auto _ : st) {
+    compute_aba_derivatives(f.model, f.data, f.q, f.u, f.tau, f.d1, f.d2, f.d3);
+    benchmark::DoNotOptimize(f.d1.data());
+  }
+}
+
 #define RODYN_DYN_BENCH(fn) BENCHMARK(fn)->DenseRange(0, 4)->Unit(benchmark::kNanosecond)
 RODYN_DYN_BENCH(BM_rnea);
 RODYN_DYN_BENCH(BM_nonlinear_effects);
@@ -107,6 +131,8 @@ RODYN_DYN_BENCH(BM_compute_minverse);
 RODYN_DYN_BENCH(BM_compute_minverse_articulated);
 RODYN_DYN_BENCH(BM_coriolis_matrix);
 RODYN_DYN_BENCH(BM_centroidal_momentum_matrix);
+RODYN_DYN_BENCH(BM_rnea_derivatives);
+RODYN_DYN_BENCH(BM_aba_derivatives);
 
 }  // namespace
 

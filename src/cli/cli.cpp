@@ -51,6 +51,10 @@ int run(int argc, char** argv) {
                    "3: point contacts (J_c in world axes), 6: surface contacts (J_c in the "
                    "frame's axes); forces are reported in world axes")
       ->check(CLI::IsMember({3, 6}));
+  c_eval->add_flag("--derivatives", eval.derivatives,
+                   "Add \"derivatives\": dtau_dq, dtau_dv (RNEA at q, v, a), ddq_dq, ddq_dv, "
+                   "ddq_dtau (ABA at q, v, tau), nv x nv in rodyn's u layout and tangent "
+                   "convention (docs/conventions.md)");
 
   SimOptions sim;
   CLI::App* c_sim =

@@ -29,6 +29,7 @@ struct EvalOptions {
   bool summary = false;               ///< also print a readable summary on stdout
   std::vector<std::string> contacts;  ///< rigid contact frames: adds "contact" and "impulse"
   int contact_dim = 3;                ///< 3: point contacts (world axes), 6: surface (frame axes)
+  bool derivatives = false;           ///< add "derivatives" (dynamics/rnea_derivatives.hpp)
 };
 int eval_command(const EvalOptions& opt);
 

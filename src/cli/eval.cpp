@@ -1,5 +1,5 @@
 // `rodyn eval MODEL.urdf [--floating-base] --samples IN.json [--out OUT.json] [--frame NAME ...]
-//  [--contacts FRAME[,FRAME...] [--contact-dim 3|6]]`
+//  [--contacts FRAME[,FRAME...] [--contact-dim 3|6]] [--derivatives]`
 // Evaluates kinematics (and dynamics) at each sample. The output is built completely in memory
 // and written atomically: an error never leaves a partial file.
 #include <cstdio>
@@ -139,6 +139,7 @@ int eval_command(const EvalOptions& opt) {
     o["frames"] = std::move(jf);
     o["jacobians"] = std::move(jj);
     add_dynamics_quantities(model, data, in, o);
+    if (opt.derivatives) add_derivative_quantities(model, data, in, o);
     if (!contacts.empty()) {
       try {
         add_contact_quantities(model, data, contacts, cdata, in, o);

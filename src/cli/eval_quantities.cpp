@@ -9,6 +9,7 @@
 #include "rodyn/dynamics/crba.hpp"
 #include "rodyn/dynamics/nonlinear_effects.hpp"
 #include "rodyn/dynamics/rnea.hpp"
+#include "rodyn/dynamics/rnea_derivatives.hpp"
 #include "rodyn/kinematics/forward_kinematics.hpp"
 #include "rodyn/kinematics/frames.hpp"
 #include "rodyn/kinematics/jacobian.hpp"
@@ -46,6 +47,23 @@ Matrix6X centroidal_momentum_matrix(const Model& model, const Data& data, Vector
 }
 
 }  // namespace
+
+void add_derivative_quantities(const Model& model, Data& data, const EvalInput& in,
+                               nlohmann::json& out) {
+  Eigen::MatrixXd dq, dv, aq, av, at;
+  compute_rnea_derivatives(model, data, in.q, in.v, in.a, dq, dv);
+  nlohmann::json d = {{"dtau_dq", to_json(dq)}, {"dtau_dv", to_json(dv)}};
+  try {
+    compute_aba_derivatives(model, data, in.q, in.v, in.tau, aq, av, at);
+    d["ddq_dq"] = to_json(aq);
+    d["ddq_dv"] = to_json(av);
+    d["ddq_dtau"] = to_json(at);
+  } catch (const SingularInertiaError& e) {  // as "ddq": null with the reason
+    d["ddq_dq"] = d["ddq_dv"] = d["ddq_dtau"] = nullptr;
+    d["ddq_error"] = e.what();
+  }
+  out["derivatives"] = std::move(d);
+}
 
 void add_dynamics_quantities(const Model& model, Data& data, const EvalInput& in,
                              nlohmann::json& out) {

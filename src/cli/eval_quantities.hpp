@@ -17,6 +17,11 @@ struct EvalInput {
 void add_dynamics_quantities(const Model& model, Data& data, const EvalInput& in,
                              nlohmann::json& out);
 
+/// Adds "derivatives": {"dtau_dq", "dtau_dv"} of rnea(q, v, a) and {"ddq_dq", "ddq_dv",
+/// "ddq_dtau"} of aba(q, v, tau), nv×nv row-major, rows and columns in the u layout.
+void add_derivative_quantities(const Model& model, Data& data, const EvalInput& in,
+                               nlohmann::json& out);
+
 /// Adds "contact": {"ddq", "lambda", "residual"} (support-consistent dynamics at q, v, tau,
 /// no Baumgarte) and "impulse": {"v_plus", "impulse"} (plastic impact at q, v); forces and
 /// impulses per contact, [F] or [F; T] at the frame origin, world axes.

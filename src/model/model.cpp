@@ -166,7 +166,8 @@ Data::Data(const Model& model)
       crba(model),
       aba(model),
       minverse(model),
-      coriolis(model) {}
+      coriolis(model),
+      derivatives(model) {}
 
 Data::Crba::Crba(const Model& model) : T_pB(model.nbodies) {}
 
@@ -184,5 +185,16 @@ Data::Minverse::Minverse(const Model& model)
 
 Data::Coriolis::Coriolis(const Model& model)
     : I_Ic(model.nbodies), I_Bc(model.nbodies, Matrix6::Zero()) {}
+
+Data::Derivatives::Derivatives(const Model& model)
+    : dv(model.nbodies),
+      da(model.nbodies),
+      df(model.nbodies),
+      hit(model.nbodies, 0),
+      zero(Eigen::VectorXd::Zero(model.nv)),
+      ddu(Eigen::VectorXd::Zero(model.nv)),
+      dtau_dq(Eigen::MatrixXd::Zero(model.nv, model.nv)),
+      dtau_du(Eigen::MatrixXd::Zero(model.nv, model.nv)),
+      scratch(Eigen::MatrixXd::Zero(model.nv, model.nv)) {}
 
 }  // namespace rodyn

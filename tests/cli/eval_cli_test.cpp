@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/cli.hpp"
+#include "support/pinocchio_refs.hpp"
 #include "support/test_models.hpp"
 
 namespace rodyn {
@@ -132,6 +133,48 @@ namespace {
 
 // A singular M (massless finger chain): every quantity but ddq is computed; ddq is null with
 // the joint named, the exit code is 0 and the file complete. --strict refuses the model.
+// --derivatives: the RNEA and ABA derivatives of every sample, against Pinocchio 3.7's values
+// (../shared/refs-ext) on panda, rows and columns in the u layout.
+TEST(EvalCliDerivatives, MatchPinocchio) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "rodyn_eval_derivatives";
+  fs::create_directories(dir);
+  const Model& m = test::shared_model("panda");
+  const test::RefModel ref = test::load_reference("panda", m);
+  nlohmann::json samples = nlohmann::json::array();
+  for (int k = 0; k < 3; ++k) {
+    const test::RefSample& s = ref.samples[k];
+    auto arr = [](const Eigen::VectorXd& x) {
+      return std::vector<double>(x.data(), x.data() + x.size());
+    };
+    samples.push_back({{"q", arr(s.q)}, {"v", arr(s.u)}, {"a", arr(s.du)}, {"tau", arr(s.tau_in)}});
+  }
+  const std::string in = (dir / "in.json").string(), out = (dir / "out.json").string();
+  std::ofstream(in) << nlohmann::json({{"samples", samples}}).dump();
+  const std::string urdf = std::string(RODYN_SHARED_MODELS_DIR) + "/panda.urdf";
+  ASSERT_EQ(run_cli({"eval", urdf, "--samples", in, "--out", out, "--derivatives"}), 0);
+  const nlohmann::json j = nlohmann::json::parse(std::ifstream(out));
+  std::ifstream ext_in(std::string(RODYN_SHARED_MODELS_DIR) + "/../refs-ext/panda.json");
+  const nlohmann::json ext = nlohmann::json::parse(ext_in);
+  double worst = 0.0;
+  for (int k = 0; k < 3; ++k) {
+    const Eigen::MatrixXd& A = ref.samples[k].A_u;
+    const nlohmann::json& d = j["samples"][k]["derivatives"];
+    const nlohmann::json& e = ext["samples"][k];
+    for (const auto& [ours, theirs] : {std::pair{"dtau_dq", e["rnea_derivatives"]["dtau_dq"]},
+                                       std::pair{"dtau_dv", e["rnea_derivatives"]["dtau_dv"]},
+                                       std::pair{"ddq_dq", e["aba_derivatives"]["ddq_dq"]},
+                                       std::pair{"ddq_dv", e["aba_derivatives"]["ddq_dv"]},
+                                       std::pair{"ddq_dtau", e["aba_derivatives"]["ddq_dtau"]}}) {
+      const Eigen::MatrixXd got = test::json_matrix(d[ours]);
+      const Eigen::MatrixXd want = A.transpose() * test::json_matrix(theirs) * A;
+      worst = std::max(worst, test::rel_err(got, want));
+    }
+  }
+  EXPECT_LT(worst, 1e-9);
+  fs::remove_all(dir);
+}
+
 TEST(EvalCliSingular, DdqIsNullWithTheReasonAndTheRestIsComputed) {
   namespace fs = std::filesystem;
   const fs::path dir = fs::temp_directory_path() / "rodyn_eval_singular";

@@ -109,6 +109,7 @@ RefModel load_reference(const std::string& stem, const Model& model) {
     }
     r.jacobian = mat(s["jacobian_local_world_aligned"]) * A;
     r.M = A.transpose() * mat(s["M"]) * A;
+    r.A_u = A;
     r.tau_rnea = A.transpose() * vec(s["tau_rnea"]);
     // nle = ID(q,u,0): Pinocchio's nle is at its own zero acceleration, which is not rodyn's
     // u̇ = 0 for a free-flyer, so take it from the converted ID: nle = τ − M u̇.

@@ -28,6 +28,7 @@ struct RefSample {
   /// free-flyer's d/dt I_v_B = C_IB (B_a + B_ω × B_v)).
   Eigen::MatrixXd A;
   Eigen::VectorXd du_bias;
+  Eigen::MatrixXd A_u;  ///< (nv×nv) u_pin = A_u u (Pinocchio's v layout from rodyn's u)
 };
 
 struct RefModel {

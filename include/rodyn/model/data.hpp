@@ -129,6 +129,19 @@ struct Data {
     std::vector<Matrix6> I_Bc;         ///< (nbodies) composite Coriolis factors Bc_i(v)
   };
   Coriolis coriolis;
+
+  /// The dynamics derivatives' scratch (dynamics/rnea_derivatives.hpp): the tangents of one
+  /// direction (body velocities, accelerations, wrenches, body axes), which bodies it reaches,
+  /// and compute_aba_derivatives's intermediate ∂τ/∂q, ∂τ/∂u at u̇ = aba.
+  struct Derivatives {
+    explicit Derivatives(const Model& model);
+    std::vector<Motion> dv, da;
+    std::vector<Force> df;
+    std::vector<char> hit;
+    Eigen::VectorXd zero, ddu;
+    Eigen::MatrixXd dtau_dq, dtau_du, scratch;
+  };
+  Derivatives derivatives;
 };
 
 }  // namespace rodyn
