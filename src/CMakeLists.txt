@@ -12,7 +12,9 @@ target_include_directories(rodyn PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_include_directories(rodyn PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(rodyn PUBLIC Eigen3::Eigen PRIVATE urdfdom::urdfdom_model)
+# Threads: the batch module's thread pool (batch/thread_pool.hpp)
+find_package(Threads REQUIRED)
+target_link_libraries(rodyn PUBLIC Eigen3::Eigen Threads::Threads PRIVATE urdfdom::urdfdom_model)
 rodyn_warnings(rodyn)
 
 # rodyn::io: the files (scenario YAML for robots and aircraft, aircraft and propeller files,

@@ -38,6 +38,7 @@ rodyn_module_tests(cli rodyn_cli)
 rodyn_module_tests(control)
 rodyn_module_tests(contact)
 rodyn_module_tests(wbc)
+rodyn_module_tests(batch)
 rodyn_module_tests(aerial)
 rodyn_module_tests(io)
 
