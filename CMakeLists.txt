@@ -55,6 +55,32 @@ endif()
 add_subdirectory(src)
 add_subdirectory(apps/rodyn)
 
+# The Python module (python/): AUTO builds it when pybind11 (pybind11-dev) and NumPy for
+# Debian's /usr/bin/python3 (python3-numpy, python3-dev) are installed.
+rodyn_auto_option(RODYN_PYTHON "the Python module (python/, pybind11 + NumPy, /usr/bin/python3)")
+string(TOUPPER "${RODYN_PYTHON}" _rodyn_py)
+set(RODYN_PYTHON_ENABLED OFF)
+set(RODYN_PYTHON_EXECUTABLE "/usr/bin/python3" CACHE FILEPATH
+    "The Python interpreter the module is built for (Debian's own, with its NumPy and pytest)")
+if(NOT _rodyn_py MATCHES "^(0|OFF|NO|FALSE)$")
+  # pybind11 finds the interpreter through CMake's FindPython, pointed at Debian's
+  set(PYBIND11_FINDPYTHON ON)
+  set(Python_EXECUTABLE "${RODYN_PYTHON_EXECUTABLE}")
+  find_package(pybind11 CONFIG QUIET)
+  execute_process(COMMAND ${RODYN_PYTHON_EXECUTABLE} -c
+    "import numpy, os, sysconfig; assert os.path.exists(os.path.join(sysconfig.get_config_var('INCLUDEPY'), 'Python.h'))"
+    RESULT_VARIABLE _rodyn_np OUTPUT_QUIET ERROR_QUIET)
+  if(pybind11_FOUND AND _rodyn_np EQUAL 0)
+    set(RODYN_PYTHON_ENABLED ON)
+    message(STATUS "rodyn: Python module: on (${RODYN_PYTHON_EXECUTABLE})")
+  elseif(_rodyn_py MATCHES "^(1|ON|YES|TRUE)$")
+    message(FATAL_ERROR "RODYN_PYTHON=ON: needs pybind11-dev, python3-numpy and python3-dev")
+  else()
+    message(STATUS "rodyn: Python module: skipped (install pybind11-dev python3-numpy python3-dev)")
+  endif()
+endif()
+
+
 if(RODYN_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
@@ -90,3 +116,8 @@ configure_file(cmake/rodyn.pc.in ${CMAKE_CURRENT_BINARY_DIR}/rodyn.pc @ONLY)
 configure_file(cmake/rodyn-io.pc.in ${CMAKE_CURRENT_BINARY_DIR}/rodyn-io.pc @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/rodyn.pc ${CMAKE_CURRENT_BINARY_DIR}/rodyn-io.pc
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+
+# after enable_testing(): the module's pytest run is a ctest test
+if(RODYN_PYTHON_ENABLED)
+  add_subdirectory(python)
+endif()

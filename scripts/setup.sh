@@ -7,7 +7,8 @@ build=${1:-build}
 
 packages=(build-essential cmake pkg-config libeigen3-dev liburdfdom-dev nlohmann-json3-dev
           libcli11-dev libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev
-          liborocos-kdl-dev libkdl-parser-dev libmujoco-dev gnuplot-nox python3 clang-format)
+          liborocos-kdl-dev libkdl-parser-dev libmujoco-dev gnuplot-nox python3 clang-format
+          pybind11-dev python3-dev python3-numpy python3-pytest)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -65,7 +66,7 @@ build_progress() {
 }
 
 echo "== configuring ($build, Release)"
-cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release > "$build.configure.log" 2>&1 || { cat "$build.configure.log"; exit 1; }
+cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DRODYN_PYTHON=ON > "$build.configure.log" 2>&1 || { cat "$build.configure.log"; exit 1; }
 echo "== building (2 jobs; full log: $build.build.log)"
 start=$SECONDS
 codes=(0 0 0)
