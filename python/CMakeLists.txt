@@ -7,7 +7,7 @@ find_package(pybind11 CONFIG REQUIRED)
 
 file(GLOB RODYN_PY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 pybind11_add_module(_rodyn ${RODYN_PY_SOURCES})
-target_link_libraries(_rodyn PRIVATE rodyn)
+target_link_libraries(_rodyn PRIVATE rodyn rodyn_io)
 target_include_directories(_rodyn PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 set(RODYN_PY_PACKAGE ${PROJECT_BINARY_DIR}/python/rodyn)
 set_target_properties(_rodyn PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${RODYN_PY_PACKAGE})
@@ -26,7 +26,8 @@ install(FILES ${RODYN_PY_FILES} DESTINATION ${RODYN_PY_SITE}/rodyn)
 
 if(RODYN_BUILD_TESTS)
   add_test(NAME python.pytest
-           COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+           COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider -W ignore::DeprecationWarning
+                   ${CMAKE_CURRENT_SOURCE_DIR}/tests)
   set_tests_properties(python.pytest PROPERTIES
     ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;RODYN_SHARED_MODELS_DIR=${RODYN_SHARED_MODELS_DIR}"
     LABELS python)

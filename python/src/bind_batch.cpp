@@ -8,6 +8,18 @@
 namespace rodyn {
 namespace py_bind {
 
+namespace {
+
+// The three (N, ·) inputs of a state call, converted while the GIL is held.
+struct States {
+  RowMatrix q, u, x;
+};
+States states(const Model& md, const Array& Q, const Array& U, const Array& X, const char* x) {
+  return {matrix_in(Q, md.nq, "Q"), matrix_in(U, md.nv, "U"), matrix_in(X, md.nv, x)};
+}
+
+}  // namespace
+
 void bind_batch(py::module_& m) {
   using B = BatchEvaluator;
   py::class_<B>(m, "BatchEvaluator",
@@ -22,12 +34,11 @@ void bind_batch(py::module_& m) {
           "rnea",
           [](B& b, const Array& Q, const Array& U, const Array& dU) {
             const Model& md = b.model();
-            const RowMatrix q = matrix_in(Q, md.nq, "Q"), u = matrix_in(U, md.nv, "U"),
-                            a = matrix_in(dU, md.nv, "dU");
+            const States s = states(md, Q, U, dU, "dU");
             RowMatrix out;
             {
               py::gil_scoped_release release;
-              b.rnea(q, u, a, out);
+              b.rnea(s.q, s.u, s.x, out);
             }
             return copy_rows(out);
           },
@@ -36,12 +47,11 @@ void bind_batch(py::module_& m) {
           "aba",
           [](B& b, const Array& Q, const Array& U, const Array& T) {
             const Model& md = b.model();
-            const RowMatrix q = matrix_in(Q, md.nq, "Q"), u = matrix_in(U, md.nv, "U"),
-                            t = matrix_in(T, md.nv, "tau");
+            const States s = states(md, Q, U, T, "tau");
             RowMatrix out;
             {
               py::gil_scoped_release release;
-              b.aba(q, u, t, out);
+              b.aba(s.q, s.u, s.x, out);
             }
             return copy_rows(out);
           },
@@ -63,12 +73,11 @@ void bind_batch(py::module_& m) {
           "rnea_derivatives",
           [](B& b, const Array& Q, const Array& U, const Array& dU) {
             const Model& md = b.model();
-            const RowMatrix q = matrix_in(Q, md.nq, "Q"), u = matrix_in(U, md.nv, "U"),
-                            a = matrix_in(dU, md.nv, "dU");
+            const States s = states(md, Q, U, dU, "dU");
             RowMatrix dq, dv;
             {
               py::gil_scoped_release release;
-              b.rnea_derivatives(q, u, a, dq, dv);
+              b.rnea_derivatives(s.q, s.u, s.x, dq, dv);
             }
             return py::make_tuple(copy_out3(dq, md.nv, md.nv), copy_out3(dv, md.nv, md.nv));
           },
@@ -77,12 +86,11 @@ void bind_batch(py::module_& m) {
           "aba_derivatives",
           [](B& b, const Array& Q, const Array& U, const Array& T) {
             const Model& md = b.model();
-            const RowMatrix q = matrix_in(Q, md.nq, "Q"), u = matrix_in(U, md.nv, "U"),
-                            t = matrix_in(T, md.nv, "tau");
+            const States s = states(md, Q, U, T, "tau");
             RowMatrix dq, dv, dt;
             {
               py::gil_scoped_release release;
-              b.aba_derivatives(q, u, t, dq, dv, dt);
+              b.aba_derivatives(s.q, s.u, s.x, dq, dv, dt);
             }
             return py::make_tuple(copy_out3(dq, md.nv, md.nv), copy_out3(dv, md.nv, md.nv),
                                   copy_out3(dt, md.nv, md.nv));

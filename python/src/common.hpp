@@ -87,6 +87,7 @@ void bind_errors(py::module_& m);
 void bind_model(py::module_& m);
 void bind_dynamics(py::module_& m);
 void bind_batch(py::module_& m);
+void bind_sim(py::module_& m);
 
 }  // namespace py_bind
 }  // namespace rodyn

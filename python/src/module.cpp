@@ -7,4 +7,5 @@ PYBIND11_MODULE(_rodyn, m) {
   rodyn::py_bind::bind_model(m);
   rodyn::py_bind::bind_dynamics(m);
   rodyn::py_bind::bind_batch(m);
+  rodyn::py_bind::bind_sim(m);
 }

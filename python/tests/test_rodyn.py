@@ -190,3 +190,51 @@ def test_batch_is_bit_identical_to_the_serial_loop_and_releases_the_gil():
         bad = Q.copy()
         bad[3, 3] = 2.0
         b.aba(bad, U, tau)
+
+
+EXAMPLES = os.path.join(os.path.dirname(__file__), "..", "..", "examples", "sim")
+
+
+def test_simulate_runs_a_scenario_like_the_cli():
+    summary, log = rodyn.simulate(os.path.join(EXAMPLES, "anymal_wbc.yaml"), duration=0.5)
+    assert summary["status"] == "completed"
+    assert summary["steps"] == 500
+    t = log["t"]
+    assert len(t) == 501 and abs(t[-1] - 0.5) < 1e-12
+    assert "ctrl:qp_time" in log and np.all(log["ctrl:qp_failed"] == 0)
+    flight, flog = rodyn.simulate(os.path.join(EXAMPLES, "quadrotor_figure8.yaml"), duration=1.0)
+    assert flight["status"] == "completed" and len(next(iter(flog.values()))) > 10
+    with pytest.raises(rodyn.ParseError, match="controller.type"):
+        rodyn.simulate_text("model: ../../../shared/models/panda.urdf\nduration: 1\n"
+                            "dt: 0.001\ncontroller: {type: pid9}\n", EXAMPLES)
+
+
+def test_sweep_variations_match_direct_runs():
+    import rodyn.sweep as sw
+    path = os.path.join(EXAMPLES, "anymal_wbc.yaml")
+    with open(path) as f:
+        text = f.read()
+    rows = [sw.run_variation(text, EXAMPLES, {"controller.gains.com": w}, 0.3) for w in (6.0, 8.0)]
+    assert [r["controller.gains.com"] for r in rows] == [6.0, 8.0]
+    assert all(r["status"] == "completed" for r in rows)
+    assert rows[0]["com_error_max"] != rows[1]["com_error_max"]  # the override took effect
+    summary, _ = rodyn.simulate_text(sw.variation_text(text, {"controller.gains.com": 8.0}),
+                                     EXAMPLES, 0.3)
+    assert sw.summarize(summary)["com_error_max"] == rows[1]["com_error_max"]
+
+
+def test_sweep_on_a_local_dask_cluster_of_processes():
+    import distributed
+    import rodyn.sweep as sw
+    path = os.path.join(EXAMPLES, "anymal_wbc.yaml")
+    variations = [{"pushes.0.impulse": [0.0, y, 0.0]} for y in (5.0, 10.0, 15.0, 20.0)]
+    with distributed.LocalCluster(n_workers=2, processes=True, threads_per_worker=1,
+                                  dashboard_address=None) as cluster, \
+            distributed.Client(cluster) as client:
+        rows = sw.sweep(client, path, variations, duration=4.5)
+    with open(path) as f:
+        text = f.read()
+    assert len(rows) == 4
+    for v, r in zip(variations, rows):
+        assert r["status"] == "completed"
+        assert r == sw.run_variation(text, EXAMPLES, v, 4.5)  # the same numbers, run here

@@ -121,18 +121,29 @@ void BatchEvaluator::frame_jacobian(const RowMatrixXd& Q, int frame, ReferenceFr
   });
 }
 
-void BatchEvaluator::rnea(const RowMatrixXd& Q, const RowMatrixXd& U, const RowMatrixXd& dU,
-                          RowMatrixXd& tau) {
+// The (Q, U, X) calls: checks the three arrays (X named `x_name`), then body(worker, i) with the
+// worker's q, u, x holding sample i.
+template <class Body>
+void BatchEvaluator::each_state(const RowMatrixXd& Q, const RowMatrixXd& U, const RowMatrixXd& X,
+                                const char* x_name, Body&& body) {
   const Model& m = *model_;
   const Eigen::Index N = Q.rows();
   check_rows("Q", Q, N, m.nq);
   check_rows("U", U, N, m.nv);
-  check_rows("dU", dU, N, m.nv);
-  tau.resize(N, m.nv);
+  check_rows(x_name, X, N, m.nv);
   run(static_cast<int>(N), [&](Worker& k, int i) {
     load(Q.row(i), k.q);
     load(U.row(i), k.u);
-    load(dU.row(i), k.x);
+    load(X.row(i), k.x);
+    body(k, i);
+  });
+}
+
+void BatchEvaluator::rnea(const RowMatrixXd& Q, const RowMatrixXd& U, const RowMatrixXd& dU,
+                          RowMatrixXd& tau) {
+  const Model& m = *model_;
+  tau.resize(Q.rows(), m.nv);
+  each_state(Q, U, dU, "dU", [&](Worker& k, int i) {
     tau.row(i) = rodyn::rnea(m, k.data, k.q, k.u, k.x).transpose();
   });
 }
@@ -140,15 +151,8 @@ void BatchEvaluator::rnea(const RowMatrixXd& Q, const RowMatrixXd& U, const RowM
 void BatchEvaluator::aba(const RowMatrixXd& Q, const RowMatrixXd& U, const RowMatrixXd& tau,
                          RowMatrixXd& dU) {
   const Model& m = *model_;
-  const Eigen::Index N = Q.rows();
-  check_rows("Q", Q, N, m.nq);
-  check_rows("U", U, N, m.nv);
-  check_rows("tau", tau, N, m.nv);
-  dU.resize(N, m.nv);
-  run(static_cast<int>(N), [&](Worker& k, int i) {
-    load(Q.row(i), k.q);
-    load(U.row(i), k.u);
-    load(tau.row(i), k.x);
+  dU.resize(Q.rows(), m.nv);
+  each_state(Q, U, tau, "tau", [&](Worker& k, int i) {
     dU.row(i) = rodyn::aba(m, k.data, k.q, k.u, k.x).transpose();
   });
 }
@@ -168,16 +172,9 @@ void BatchEvaluator::rnea_derivatives(const RowMatrixXd& Q, const RowMatrixXd& U
                                       const RowMatrixXd& dU, RowMatrixXd& dtau_dq,
                                       RowMatrixXd& dtau_du) {
   const Model& m = *model_;
-  const Eigen::Index N = Q.rows();
-  check_rows("Q", Q, N, m.nq);
-  check_rows("U", U, N, m.nv);
-  check_rows("dU", dU, N, m.nv);
-  dtau_dq.resize(N, m.nv * m.nv);
-  dtau_du.resize(N, m.nv * m.nv);
-  run(static_cast<int>(N), [&](Worker& k, int i) {
-    load(Q.row(i), k.q);
-    load(U.row(i), k.u);
-    load(dU.row(i), k.x);
+  dtau_dq.resize(Q.rows(), m.nv * m.nv);
+  dtau_du.resize(Q.rows(), m.nv * m.nv);
+  each_state(Q, U, dU, "dU", [&](Worker& k, int i) {
     compute_rnea_derivatives(m, k.data, k.q, k.u, k.x, k.A, k.B);
     store(k.A, dtau_dq.row(i));
     store(k.B, dtau_du.row(i));
@@ -188,17 +185,10 @@ void BatchEvaluator::aba_derivatives(const RowMatrixXd& Q, const RowMatrixXd& U,
                                      const RowMatrixXd& tau, RowMatrixXd& ddu_dq,
                                      RowMatrixXd& ddu_du, RowMatrixXd& ddu_dtau) {
   const Model& m = *model_;
-  const Eigen::Index N = Q.rows();
-  check_rows("Q", Q, N, m.nq);
-  check_rows("U", U, N, m.nv);
-  check_rows("tau", tau, N, m.nv);
-  ddu_dq.resize(N, m.nv * m.nv);
-  ddu_du.resize(N, m.nv * m.nv);
-  ddu_dtau.resize(N, m.nv * m.nv);
-  run(static_cast<int>(N), [&](Worker& k, int i) {
-    load(Q.row(i), k.q);
-    load(U.row(i), k.u);
-    load(tau.row(i), k.x);
+  ddu_dq.resize(Q.rows(), m.nv * m.nv);
+  ddu_du.resize(Q.rows(), m.nv * m.nv);
+  ddu_dtau.resize(Q.rows(), m.nv * m.nv);
+  each_state(Q, U, tau, "tau", [&](Worker& k, int i) {
     compute_aba_derivatives(m, k.data, k.q, k.u, k.x, k.A, k.B, k.C);
     store(k.A, ddu_dq.row(i));
     store(k.B, ddu_du.row(i));
@@ -218,17 +208,10 @@ void BatchEvaluator::contact_step(const RowMatrixXd& Q, const RowMatrixXd& U,
   const Model& m = *model_;
   if (!workers_.front()->stepper)
     throw StateError("batch: contact_step needs set_contact_environment first");
-  const Eigen::Index N = Q.rows();
-  check_rows("Q", Q, N, m.nq);
-  check_rows("U", U, N, m.nv);
-  check_rows("tau", tau, N, m.nv);
-  Q_next.resize(N, m.nq);
-  U_next.resize(N, m.nv);
-  ok.resize(N);
-  run(static_cast<int>(N), [&](Worker& k, int i) {
-    load(Q.row(i), k.q);
-    load(U.row(i), k.u);
-    load(tau.row(i), k.x);
+  Q_next.resize(Q.rows(), m.nq);
+  U_next.resize(Q.rows(), m.nv);
+  ok.resize(Q.rows());
+  each_state(Q, U, tau, "tau", [&](Worker& k, int i) {
     k.stepper->reset();  // each sample from a cold stepper: independent of the split
     ok[i] = k.stepper->step(k.q, k.u, k.x, h) ? 1 : 0;
     Q_next.row(i) = k.q.transpose();

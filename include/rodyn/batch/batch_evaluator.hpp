@@ -62,6 +62,9 @@ class BatchEvaluator {
   struct Worker;
   template <class Body>
   void run(int n, Body&& body);
+  template <class Body>
+  void each_state(const RowMatrixXd& Q, const RowMatrixXd& U, const RowMatrixXd& X,
+                  const char* x_name, Body&& body);
 
   SharedModel model_;
   ThreadPool pool_;
