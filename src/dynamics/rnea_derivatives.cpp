@@ -9,6 +9,7 @@
 //   u: δv_J = s;  free-flyer δc_J = [−(s_ω × v_lin + ω × s_v); 0]                           (3)
 // then below j: δv_i = X_i δv_λ, δa_i = X_i δa_λ + δv_i ×ₘ v_J, δf_i = I δa_i +
 // δv_i ×f I v_i + v_i ×f I δv_i, and backward δf_λ += X_iᵀ δf_i, δτ_i = S_iᵀ δf_i.      (4)
+// A root free-flyer's position directions give zero columns: s = [Cᵀe; 0] ×ₘ [a; 0] = 0 (5)
 #include "rodyn/dynamics/rnea_derivatives.hpp"
 
 #include "dynamics/internal/recursive_kernels.hpp"
@@ -122,8 +123,14 @@ void derivatives(const Model& model, Data& data, const Eigen::Ref<const Eigen::V
   auto& w = data.derivatives;
   for (int j = 1; j < model.nbodies; ++j)
     for (int c = model.idx_v[j]; c < model.idx_v[j] + joint_nv(model.joint_type[j]); ++c) {
-      direction(model, data, u.data(), du.data(), j, c, true, w.dv, w.da, w.df, w.hit,
-                dtau_dq.col(c));
+      // (5) a free-flyer on the world moved along the world axes changes nothing (its parent
+      // has v = 0 and a purely linear a₀ = −g, and S does not depend on the position)
+      if (model.joint_type[j] == JointType::FreeFlyer && model.parent[j] == 0 &&
+          c - model.idx_v[j] < 3)
+        dtau_dq.col(c).setZero();
+      else
+        direction(model, data, u.data(), du.data(), j, c, true, w.dv, w.da, w.df, w.hit,
+                  dtau_dq.col(c));
       direction(model, data, u.data(), du.data(), j, c, false, w.dv, w.da, w.df, w.hit,
                 dtau_du.col(c));
     }
