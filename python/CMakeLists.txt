@@ -31,4 +31,15 @@ if(RODYN_BUILD_TESTS)
   set_tests_properties(python.pytest PROPERTIES
     ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;RODYN_SHARED_MODELS_DIR=${RODYN_SHARED_MODELS_DIR}"
     LABELS python)
+  # views and results used after their Model and Data are gone, under valgrind (any invalid
+  # read, NumPy's included, fails the test)
+  find_program(RODYN_VALGRIND valgrind)
+  if(RODYN_VALGRIND)
+    add_test(NAME python.lifetime_valgrind
+             COMMAND ${RODYN_VALGRIND} --error-exitcode=3 --errors-for-leak-kinds=none -q
+                     ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/lifetime_check.py)
+    set_tests_properties(python.lifetime_valgrind PROPERTIES
+      ENVIRONMENT "PYTHONMALLOC=malloc;PYTHONPATH=${PROJECT_BINARY_DIR}/python;RODYN_SHARED_MODELS_DIR=${RODYN_SHARED_MODELS_DIR}"
+      LABELS python PASS_REGULAR_EXPRESSION "lifetime ok")
+  endif()
 endif()

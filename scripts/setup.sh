@@ -8,7 +8,7 @@ build=${1:-build}
 packages=(build-essential cmake pkg-config libeigen3-dev liburdfdom-dev nlohmann-json3-dev
           libcli11-dev libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev
           liborocos-kdl-dev libkdl-parser-dev libmujoco-dev gnuplot-nox python3 clang-format
-          pybind11-dev python3-dev python3-numpy python3-pytest python3-yaml python3-distributed)
+          pybind11-dev python3-dev python3-numpy python3-pytest python3-yaml python3-distributed valgrind)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
