@@ -62,9 +62,9 @@ struct HqpResult {
 };
 
 /// Storage of one level of HierarchicalQp::solve() (level 0 = the hard constraints): the
-/// complete orthogonal decomposition of the projected task, the level's dense QP and its solver, and the null-space basis left
-/// below it. Sized by the first solve(); reused, without allocation, while the level's
-/// dimensions (dim Z, rows) repeat. Read for diagnostics only.
+/// complete orthogonal decomposition of the projected task, the level's dense QP and its
+/// solver, and the null-space basis left below it. Sized by the first solve(); reused, without
+/// allocation, while the level's dimensions (dim Z, rows) repeat. Read for diagnostics only.
 struct HqpLevelWorkspace {
   Eigen::MatrixXd M;      ///< (m_A×d) projected task A_k Z
   Eigen::VectorXd r, Ax;  ///< (m_A) target b_k − A_k x̄ and A_k x̄
@@ -109,9 +109,12 @@ struct HqpLevelWorkspace {
 /// Level k is solved for a step v in the null space Z of every higher equality task,
 /// x = x̄ + Z v, so A_j x = A_j x_j* holds exactly; the ε-proximal iterations make each QP
 /// strictly convex without biasing its optimum. The remaining freedom is resolved by the
-/// smallest step: x̄₀ = argmin ‖x‖ over the hard constraints, then min ‖v‖ at each level.
-/// Levels without inequalities anywhere above or at them take the null-space pseudo-inverse
-/// fast path v = (A_k Z)⁺ (b_k − A_k x̄) [Siciliano & Slotine 1991].
+/// smallest step: x̄₀ = argmin ‖x‖ over the hard constraints (solved in the null space of A₀:
+/// x = x_p + Z₀ v, min ‖v‖), then min ‖v‖ at each level. Each level first tries the
+/// pseudo-inverse step v = (A_k Z)⁺ (b_k − A_k x̄): where it meets every inequality it is the
+/// level's exact optimum and no QP is solved (always so without inequalities at or above the
+/// level: the null-space projection [Siciliano & Slotine 1991]). The QPs that are solved start
+/// from the active set their level ended with in the previous solve() (HqpSettings::warm_start).
 /// Ref: [Kanoun et al. 2011], [Escande, Mansard & Wieber 2014], [RD: hierarchical QP].
 /// Cost: per level one complete orthogonal decomposition of A_k Z (two QRs) and, where the
 /// pseudo-inverse step breaks an inequality, a dense QP in (dim Z + m_C) variables. setup()
