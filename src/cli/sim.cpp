@@ -128,6 +128,11 @@ int robot_command(const SimOptions& opt, Scenario sc) {
   PlotSpec errors{"error.svg", "tracking errors (controller diagnostics)", {}};
   for (const TrackingStatistic& t : r.tracking) errors.prefixes.push_back("ctrl:" + t.name);
   if (!errors.prefixes.empty()) specs.insert(specs.end() - 1, errors);
+  std::vector<DiagnosticSpec> diagnostics;  // a QP controller's solve time gets its own plot
+  controller->diagnostic_specs(diagnostics);
+  for (const DiagnosticSpec& d : diagnostics)
+    if (d.name == "qp_time")
+      specs.insert(specs.end() - 1, {"qp_time.svg", "QP solve time [s]", {"ctrl:qp_time"}});
   return finish(opt, sc.outputs, files, specs, robot_summary(sc, controller->name(), r));
 }
 
