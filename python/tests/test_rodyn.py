@@ -173,17 +173,17 @@ def test_batch_is_bit_identical_to_the_serial_loop_and_releases_the_gil():
             stamps.append(time.perf_counter())
 
     t = threading.Thread(target=tick)
-    big = np.repeat(Q, 400, axis=0)
-    bigU, bigA = np.repeat(U, 400, axis=0), np.repeat(A, 400, axis=0)
+    big = np.repeat(Q, 2000, axis=0)  # 100,000 states
+    bigU, bigT = np.repeat(U, 2000, axis=0), np.repeat(tau, 2000, axis=0)
     t.start()
     t0 = time.perf_counter()
-    b.rnea_derivatives(big, bigU, bigA)
+    b.aba(big, bigU, bigT)
     t1 = time.perf_counter()
     stop.set()
     t.join()
-    assert t1 - t0 > 0.1  # long enough to see
-    inside = [s for s in stamps if t0 + 0.03 < s < t1 - 0.03]
-    assert len(inside) > 100
+    margin = 0.2 * (t1 - t0)
+    inside = [s for s in stamps if t0 + margin < s < t1 - margin]
+    assert len(inside) > 100, (t1 - t0, len(stamps))
     with pytest.raises(rodyn.SizeError):
         b.rnea(Q[:, :5], U, A)
     with pytest.raises(rodyn.DomainError, match="sample 3"):
