@@ -1,5 +1,5 @@
-# Type stubs of the compiled module (python/src/*.cpp), for editors and type checkers.
-# tests/test_rodyn.py checks that they name exactly what the module defines.
+# Type declarations of the compiled module (python/src/*.cpp), for editors and type checkers.
+# tests/test_rodyn.py checks that they declare exactly what the module defines.
 from typing import Any, Dict, List, Sequence, Tuple
 
 import numpy as np

@@ -240,15 +240,15 @@ def test_sweep_on_a_local_dask_cluster_of_processes():
         assert r == sw.run_variation(text, EXAMPLES, v, 4.5)  # the same numbers, run here
 
 
-def test_the_stubs_name_exactly_what_the_module_defines():
+def test_the_type_declarations_name_exactly_what_the_module_defines():
     import ast
     import rodyn._rodyn as ext
     path = os.path.join(os.path.dirname(__file__), "..", "rodyn", "_rodyn.pyi")
     with open(path) as f:
         tree = ast.parse(f.read())
-    stubbed = {n.name for n in tree.body if isinstance(n, (ast.FunctionDef, ast.ClassDef))}
+    declared = {n.name for n in tree.body if isinstance(n, (ast.FunctionDef, ast.ClassDef))}
     defined = {n for n in dir(ext) if not n.startswith("_")}
-    assert stubbed == defined
+    assert declared == defined
     for cls in ("Model", "Data", "BatchEvaluator"):
         node = next(n for n in tree.body if isinstance(n, ast.ClassDef) and n.name == cls)
         names = {getattr(b, "name", None) for b in node.body} | {
